@@ -1,0 +1,69 @@
+"""``creepture-lab bench``: evaluations per second on 1 and N workers, against the physics floor.
+
+The floor is what pymunk alone costs: the same creatures, the same number of plain
+``space.step`` calls, motor rates held constant, no CPG and no Python around it. Each figure
+is the median of ``repeats`` timed runs, measured in one process run so that the machine's
+noise hits all of them alike.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from typing import Any, TextIO
+
+import numpy as np
+
+from .body import build_creature
+from .config import LabConfig
+from .evaluation import LocalEvaluator, ProcessEvaluator
+from .genome import Genome
+
+
+def _floor_seconds(config: LabConfig, count: int) -> float:
+    creatures = [build_creature(config.body) for _ in range(count)]
+    for c in creatures:
+        for i, motor in enumerate(c.motors):
+            motor.rate = 5.0 if i % 2 else -5.0
+    ticks, dt = config.fitness_ticks, config.body.step
+    start = time.perf_counter()
+    for c in creatures:
+        space = c.space
+        for _ in range(ticks):
+            space.step(dt)
+    return time.perf_counter() - start
+
+
+def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 3,
+              seconds: float = 20.0, log: TextIO | None = None) -> dict[str, Any]:
+    config = LabConfig().with_overrides({"body.segments": segments,
+                                         "ga.population": max(population, 2),
+                                         "ga.elites": 1, "fitness.seconds": seconds})
+    rng = np.random.default_rng(12345)
+    genomes = [Genome.random(segments, rng) for _ in range(population)]
+
+    def say(msg: str) -> None:
+        if log:
+            print(msg, file=log, flush=True)
+
+    times: dict[str, list[float]] = {"one": [], "many": [], "floor": []}
+    with LocalEvaluator() as one, ProcessEvaluator(workers) as many:
+        many.evaluate(genomes[: 2 * workers], config)  # start and warm the pool
+        reference = one.evaluate(genomes, config)
+        for r in range(repeats):
+            for name, evaluator in (("one", one), ("many", many)):
+                start = time.perf_counter()
+                results = evaluator.evaluate(genomes, config)
+                times[name].append(time.perf_counter() - start)
+                if [x.fitness for x in results] != [x.fitness for x in reference]:
+                    raise AssertionError(f"{name}: results differ between repeats")
+            times["floor"].append(_floor_seconds(config, population))
+            say(f"repeat {r + 1}/{repeats}: 1 worker {times['one'][-1]:.2f} s, "
+                f"{workers} workers {times['many'][-1]:.2f} s, floor {times['floor'][-1]:.2f} s"
+                f" for {population} evaluations")
+    one_s, many_s, floor_s = (statistics.median(times[k]) for k in ("one", "many", "floor"))
+    e1, en, ef = population / one_s, population / many_s, population / floor_s
+    return {"evals_per_s_1": e1, "evals_per_s_n": en, "workers": workers,
+            "floor_evals_per_s": ef, "overhead_ratio": ef / e1, "speedup": en / e1,
+            "segments": segments, "population": population, "seconds": seconds,
+            "repeats": repeats, "ms_per_eval_1": 1000 * one_s / population}

@@ -1,0 +1,210 @@
+"""The ``creepture-lab`` command. Every error a user can cause prints one line
+``error: ...`` on stderr and exits 2; Ctrl-C exits 130 with the run directory intact."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, NoReturn
+
+from . import __version__
+from .config import LabConfig
+from .errors import ConfigError, CreeptureError
+from .genome import SavedGenome
+from .yamlio import read_text
+
+MAX_WORKERS = 512
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        sys.stderr.write(f"error: {message} (see {self.prog} --help)\n")
+        raise SystemExit(2)
+
+
+def _workers(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--workers must be an integer; got {text!r}") from None
+    if not 1 <= n <= MAX_WORKERS:
+        raise argparse.ArgumentTypeError(f"--workers must be in [1, {MAX_WORKERS}]; got {n}")
+    return n
+
+
+def _seconds(text: str) -> float:
+    try:
+        t = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a time must be a number of seconds; got {text!r}") \
+            from None
+    if not (math.isfinite(t) and 0 < t <= 3600):
+        raise argparse.ArgumentTypeError(f"a time must be in (0, 3600] s; got {text!r}")
+    return t
+
+
+def load_config(path: str | None, overrides: dict[str, Any] | None = None) -> LabConfig:
+    """The config file (or the defaults) with command-line overrides, validated together."""
+    config = LabConfig() if path is None else LabConfig.from_yaml(
+        read_text(path, "config", ConfigError))
+    given = {k: v for k, v in (overrides or {}).items() if v is not None}
+    return config.with_overrides(given) if given else config
+
+
+def _evolve(args: argparse.Namespace) -> int:
+    from .evaluation import make_evaluator
+    from .progress import ProgressBar
+    from .run import Evolution
+
+    if args.resume:
+        if args.config or args.segments or args.population or args.seed is not None:
+            raise ConfigError("--resume continues a run with its own config: give only --resume "
+                              "DIR (and optionally --generations, --workers)")
+    elif not args.out:
+        raise ConfigError("evolve needs --out DIR (or --resume DIR)")
+    overrides = {"body.segments": args.segments, "ga.population": args.population,
+                 "ga.generations": args.generations, "ga.seed": args.seed}
+    config = None if args.resume else load_config(args.config, overrides)
+    with make_evaluator(args.workers, getattr(args, "scheduler", None)) as evaluator:
+        if args.resume:
+            run = Evolution.resume(args.resume, evaluator)
+            if args.generations is not None:
+                run.set_config(run.config.with_value("ga.generations", args.generations))
+        else:
+            run = Evolution(config, evaluator, args.out)
+        bar = ProgressBar(run.config.ga.generations)
+        print(f"evolving {run.config.body.segments} segments, population "
+              f"{run.config.ga.population}, {run.config.ga.generations} generations on "
+              f"{evaluator.describe()} -> {run.out}", file=sys.stderr)
+        while not run.finished:
+            bar.begin(run.generation + 1)
+            before = run.evaluations
+            stats = run.step(bar.update)
+            bar.end(stats, run.evaluations - before)
+    best = run.best
+    if best is not None:
+        print(f"best fitness {best.fitness!r} (distance {best.extra.distance:.3f}) in "
+              f"generation {best.generation}; saved {run.out / 'best.yaml'}")
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    from .simulation import simulate
+
+    saved = SavedGenome.from_yaml(read_text(args.genome, "genome file", ConfigError))
+    config = saved.config
+    times = sorted(set(args.seconds))
+    result = simulate([saved.genome], config, times)[0]
+    label = {t: f"{t:g}" for t in times}
+    stored = saved.result.get("fitness")
+    if args.json:
+        def finite(x: float) -> float | None:
+            return x if math.isfinite(x) else None
+        print(json.dumps({"fitness": finite(result.fitness),
+                          "distance": {label[t]: finite(result.distances[t]) for t in times},
+                          "valid": result.valid}))
+        return 0
+    for t in times:
+        print(f"distance at {label[t]} s: {result.distances[t]!r}")
+    window = f"{config.fitness.seconds:g} s window"
+    print(f"fitness ({window}): {result.fitness!r}")
+    if not result.valid:
+        print(f"invalid: {result.reason}")
+    if stored is not None:
+        same = "identical" if stored == result.fitness else f"DIFFERS by {result.fitness - stored!r}"
+        print(f"stored fitness: {stored!r} ({same})")
+    return 0
+
+
+def _bench(args: argparse.Namespace) -> int:
+    from .bench import run_bench
+
+    report = run_bench(segments=args.segments, population=args.population,
+                       workers=args.workers or os.cpu_count() or 1, repeats=args.repeats,
+                       seconds=args.seconds, log=None if args.json else sys.stderr)
+    if args.json:
+        print(json.dumps(report))
+    else:
+        print(f"{report['evals_per_s_1']:.1f} evals/s on 1 worker, "
+              f"{report['evals_per_s_n']:.1f} on {report['workers']} "
+              f"(speedup {report['speedup']:.2f}); physics floor "
+              f"{report['floor_evals_per_s']:.1f} evals/s "
+              f"(overhead ratio {report['overhead_ratio']:.3f})")
+    return 0
+
+
+def _serve(args: argparse.Namespace) -> int:
+    from .lab.server import serve
+
+    config = load_config(args.config)
+    return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="creepture-lab", description="Evolve CPG-driven Creeptures (2014 paper) "
+                "headless, or in the browser lab.")
+    p.add_argument("--version", action="version", version=f"creepture-lab {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    e = sub.add_parser("evolve", help="run the GA headless into a run directory")
+    e.add_argument("--config", help="config YAML (defaults: the paper's values)")
+    e.add_argument("--segments", type=int)
+    e.add_argument("--population", type=int)
+    e.add_argument("--generations", type=int)
+    e.add_argument("--seed", type=int)
+    e.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
+    e.add_argument("--out", help="run directory to write")
+    e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
+    e.set_defaults(func=_evolve)
+
+    r = sub.add_parser("replay", help="re-simulate a saved genome under its own config")
+    r.add_argument("genome", help="genome YAML (e.g. a run's best.yaml)")
+    r.add_argument("--seconds", type=_seconds, nargs="+", default=[20.0, 40.0, 60.0])
+    r.add_argument("--json", action="store_true", help="print one JSON object")
+    r.set_defaults(func=_replay)
+
+    b = sub.add_parser("bench", help="evaluations per second against the physics floor")
+    b.add_argument("--segments", type=int, default=4)
+    b.add_argument("--population", type=int, default=100)
+    b.add_argument("--workers", type=_workers)
+    b.add_argument("--repeats", type=int, default=3, help="timed repeats (median is reported)")
+    b.add_argument("--seconds", type=_seconds, default=20.0, help="simulated seconds per eval")
+    b.add_argument("--json", action="store_true")
+    b.set_defaults(func=_bench)
+
+    s = sub.add_parser("serve", help="start the browser lab")
+    s.add_argument("--host", default="127.0.0.1")
+    s.add_argument("--port", type=int, default=8080)
+    s.add_argument("--config")
+    s.add_argument("--out", default="runs/lab", help="run directory (default: runs/lab)")
+    s.add_argument("--workers", type=_workers)
+    s.set_defaults(func=_serve)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    logging.basicConfig(level=logging.WARNING, format="warning: %(message)s")
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except CreeptureError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("\ninterrupted; the run directory holds the last complete generation",
+              file=sys.stderr)
+        return 130
+    except OSError as exc:
+        where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
+        print(f"error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,230 @@
+"""The lab's configuration: typed, frozen dataclasses, loaded and validated in one place.
+
+Every default is the paper's (Tables 1 and 2) or, where the paper is silent, the original
+implementation's (see model.md). Each field's metadata holds its allowed range, a one-line
+help text and whether changing it needs a new population (``reset``); the CLI, the loaders
+and the lab all validate through :func:`LabConfig.from_dict` / :meth:`LabConfig.with_value`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field, fields
+from typing import Any, ClassVar
+
+from .errors import ConfigError
+from .yamlio import dump_yaml, load_yaml
+
+MAX_SEGMENTS = 64
+MAX_POPULATION = 10_000
+
+
+def _num(default: float, lo: float, hi: float, doc: str, *, lo_open: bool = False,
+         reset: bool = False) -> Any:
+    return field(default=default, metadata=dict(lo=lo, hi=hi, lo_open=lo_open, doc=doc,
+                                                reset=reset))
+
+
+def _choice(default: str, choices: tuple[str, ...], doc: str) -> Any:
+    return field(default=default, metadata=dict(choices=choices, doc=doc, reset=False))
+
+
+@dataclass(frozen=True)
+class CPGConfig:
+    """Table 1: the Matsuoka oscillator constants shared by every CPG."""
+
+    tau: float = _num(0.6, 0.0, 100.0, "time constant tau of u (s)", lo_open=True)
+    tau_prime: float = _num(0.6, 0.0, 100.0, "time constant tau' of v, the adaptation (s)",
+                            lo_open=True)
+    beta: float = _num(5.5, 0.0, 100.0, "adaptation strength beta")
+    w0: float = _num(2.0, 0.0, 100.0, "mutual inhibition w0 between a CPG's two neurons")
+    ue: float = _num(1.0, -100.0, 100.0, "tonic input ue")
+    m1: float = _num(700.0, 0.0, 10_000.0, "output gain m1 of the extensor y1 (eq. 5)")
+    m2: float = _num(700.0, 0.0, 10_000.0, "output gain m2 of the flexor y2 (eq. 5)")
+
+
+@dataclass(frozen=True)
+class GAConfig:
+    """Table 2 and the GA choices the paper leaves open."""
+
+    population: int = _num(100, 2, MAX_POPULATION, "population size")
+    generations: int = _num(150, 1, 1_000_000, "maximum number of generations")
+    elites: int = _num(30, 1, MAX_POPULATION - 1, "elites kept unchanged each generation")
+    crossover_rate: float = _num(0.7, 0.0, 1.0, "probability that a non-elite is crossed")
+    mutation_rate: float = _num(0.05, 0.0, 1.0, "per-gene mutation probability")
+    mutation_range: float = _num(0.01, 0.0, 2.0, "largest step of a state mutation (+-)")
+    crossover: str = _choice("npoint", ("npoint", "uniform"), "crossover kind")
+    points: int = _num(2, 1, 64, "cut points of the N-point crossover")
+    seed: int = _num(0, 0, 2**63 - 1, "seed of the GA's random generator", reset=True)
+
+
+@dataclass(frozen=True)
+class BodyConfig:
+    """The creature and its world (model.md, Body); units are pymunk's."""
+
+    segments: int = _num(4, 1, MAX_SEGMENTS, "number of segments (modules)", reset=True)
+    beam_width: float = _num(4.0, 0.0, 100.0, "beam box width", lo_open=True)
+    beam_height: float = _num(2.0, 0.0, 100.0, "beam box height", lo_open=True)
+    radius: float = _num(2.0, 0.0, 100.0, "circle radius R", lo_open=True)
+    joint_inset: float = _num(0.25, 0.0, 50.0, "joint distance from the beam's end")
+    joint_offset: float = _num(1.0, 0.0, 100.0, "joint distance J from the circle's centre")
+    joint_limit: float = _num(90.0, 0.0, 180.0, "joint limit (+- degrees)", lo_open=True)
+    motor_torque: float = _num(500.0, 0.0, 1e7, "motor maximum torque")
+    friction: float = _num(1.0, 0.0, 100.0, "friction of creature and ground")
+    density: float = _num(1.0, 0.0, 1000.0, "density of every shape", lo_open=True)
+    gravity: float = _num(-9.8, -1000.0, 1000.0, "gravity (y)")
+    step: float = _num(1 / 60, 0.0, 0.1, "physics and CPG time step dt (s)", lo_open=True)
+    iterations: int = _num(10, 1, 1000, "solver iterations per step")
+    ground_half_length: float = _num(1500.0, 1.0, 1e6, "ground extends over x in +-this")
+
+
+@dataclass(frozen=True)
+class FitnessConfig:
+    """Eq. 6: fitness = distance - gamma * energy / num, over a window of simulated time."""
+
+    seconds: float = _num(20.0, 0.0, 3600.0, "fitness window (simulated s)", lo_open=True)
+    gamma: float = _num(0.01, 0.0, 1000.0, "energy penalty gamma")
+    distance: str = _choice("head", ("head", "com"),
+                            "distance of the head circle (paper) or the centre of mass")
+    energy: str = _choice("drive", ("drive", "mechanical"),
+                          "sum of |y2 - y1| (paper) or of |torque * joint speed| * dt")
+
+
+_SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,
+                              "fitness": FitnessConfig}
+
+
+def _check_value(key: str, meta: dict[str, Any], kind: type, value: Any) -> Any:
+    """Validate one leaf value against its field's type and range; return it normalised."""
+    if "choices" in meta:
+        if not isinstance(value, str) or value not in meta["choices"]:
+            raise ConfigError(f"{key} must be one of {', '.join(meta['choices'])}; got {value!r}")
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(f"{key} must be a number; got {type(value).__name__} {value!r}")
+    if kind is int:
+        if isinstance(value, float):
+            if not value.is_integer():
+                raise ConfigError(f"{key} must be an integer; got {value!r}")
+            value = int(value)
+    else:
+        value = float(value)
+        if not math.isfinite(value):
+            raise ConfigError(f"{key} must be a finite number; got {value!r}")
+    lo, hi = meta["lo"], meta["hi"]
+    below = value <= lo if meta["lo_open"] else value < lo
+    if below or value > hi:
+        left = "(" if meta["lo_open"] else "["
+        raise ConfigError(f"{key} must be in {left}{lo:g}, {hi:g}]; got {value!r}")
+    return value
+
+
+def _build_section(name: str, cls: type, data: Any) -> Any:
+    if not isinstance(data, dict):
+        raise ConfigError(f"section {name} must be a mapping of keys to values")
+    known = {f.name: f for f in fields(cls)}
+    values = {}
+    for key, value in data.items():
+        if key not in known:
+            raise ConfigError(f"unknown key {name}.{key} (known: {', '.join(known)})")
+        f = known[key]
+        values[key] = _check_value(f"{name}.{key}", dict(f.metadata), _kind(f), value)
+    return cls(**values)
+
+
+def _kind(f: dataclasses.Field[Any]) -> type:
+    """A field's class: annotations are strings here (PEP 563)."""
+    return {"int": int, "float": float, "str": str}[str(f.type)]
+
+
+@dataclass(frozen=True)
+class LabConfig:
+    """The whole configuration: ``cpg`` (Table 1), ``ga`` (Table 2), ``body``, ``fitness``."""
+
+    cpg: CPGConfig = field(default_factory=CPGConfig)
+    ga: GAConfig = field(default_factory=GAConfig)
+    body: BodyConfig = field(default_factory=BodyConfig)
+    fitness: FitnessConfig = field(default_factory=FitnessConfig)
+
+    SECTIONS: ClassVar[dict[str, type]] = _SECTIONS
+
+    def __post_init__(self) -> None:
+        self._check_relations()
+
+    def _check_relations(self) -> None:
+        """Constraints between fields, which single-field ranges cannot express."""
+        ga, body, cpg, fit = self.ga, self.body, self.cpg, self.fitness
+        if ga.elites >= ga.population:
+            raise ConfigError(f"ga.elites must be in [1, population - 1 = {ga.population - 1}];"
+                              f" got {ga.elites}")
+        if body.joint_inset >= body.beam_width / 2:
+            raise ConfigError(f"body.joint_inset must be in [0, beam_width / 2 = "
+                              f"{body.beam_width / 2:g}); got {body.joint_inset!r}")
+        if min(cpg.tau, cpg.tau_prime) < 2 * body.step:
+            raise ConfigError(f"cpg.tau and cpg.tau_prime must be at least 2 * body.step = "
+                              f"{2 * body.step:g} for Euler integration to stay stable")
+        if fit.seconds < body.step:
+            raise ConfigError(f"fitness.seconds must be at least body.step = {body.step:g}")
+
+    # --- derived values -------------------------------------------------------------------
+    @property
+    def num(self) -> int:
+        """num = 2 * segments: the number of joints, and of CPGs."""
+        return 2 * self.body.segments
+
+    @property
+    def fitness_ticks(self) -> int:
+        """Ticks in the fitness window (20 s at 1/60 s: 1200)."""
+        return max(1, round(self.fitness.seconds / self.body.step))
+
+    def evaluation_key(self) -> tuple[Any, ...]:
+        """What a cached fitness depends on: everything but the GA settings."""
+        return (self.cpg, self.body, self.fitness)
+
+    # --- dict / YAML ----------------------------------------------------------------------
+    def to_dict(self) -> dict[str, dict[str, Any]]:
+        return {name: dataclasses.asdict(getattr(self, name)) for name in _SECTIONS}
+
+    @classmethod
+    def from_dict(cls, data: Any) -> LabConfig:
+        if data is None:
+            data = {}
+        if not isinstance(data, dict):
+            raise ConfigError("a config must be a mapping with sections "
+                              f"{', '.join(_SECTIONS)}")
+        for name in data:
+            if name not in _SECTIONS:
+                raise ConfigError(f"unknown section {name!r} (known: {', '.join(_SECTIONS)})")
+        return cls(**{name: _build_section(name, sec, data[name])
+                      for name, sec in _SECTIONS.items() if name in data})
+
+    @classmethod
+    def from_yaml(cls, text: str | bytes) -> LabConfig:
+        return cls.from_dict(load_yaml(text, "config"))
+
+    def to_yaml(self) -> str:
+        return dump_yaml(self.to_dict())
+
+    def with_value(self, key: str, value: Any) -> LabConfig:
+        """A copy with one dotted key (``"cpg.tau"``) set, validated like a file would be."""
+        return self.with_overrides({key: value})
+
+    def with_overrides(self, overrides: dict[str, Any]) -> LabConfig:
+        """A copy with several dotted keys set at once (checked together)."""
+        data = self.to_dict()
+        for key, value in overrides.items():
+            section, _, name = key.partition(".")
+            if section not in data or name not in data[section]:
+                raise ConfigError(f"unknown key {key}")
+            data[section][name] = value
+        return LabConfig.from_dict(data)
+
+
+def field_info(key: str) -> dict[str, Any]:
+    """Range, help text and reset flag of a dotted key, for the CLI and the lab's controls."""
+    section, _, name = key.partition(".")
+    for f in fields(_SECTIONS[section]):
+        if f.name == name:
+            return dict(f.metadata) | {"default": f.default, "type": _kind(f)}
+    raise ConfigError(f"unknown key {key}")

@@ -1,0 +1,196 @@
+"""Evaluators: where simulations run. In this process, in a pool of worker processes, or (see
+``cluster``) on a Dask cluster; all behind one small interface, all giving identical results.
+
+Work is cut into chunks of up to ``MAX_CHUNK`` genomes: big enough that the vectorised CPG
+and the per-task overhead are amortised, small enough to balance the workers and to report
+progress. A chunk is simulated as one batch (``simulation.simulate``).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import multiprocessing
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+
+import numpy as np
+
+from .config import LabConfig
+from .errors import RunError
+from .fitness import INVALID_FITNESS
+from .genome import Genome
+from .simulation import Evaluation, simulate
+
+log = logging.getLogger(__name__)
+
+MAX_CHUNK = 32
+MAX_RETRIES = 2  # a lone genome that kills its worker this many times is marked invalid
+
+Progress = Callable[[int, int], None]  # (evaluations done, evaluations asked)
+
+
+def chunk_slices(n: int, workers: int) -> list[slice]:
+    """Split n evaluations into near-equal chunks: at least four per worker (for balance), at most MAX_CHUNK."""
+    if n == 0:
+        return []
+    count = min(n, max(4 * workers, math.ceil(n / MAX_CHUNK)))
+    bounds = np.linspace(0, n, count + 1).round().astype(int).tolist()
+    return [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
+
+
+def pack(genomes: Sequence[Genome]) -> tuple[np.ndarray, np.ndarray]:
+    """Genomes as two stacked arrays: compact to pickle."""
+    return (np.stack([g.weights for g in genomes]), np.stack([g.initial_state for g in genomes]))
+
+
+def evaluate_packed(weights: np.ndarray, states: np.ndarray, config: LabConfig,
+                    times: Sequence[float] = ()) -> list[Evaluation]:
+    """The task a worker runs: one chunk, simulated as one batch."""
+    genomes = [Genome(w, s) for w, s in zip(weights, states)]
+    return simulate(genomes, config, times)
+
+
+def crashed(reason: str) -> Evaluation:
+    return Evaluation(fitness=INVALID_FITNESS, distance=math.nan, energy=math.nan,
+                      valid=False, reason=reason)
+
+
+class Evaluator:
+    """Evaluates genomes under a config; subclasses decide where."""
+
+    workers = 1
+
+    def evaluate(self, genomes: Sequence[Genome], config: LabConfig,
+                 progress: Progress | None = None) -> list[Evaluation]:
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Release workers; the evaluator cannot be used afterwards."""
+
+    def __enter__(self) -> Evaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def describe(self) -> str:
+        return f"{self.workers} worker{'s' if self.workers != 1 else ''}"
+
+
+class LocalEvaluator(Evaluator):
+    """Simulates in the calling process, chunk by chunk."""
+
+    def evaluate(self, genomes: Sequence[Genome], config: LabConfig,
+                 progress: Progress | None = None) -> list[Evaluation]:
+        results: list[Evaluation] = []
+        for part in chunk_slices(len(genomes), 1):
+            results += simulate(genomes[part], config)
+            if progress:
+                progress(len(results), len(genomes))
+        return results
+
+
+class ProcessEvaluator(Evaluator):
+    """A pool of worker processes. A worker that dies takes only its chunk with it: the pool
+    is replaced and the lost chunks run again, so results do not change."""
+
+    def __init__(self, workers: int | None = None) -> None:
+        self.workers = max(1, workers or os.cpu_count() or 1)
+        self._pool: ProcessPoolExecutor | None = None
+
+    def _executor(self) -> ProcessPoolExecutor:
+        if self._pool is None:
+            # forkserver/spawn, never fork: the lab runs threads, which fork would copy badly.
+            method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() \
+                else "spawn"
+            ctx = multiprocessing.get_context(method)
+            if method == "forkserver":
+                ctx.set_forkserver_preload(["creepture_lab.simulation"])
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=ctx)
+        return self._pool
+
+    def worker_pids(self) -> list[int]:
+        """Process ids of the current workers (for monitoring and fault tests)."""
+        pool = self._pool
+        return [] if pool is None else list(getattr(pool, "_processes", {}) or {})
+
+    def evaluate(self, genomes: Sequence[Genome], config: LabConfig,
+                 progress: Progress | None = None) -> list[Evaluation]:
+        results: list[Evaluation | None] = [None] * len(genomes)
+        batch = chunk_slices(len(genomes), self.workers)
+        # Chunks that failed twice are split into single genomes that run alone, so a crash
+        # is pinned on the genome that caused it and never on a bystander.
+        suspects: list[slice] = []
+        failures: dict[tuple[int, int], int] = {}
+        done = 0
+        fruitless = 0  # pool breaks in a row with no chunk finished
+        while batch or suspects:
+            if not batch:
+                batch = [suspects.pop(0)]
+            alone = len(batch) == 1 and batch[0].stop - batch[0].start == 1
+            pool = self._executor()
+            futures: dict[Future[list[Evaluation]], slice] = {}
+            retry: list[slice] = []
+            for k, part in enumerate(batch):
+                try:
+                    futures[pool.submit(evaluate_packed, *pack(genomes[part]), config)] = part
+                except BrokenProcessPool:
+                    retry = batch[k:]
+                    break
+            for fut in as_completed(futures):
+                part = futures[fut]
+                try:
+                    out = fut.result()
+                except BrokenProcessPool:
+                    key = (part.start, part.stop)
+                    failures[key] = failures.get(key, 0) + 1
+                    log.warning("a worker died while evaluating genomes %d-%d; running them "
+                                "again", part.start, part.stop - 1)
+                    if alone and failures[key] > MAX_RETRIES:
+                        log.warning("genome %d kills its worker: marked invalid", part.start)
+                        results[part] = [crashed("crashed its worker process")]
+                        done += 1
+                    elif alone:
+                        suspects.insert(0, part)
+                    elif failures[key] == 1:
+                        retry.append(part)
+                    else:
+                        suspects += [slice(i, i + 1) for i in range(part.start, part.stop)]
+                    continue
+                results[part] = out
+                done += len(out)
+                if progress:
+                    progress(done, len(genomes))
+            if retry or suspects:
+                self._replace_pool()
+                finished = any(f.done() and not f.exception() for f in futures)
+                fruitless = 0 if finished else fruitless + 1
+                if fruitless > 2 * MAX_RETRIES + 2:
+                    raise RunError("worker processes keep dying before finishing any work; "
+                                   "try --workers 1 to see why")
+            batch = retry
+        return results  # type: ignore[return-value]
+
+    def _replace_pool(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=False, cancel_futures=True)
+            self._pool = None
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+
+
+def make_evaluator(workers: int | None = None, scheduler: str | None = None) -> Evaluator:
+    """The evaluator for ``--workers N`` (1: this process) or ``--scheduler ADDRESS``."""
+    if scheduler:
+        from .cluster import DaskEvaluator  # optional dependency
+
+        return DaskEvaluator(scheduler, workers)
+    if workers == 1:
+        return LocalEvaluator()
+    return ProcessEvaluator(workers)

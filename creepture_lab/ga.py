@@ -1,0 +1,157 @@
+"""The genetic algorithm (paper 2.3.2, Table 2) behind an ask/tell interface.
+
+    ga = GeneticAlgorithm(config)
+    while ga.generation < config.ga.generations:
+        genomes = ga.ask()               # the genomes that need a fitness
+        ga.tell([evaluate(g) for g in genomes])
+
+Each generation the evaluated population is sorted by fitness; the ``elites`` best pass
+unchanged (and keep their cached fitness while the evaluation settings do not change); every
+other member is crossed, with probability ``crossover_rate``, with a randomly chosen elite
+(N-point over the flattened genome, or uniform), then each of its genes mutates with
+probability ``mutation_rate``: a weight is redrawn from {-1, 0, 1}, a state moves by a uniform
+step in +-``mutation_range``, clipped to [-1, 1]. All randomness comes from one seeded numpy
+Generator, drawn in a fixed order, so a seed fixes the run.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .config import LabConfig
+from .errors import ConfigError
+from .genome import Genome
+
+
+@dataclass
+class Best:
+    """The best individual seen so far."""
+
+    genome: Genome
+    fitness: float
+    extra: Any
+    generation: int
+
+
+class GeneticAlgorithm:
+    """Elitist GA over CPG genomes; see the module docstring."""
+
+    def __init__(self, config: LabConfig) -> None:
+        self.config = config
+        self.rng = np.random.default_rng(config.ga.seed)
+        self.generation = 0
+        num = config.num
+        self.weights = np.zeros((0, num, num), dtype=np.int8)
+        self.states = np.zeros((0, num, 4))
+        self.fitness = np.zeros(0)       # of the evaluated population, sorted, best first
+        self.extras: list[Any] = []
+        self.cached = np.zeros(0, dtype=bool)  # which members' fitness is still valid
+        self.best: Best | None = None
+        self._asked: np.ndarray | None = None
+
+    # --- settings ------------------------------------------------------------------------
+    def set_config(self, config: LabConfig) -> None:
+        """Use new settings from the next ``ask``. A new segment count or seed needs a new GA;
+        new evaluation settings drop every cached fitness."""
+        if config.body.segments != self.config.body.segments:
+            raise ConfigError("body.segments changes the genome: start a new run (Reset)")
+        if config.ga.seed != self.config.ga.seed:
+            raise ConfigError("ga.seed takes effect on a new run (Reset)")
+        if config.evaluation_key() != self.config.evaluation_key():
+            self.cached[:] = False
+            self.best = None  # its fitness was measured differently: not comparable
+        self.config = config
+
+    # --- ask / tell ----------------------------------------------------------------------
+    def ask(self) -> list[Genome]:
+        """Breed the next population (the first one at random) and return the genomes whose
+        fitness is not known. Asking twice without telling returns the same genomes."""
+        if self._asked is None:
+            if self.generation == 0:
+                self._random_population()
+            else:
+                self._breed()
+            self._asked = np.flatnonzero(~self.cached)
+        return [Genome(self.weights[i], self.states[i]) for i in self._asked]
+
+    def tell(self, fitness: Sequence[float], extras: Sequence[Any] | None = None) -> None:
+        """Give the fitness (and optionally any per-genome record) of the genomes from ``ask``."""
+        if self._asked is None:
+            raise RuntimeError("tell() without ask()")
+        fitness = np.asarray(fitness, dtype=np.float64)
+        if fitness.shape != self._asked.shape:
+            raise ValueError(f"expected {len(self._asked)} fitness values, got {fitness.size}")
+        extras = list(extras) if extras is not None else [None] * len(fitness)
+        self.fitness[self._asked] = np.where(np.isnan(fitness), -np.inf, fitness)
+        for i, extra in zip(self._asked.tolist(), extras):
+            self.extras[i] = extra
+        self.cached[:] = True
+        self._asked = None
+        order = np.argsort(-self.fitness, kind="stable")
+        self.weights, self.states = self.weights[order], self.states[order]
+        self.fitness = self.fitness[order]
+        self.extras = [self.extras[i] for i in order.tolist()]
+        self.generation += 1
+        if self.best is None or self.fitness[0] > self.best.fitness:
+            self.best = Best(Genome(self.weights[0].copy(), self.states[0].copy()),
+                             float(self.fitness[0]), self.extras[0], self.generation)
+
+    # --- breeding ------------------------------------------------------------------------
+    def _random_population(self) -> None:
+        size, num = self.config.ga.population, self.config.num
+        self.weights = self.rng.integers(-1, 2, size=(size, num, num), dtype=np.int8)
+        self.states = self.rng.uniform(-1.0, 1.0, size=(size, num, 4))
+        self.fitness = np.full(size, -np.inf)
+        self.extras = [None] * size
+        self.cached = np.zeros(size, dtype=bool)
+
+    def _breed(self) -> None:
+        ga, rng, num = self.config.ga, self.rng, self.config.num
+        size, elites, old = ga.population, ga.elites, len(self.fitness)
+        children = size - elites
+        nw = num * num
+        # Each child starts from the member at its rank (fresh random genes if the
+        # population grew), as a flat vector: weights then states.
+        base = np.empty((children, nw + 4 * num))
+        keep = min(children, max(0, old - elites))
+        base[:keep, :nw] = self.weights[elites:elites + keep].reshape(keep, nw)
+        base[:keep, nw:] = self.states[elites:elites + keep].reshape(keep, 4 * num)
+        fresh = children - keep
+        base[keep:, :nw] = rng.integers(-1, 2, size=(fresh, nw))
+        base[keep:, nw:] = rng.uniform(-1.0, 1.0, size=(fresh, 4 * num))
+
+        partners = rng.integers(0, min(elites, old), size=children)
+        elite_genes = np.concatenate([self.weights[partners].reshape(children, nw),
+                                      self.states[partners].reshape(children, 4 * num)], 1)
+        crossed = rng.random(children) < ga.crossover_rate
+        from_elite = self._crossover_mask(children, base.shape[1]) & crossed[:, None]
+        genes = np.where(from_elite, elite_genes, base)
+
+        mutate = rng.random(genes.shape) < ga.mutation_rate
+        redraw = rng.integers(-1, 2, size=(children, nw))
+        nudge = rng.uniform(-ga.mutation_range, ga.mutation_range, size=(children, 4 * num))
+        w = np.where(mutate[:, :nw], redraw, genes[:, :nw])
+        s = np.where(mutate[:, nw:], np.clip(genes[:, nw:] + nudge, -1.0, 1.0), genes[:, nw:])
+
+        self.weights = np.concatenate([self.weights[:elites],
+                                       w.reshape(children, num, num).astype(np.int8)])
+        self.states = np.concatenate([self.states[:elites], s.reshape(children, num, 4)])
+        self.fitness = np.concatenate([self.fitness[:elites], np.full(children, -np.inf)])
+        self.extras = self.extras[:elites] + [None] * children
+        self.cached = np.concatenate([self.cached[:elites], np.zeros(children, dtype=bool)])
+
+    def _crossover_mask(self, rows: int, genes: int) -> np.ndarray:
+        """True where a child takes the elite's gene."""
+        ga, rng = self.config.ga, self.rng
+        if ga.crossover == "uniform":
+            return rng.random((rows, genes)) < 0.5
+        points = min(ga.points, genes - 1)
+        # Cut points: distinct positions in 1..genes-1; the child switches parent at each.
+        cuts = np.sort(rng.random((rows, genes - 1)).argsort(axis=1)[:, :points] + 1, axis=1)
+        position = np.arange(genes)
+        switches = (position[None, None, :] >= cuts[:, :, None]).sum(axis=1)
+        return switches % 2 == 1

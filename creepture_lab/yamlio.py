@@ -1,0 +1,101 @@
+"""Safe YAML in and out: one loader for every file and upload the program reads.
+
+Limits are enforced while parsing, before any large structure is built: a size cap, a nesting
+cap and no aliases (the "billion laughs" expansion needs them, and no file of ours uses them).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .errors import ConfigError
+
+MAX_BYTES = 4 * 1024 * 1024
+MAX_DEPTH = 16
+
+
+class _LimitedLoader(yaml.SafeLoader):
+    """SafeLoader that refuses aliases and documents nested deeper than MAX_DEPTH."""
+
+    def __init__(self, stream: str, error_cls: type[Exception]) -> None:
+        super().__init__(stream)
+        self._depth = 0
+        self._error_cls = error_cls
+
+    def compose_node(self, parent: Any, index: Any) -> Any:  # type: ignore[override]
+        if self.check_event(yaml.AliasEvent):
+            raise self._error_cls("YAML aliases (*name) are not allowed")
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise self._error_cls(f"YAML nested deeper than {MAX_DEPTH} levels")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+def load_yaml(
+    data: str | bytes, what: str = "YAML", error_cls: type[Exception] = ConfigError
+) -> Any:
+    """Parse one YAML document safely; any problem raises ``error_cls`` with a one-line message."""
+    if len(data) > MAX_BYTES:
+        raise error_cls(f"{what} is larger than {MAX_BYTES // (1024 * 1024)} MiB")
+    if isinstance(data, bytes):
+        try:
+            data = data.decode("utf-8")
+        except UnicodeDecodeError:
+            raise error_cls(f"{what} is not UTF-8 text") from None
+    if "\x00" in data:
+        raise error_cls(f"{what} is not text (contains NUL bytes)")
+    loader = _LimitedLoader(data, error_cls)
+    try:
+        return loader.get_single_data()
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise error_cls(f"{what} is not valid YAML{where}: {problem}") from None
+    except RecursionError:
+        raise error_cls(f"{what} is nested too deeply") from None
+    finally:
+        loader.dispose()
+
+
+def dump_yaml(data: Any) -> str:
+    """Block-style YAML with keys in the order given; floats keep full precision (repr)."""
+    return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=120)
+
+
+def read_text(path: str | os.PathLike[str], what: str, error_cls: type[Exception]) -> bytes:
+    """Read a user-named file, capped in size, turning OS errors into one-line errors."""
+    p = Path(path)
+    try:
+        if p.stat().st_size > MAX_BYTES:
+            raise error_cls(f"{what} {p} is larger than {MAX_BYTES // (1024 * 1024)} MiB")
+        return p.read_bytes()
+    except OSError as exc:
+        raise error_cls(f"cannot read {what} {p}: {exc.strerror or exc}") from None
+
+
+def write_atomic(path: str | os.PathLike[str], text: str | bytes) -> None:
+    """Write a file so that readers see either the old or the new content, never a torn one."""
+    p = Path(path)
+    data = text.encode("utf-8") if isinstance(text, str) else text
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, p)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise

@@ -126,7 +126,7 @@ class ProcessEvaluator(Evaluator):
         suspects: list[slice] = []
         failures: dict[tuple[int, int], int] = {}
         done = 0
-        fruitless = 0  # pool breaks in a row with no chunk finished
+        succeeded, breaks = 0, 0
         while batch or suspects:
             if not batch:
                 batch = [suspects.pop(0)]
@@ -134,17 +134,19 @@ class ProcessEvaluator(Evaluator):
             pool = self._executor()
             futures: dict[Future[list[Evaluation]], slice] = {}
             retry: list[slice] = []
+            broke = False
             for k, part in enumerate(batch):
                 try:
                     futures[pool.submit(evaluate_packed, *pack(genomes[part]), config)] = part
                 except BrokenProcessPool:
-                    retry = batch[k:]
+                    retry, broke = batch[k:], True
                     break
             for fut in as_completed(futures):
                 part = futures[fut]
                 try:
                     out = fut.result()
                 except BrokenProcessPool:
+                    broke = True
                     key = (part.start, part.stop)
                     failures[key] = failures.get(key, 0) + 1
                     log.warning("a worker died while evaluating genomes %d-%d; running them "
@@ -162,13 +164,13 @@ class ProcessEvaluator(Evaluator):
                     continue
                 results[part] = out
                 done += len(out)
+                succeeded += len(out)
                 if progress:
                     progress(done, len(genomes))
-            if retry or suspects:
+            if broke:
                 self._replace_pool()
-                finished = any(f.done() and not f.exception() for f in futures)
-                fruitless = 0 if finished else fruitless + 1
-                if fruitless > 2 * MAX_RETRIES + 2:
+                breaks += 1
+                if not succeeded and breaks > 2 * MAX_RETRIES + 2:
                     raise RunError("worker processes keep dying before finishing any work; "
                                    "try --workers 1 to see why")
             batch = retry

@@ -19,6 +19,7 @@ from .body import Creature, build_creature
 from .config import LabConfig
 from .cpg import CPGBatch
 from .fitness import INVALID_FITNESS, fitness_value
+from .errors import GenomeError
 from .genome import Genome
 from .motors import MotorRates
 
@@ -90,6 +91,10 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     distance at each of ``times`` (s), and optionally every body's pose and CPG output."""
     if not genomes:
         return []
+    for g in genomes:
+        if g.num != config.num:
+            raise GenomeError(f"genome has {g.segments} segments but the config has "
+                              f"{config.body.segments}")
     body, fit = config.body, config.fitness
     dt = body.step
     fit_ticks = config.fitness_ticks

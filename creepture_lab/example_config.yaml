@@ -1,0 +1,45 @@
+# Creepture Lab configuration: every value below is the default (the paper's, or the original
+# implementation's where the paper is silent). Leave out any key to keep its default.
+# Load with: creepture-lab evolve --config this.yaml --out runs/mine
+
+cpg:                    # Table 1: Matsuoka CPG constants (one CPG per joint)
+  tau: 0.6              # time constant tau of u1, u2 (s)
+  tau_prime: 0.6        # time constant tau' of v1, v2, the adaptation (s)
+  beta: 5.5             # adaptation strength beta
+  w0: 2.0               # mutual inhibition w0 between a CPG's extensor and flexor
+  ue: 1.0               # tonic input ue
+  m1: 700.0             # output gain of y1: Output = -m1*y1 + m2*y2 (rad/s of motor speed)
+  m2: 700.0             # output gain of y2
+
+ga:                     # Table 2: the genetic algorithm
+  population: 100       # individuals per generation
+  generations: 150      # generations to run
+  elites: 30            # best individuals kept unchanged (and not re-evaluated)
+  crossover_rate: 0.7   # probability that a non-elite is crossed with a random elite
+  mutation_rate: 0.05   # per-gene mutation probability
+  mutation_range: 0.01  # a state gene moves by a uniform step in +-this, clipped to [-1, 1]
+  crossover: npoint     # npoint (the paper) or uniform (the original program)
+  points: 2             # cut points of the N-point crossover
+  seed: 0               # seed of the GA's random generator: same seed, same run
+
+body:                   # the creature and its world (pymunk units)
+  segments: 4           # modules in the chain; 2 CPGs (joints) each
+  beam_width: 4.0       # beam box width
+  beam_height: 2.0      # beam box height
+  radius: 2.0           # circle radius R
+  joint_inset: 0.25     # joint's distance in from the beam's end
+  joint_offset: 1.0     # joint's distance J from the circle's centre
+  joint_limit: 90.0     # joint limit, +- degrees
+  motor_torque: 500.0   # motor maximum torque
+  friction: 1.0         # friction of creature and ground
+  density: 1.0          # density of every shape
+  gravity: -9.8         # gravity along y
+  step: 0.016666666666666666  # physics and CPG time step dt (1/60 s)
+  iterations: 10        # pymunk solver iterations per step
+  ground_half_length: 1500.0  # the ground spans x in +-this
+
+fitness:                # eq. 6: fitness = distance - gamma * energy / num
+  seconds: 20.0         # evaluation window (simulated seconds)
+  gamma: 0.01           # energy penalty gamma
+  distance: head        # head (the head circle, as the original) or com (centre of mass)
+  energy: drive         # drive (sum of |y2 - y1|, as the original) or mechanical (|torque*speed|*dt)

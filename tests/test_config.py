@@ -1,0 +1,89 @@
+import math
+from importlib import resources
+
+import pytest
+
+from creepture_lab.config import LabConfig, field_info
+from creepture_lab.errors import ConfigError
+
+
+def test_defaults_are_the_papers_tables():
+    c = LabConfig()
+    assert (c.cpg.tau, c.cpg.tau_prime, c.cpg.beta, c.cpg.w0, c.cpg.ue, c.cpg.m1, c.cpg.m2) == \
+        (0.6, 0.6, 5.5, 2.0, 1.0, 700.0, 700.0)
+    assert (c.ga.population, c.ga.generations, c.ga.elites, c.ga.crossover_rate,
+            c.ga.mutation_rate, c.ga.mutation_range) == (100, 150, 30, 0.7, 0.05, 0.01)
+    assert c.ga.crossover == "npoint"
+    assert (c.body.radius, c.body.beam_width, c.body.joint_offset, c.body.joint_limit,
+            c.body.motor_torque, c.body.gravity, c.body.step) == (2.0, 4.0, 1.0, 90.0, 500.0,
+                                                                  -9.8, 1 / 60)
+    assert (c.fitness.seconds, c.fitness.gamma) == (20.0, 0.01)
+    assert c.fitness_ticks == 1200 and c.num == 8
+
+
+def test_yaml_round_trip_is_exact():
+    c = LabConfig().with_overrides({"cpg.tau": 0.1 + 0.2, "body.segments": 3,
+                                    "fitness.distance": "com"})
+    assert LabConfig.from_yaml(c.to_yaml()) == c
+
+
+def test_shipped_example_config_is_the_defaults_and_annotated():
+    text = resources.files("creepture_lab").joinpath("example_config.yaml").read_text()
+    assert LabConfig.from_yaml(text) == LabConfig()
+    assert text.count("#") > 20  # every key explained
+
+
+def test_partial_config_keeps_other_defaults():
+    c = LabConfig.from_yaml("ga:\n  population: 40\nbody: {segments: 2}\n")
+    assert c.ga.population == 40 and c.body.segments == 2 and c.cpg == LabConfig().cpg
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ("cpg: {tauu: 1}", "unknown key cpg.tauu"),
+    ("gaa: {}", "unknown section 'gaa'"),
+    ("cpg: {tau: fast}", "cpg.tau must be a number"),
+    ("cpg: {tau: true}", "cpg.tau must be a number"),
+    ("ga: {population: 10.5}", "ga.population must be an integer"),
+    ("cpg: {beta: .nan}", "cpg.beta must be a finite number"),
+    ("cpg: {beta: .inf}", "cpg.beta must be a finite number"),
+    ("ga: {crossover_rate: 1.5}", "ga.crossover_rate must be in [0, 1]"),
+    ("ga: {mutation_rate: -0.1}", "ga.mutation_rate must be in [0, 1]"),
+    ("ga: {population: 10, elites: 10}", "ga.elites must be in [1, population - 1 = 9]"),
+    ("ga: {population: 1000000000}", "ga.population must be in [2, 10000]"),
+    ("body: {segments: 0}", "body.segments must be in [1, 64]"),
+    ("body: {segments: 1000000}", "body.segments must be in [1, 64]"),
+    ("body: {step: 0}", "body.step must be in (0, 0.1]"),
+    ("body: {step: -0.01}", "body.step must be in (0, 0.1]"),
+    ("ga: {crossover: twopoint}", "ga.crossover must be one of npoint, uniform"),
+    ("fitness: {distance: tail}", "fitness.distance must be one of head, com"),
+    ("cpg: [1, 2]", "section cpg must be a mapping"),
+    ("- 1\n- 2\n", "a config must be a mapping"),
+    ("cpg: {tau: 0.01}", "cpg.tau and cpg.tau_prime must be at least 2 * body.step"),
+    ("cpg: {tau: [", "config is not valid YAML at line 1"),
+    ("a: &x [1]\nb: *x\n", "aliases"),
+    ("x: " + "[" * 50 + "]" * 50, "nested deeper than"),
+])
+def test_bad_configs_raise_one_clear_error(text, fragment):
+    with pytest.raises(ConfigError) as err:
+        LabConfig.from_yaml(text)
+    assert fragment in str(err.value)
+    assert "\n" not in str(err.value)
+
+
+def test_non_yaml_bytes_are_refused():
+    with pytest.raises(ConfigError, match="not UTF-8"):
+        LabConfig.from_yaml(b"\xff\xfe\x00garbage")
+    with pytest.raises(ConfigError, match="larger than"):
+        LabConfig.from_yaml(b"#" * (5 * 1024 * 1024))
+
+
+def test_with_value_validates_and_field_info_describes():
+    c = LabConfig()
+    assert c.with_value("cpg.beta", 3).cpg.beta == 3.0
+    with pytest.raises(ConfigError, match="unknown key cpg.nope"):
+        c.with_value("cpg.nope", 1)
+    with pytest.raises(ConfigError, match="ga.mutation_rate"):
+        c.with_value("ga.mutation_rate", math.nan)
+    info = field_info("body.segments")
+    assert info["reset"] is True and info["lo"] == 1 and info["default"] == 4
+    assert field_info("cpg.tau")["reset"] is False

@@ -2,8 +2,9 @@
 
 The floor is what pymunk alone costs: the same creatures, the same number of plain
 ``space.step`` calls, motor rates held constant, no CPG and no Python around it. Each figure
-is the median of ``repeats`` timed runs, measured in one process run so that the machine's
-noise hits all of them alike.
+is the median of ``repeats`` timed samples, each ``passes`` evaluations of the population
+(long enough that scheduler jitter averages out), interleaved in one process run so that
+the machine's noise hits all of them alike.
 """
 
 from __future__ import annotations
@@ -20,6 +21,9 @@ from .evaluation import LocalEvaluator, ProcessEvaluator
 from .genome import Genome
 
 
+PASSES = 3
+
+
 def _floor_seconds(config: LabConfig, count: int) -> float:
     creatures = [build_creature(config.body) for _ in range(count)]
     for c in creatures:
@@ -34,7 +38,7 @@ def _floor_seconds(config: LabConfig, count: int) -> float:
     return time.perf_counter() - start
 
 
-def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 3,
+def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 5,
               seconds: float = 20.0, log: TextIO | None = None) -> dict[str, Any]:
     config = LabConfig().with_overrides({"body.segments": segments,
                                          "ga.population": max(population, 2),
@@ -53,11 +57,13 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
         for r in range(repeats):
             for name, evaluator in (("one", one), ("many", many)):
                 start = time.perf_counter()
-                results = evaluator.evaluate(genomes, config)
-                times[name].append(time.perf_counter() - start)
+                for _ in range(PASSES):
+                    results = evaluator.evaluate(genomes, config)
+                times[name].append((time.perf_counter() - start) / PASSES)
                 if [x.fitness for x in results] != [x.fitness for x in reference]:
                     raise AssertionError(f"{name}: results differ between repeats")
-            times["floor"].append(_floor_seconds(config, population))
+            times["floor"].append(sum(_floor_seconds(config, population)
+                                      for _ in range(PASSES)) / PASSES)
             say(f"repeat {r + 1}/{repeats}: 1 worker {times['one'][-1]:.2f} s, "
                 f"{workers} workers {times['many'][-1]:.2f} s, floor {times['floor'][-1]:.2f} s"
                 f" for {population} evaluations")
@@ -66,4 +72,4 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
     return {"evals_per_s_1": e1, "evals_per_s_n": en, "workers": workers,
             "floor_evals_per_s": ef, "overhead_ratio": ef / e1, "speedup": en / e1,
             "segments": segments, "population": population, "seconds": seconds,
-            "repeats": repeats, "ms_per_eval_1": 1000 * one_s / population}
+            "repeats": repeats, "passes": PASSES, "ms_per_eval_1": 1000 * one_s / population}

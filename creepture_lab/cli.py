@@ -173,7 +173,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--segments", type=int, default=4)
     b.add_argument("--population", type=int, default=100)
     b.add_argument("--workers", type=_workers)
-    b.add_argument("--repeats", type=int, default=3, help="timed repeats (median is reported)")
+    b.add_argument("--repeats", type=int, default=5, help="timed samples (medians reported)")
     b.add_argument("--seconds", type=_seconds, default=20.0, help="simulated seconds per eval")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_bench)

@@ -2,8 +2,8 @@
 ``cluster``) on a Dask cluster; all behind one small interface, all giving identical results.
 
 Work is cut into chunks of up to ``MAX_CHUNK`` genomes: big enough that the vectorised CPG
-and the per-task overhead are amortised, small enough to balance the workers and to report
-progress. A chunk is simulated as one batch (``simulation.simulate``).
+and the per-task overhead are amortised, shrinking towards the end so that the workers finish
+together. A chunk is simulated as one batch (``simulation.simulate``).
 """
 
 from __future__ import annotations
@@ -27,18 +27,27 @@ from .simulation import Evaluation, simulate
 log = logging.getLogger(__name__)
 
 MAX_CHUNK = 32
+MIN_CHUNK = 2
 MAX_RETRIES = 2  # a lone genome that kills its worker this many times is marked invalid
 
 Progress = Callable[[int, int], None]  # (evaluations done, evaluations asked)
 
 
 def chunk_slices(n: int, workers: int) -> list[slice]:
-    """Split n evaluations into near-equal chunks: at least four per worker (for balance), at most MAX_CHUNK."""
-    if n == 0:
-        return []
-    count = min(n, max(4 * workers, math.ceil(n / MAX_CHUNK)))
-    bounds = np.linspace(0, n, count + 1).round().astype(int).tolist()
-    return [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
+    """Split n evaluations into chunks that shrink towards the end (guided scheduling):
+    big chunks amortise the per-task cost, small last ones keep every worker busy to the end.
+    With one worker, equal chunks of at most MAX_CHUNK."""
+    if workers == 1:
+        count = math.ceil(n / MAX_CHUNK)
+        bounds = [round(k * n / count) for k in range(count + 1)]
+        return [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:])]
+    out, start = [], 0
+    while start < n:
+        left = n - start
+        size = min(MAX_CHUNK, max(MIN_CHUNK, math.ceil(left / (2 * workers))), left)
+        out.append(slice(start, start + size))
+        start += size
+    return out
 
 
 def pack(genomes: Sequence[Genome]) -> tuple[np.ndarray, np.ndarray]:

@@ -6,7 +6,8 @@ Run directory, every file rewritten atomically after every generation:
     history.csv      one row per generation (HISTORY_COLUMNS)
     best.yaml        the best genome so far, in the genome file format
     checkpoint.npz   everything needed to continue: population, cached fitness, RNG state,
-                     generation, best, history. Written last, so it is the source of truth.
+                     generation, best, history, each generation's best genome. Written
+                     last, so it is the source of truth.
 """
 
 from __future__ import annotations
@@ -77,6 +78,7 @@ class Evolution:
         self.evaluator = evaluator
         self.ga = GeneticAlgorithm(config)
         self.history: list[GenerationStats] = []
+        self.generation_bests: list[Genome] = []  # each generation's best, for playback
         self.evaluations = 0
         self.wall_seconds = 0.0
         self.best_config = config
@@ -119,6 +121,7 @@ class Evolution:
         if self.ga.best is not previous_best:
             self.best_config = config
         self.evaluations += len(genomes)
+        self.generation_bests.append(Genome(self.ga.weights[0].copy(), self.ga.states[0].copy()))
         self.wall_seconds += time.perf_counter() - start
         best, mean, worst, distance = population_stats(self.ga.fitness, self.ga.extras)
         stats = GenerationStats(self.ga.generation, best, mean, worst, distance,
@@ -178,6 +181,10 @@ class Evolution:
         )
         if best is not None:
             arrays.update(best_weights=best.genome.weights, best_states=best.genome.initial_state)
+        if self.generation_bests:
+            arrays.update(
+                generation_best_weights=np.stack([g.weights for g in self.generation_bests]),
+                generation_best_states=np.stack([g.initial_state for g in self.generation_bests]))
         buf = io.BytesIO()
         np.savez(buf, **arrays)
         return buf.getvalue()
@@ -212,6 +219,8 @@ class Evolution:
         run.evaluations, run.wall_seconds = meta["evaluations"], meta["wall_seconds"]
         run.history = [GenerationStats(int(r[0]), *r[1:5].tolist(), int(r[5]), float(r[6]))
                        for r in arrays["history"]]
+        run.generation_bests = [Genome(w, s) for w, s in zip(
+            arrays.get("generation_best_weights", ()), arrays.get("generation_best_states", ()))]
         ga = GeneticAlgorithm(config)
         ga.rng.bit_generator.state = meta["rng"]
         ga.generation = meta["generation"]

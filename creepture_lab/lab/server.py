@@ -1,0 +1,64 @@
+"""``creepture-lab serve``: the engine in a background thread, the lab page on viser."""
+
+from __future__ import annotations
+
+import logging
+import sys
+import threading
+from pathlib import Path
+
+import viser
+
+from ..config import LabConfig
+from ..engine import LabEngine
+from ..errors import CreeptureError
+from ..evaluation import make_evaluator
+from .app import Lab
+
+log = logging.getLogger(__name__)
+
+
+class LabServer:
+    """A running lab: viser server, engine thread and page. ``close()`` stops all three."""
+
+    def __init__(self, config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
+                 out: str | Path = "runs/lab", workers: int | None = None,
+                 scheduler: str | None = None) -> None:
+        evaluator = make_evaluator(workers, scheduler)
+        try:
+            self.engine = LabEngine(config, evaluator, out)
+        except BaseException:
+            evaluator.close()
+            raise
+        try:
+            self.server = viser.ViserServer(host=host, port=port, label="Creepture Lab",
+                                            verbose=False)
+        except OSError as exc:
+            self.engine.shutdown()
+            raise CreeptureError(f"cannot listen on {host}:{port}: {exc.strerror}") from None
+        self.lab = Lab(self.server, self.engine)
+        self.engine.start_thread()
+        self.url = f"http://{host}:{self.server.get_port()}"
+
+    def close(self) -> None:
+        self.lab.close()
+        self.engine.shutdown()
+        self.server.stop()
+
+
+def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
+          out: str | Path = "runs/lab", workers: int | None = None,
+          scheduler: str | None = None) -> int:
+    if host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"warning: the lab has no authentication; listening on {host} lets anyone who "
+              "can reach this machine control it", file=sys.stderr)
+    lab = LabServer(config, host, port, out, workers, scheduler)
+    print(f"Creepture Lab at {lab.url} (run directory {lab.engine.evolution.out}); "
+          "Ctrl-C to stop", flush=True)
+    try:
+        threading.Event().wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        lab.close()
+    return 0

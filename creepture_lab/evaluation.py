@@ -67,6 +67,15 @@ def crashed(reason: str) -> Evaluation:
                       valid=False, reason=reason)
 
 
+def worker_context() -> multiprocessing.context.BaseContext:
+    """forkserver (or spawn), never fork: the lab runs threads, which fork would copy badly."""
+    method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+    ctx = multiprocessing.get_context(method)
+    if method == "forkserver":
+        ctx.set_forkserver_preload(["creepture_lab.simulation"])
+    return ctx
+
+
 class Evaluator:
     """Evaluates genomes under a config; subclasses decide where."""
 
@@ -112,13 +121,7 @@ class ProcessEvaluator(Evaluator):
 
     def _executor(self) -> ProcessPoolExecutor:
         if self._pool is None:
-            # forkserver/spawn, never fork: the lab runs threads, which fork would copy badly.
-            method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() \
-                else "spawn"
-            ctx = multiprocessing.get_context(method)
-            if method == "forkserver":
-                ctx.set_forkserver_preload(["creepture_lab.simulation"])
-            self._pool = ProcessPoolExecutor(self.workers, mp_context=ctx)
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=worker_context())
         return self._pool
 
     def worker_pids(self) -> list[int]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -20,13 +20,14 @@ import viser.uplot as up
 from ..config import LabConfig
 from ..engine import LabEngine, Status
 from ..errors import CreeptureError
+from ..evaluation import worker_context
 from ..genome import Genome, SavedGenome
 from ..run import GenerationStats, history_csv
 from . import assets
 from .controls import SettingsPanel
 from .export import playback_html
 from .playback import Playback, Recording, record
-from .scene import CreatureScene
+from .scene import CAMERA_LOOK_AT, CAMERA_POSITION, CreatureScene
 
 log = logging.getLogger(__name__)
 
@@ -42,18 +43,21 @@ class Lab:
         self.server, self.engine = server, engine
         self._uploaded: tuple[Genome, LabConfig] | None = None
         self._recorder = ThreadPoolExecutor(1, thread_name_prefix="creepture-record")
+        # Playback re-simulations run in their own process: physics in this process would
+        # hold the GIL and make the page and the playback clock stutter.
+        self._simulator = ProcessPoolExecutor(1, mp_context=worker_context())
         self._record_lock = threading.Lock()
         self._record_ticket = 0
         self._last_cursor = 0.0
         self._cpg_cache: tuple[int, np.ndarray, tuple[np.ndarray, ...]] | None = None
         config = engine.config
 
-        server.gui.configure_theme(titlebar_content=assets.titlebar(), control_layout="fixed",
-                                   control_width="large", brand_color=(214, 118, 34),
-                                   show_share_button=False)
+        server.gui.configure_theme(titlebar_content=assets.titlebar(), control_width="large",
+                                   brand_color=(214, 118, 34), show_share_button=False)
+        server.gui.main_panel.dock_right()
         server.scene.set_up_direction("+z")
-        server.initial_camera.position = (14.0, -42.0, 16.0)
-        server.initial_camera.look_at = (14.0, 0.0, 2.0)
+        server.initial_camera.position = CAMERA_POSITION
+        server.initial_camera.look_at = CAMERA_LOOK_AT
         gui = server.gui
         tabs = gui.add_tab_group()
         with tabs.add_tab("Run", viser.Icon.PLAYER_PLAY):
@@ -115,8 +119,10 @@ class Lab:
         data = self._fitness_data(history)
         # viser's uPlot does not re-fit auto scales after its data grows from empty, so the
         # ranges are sent explicitly with the data.
-        self.fitness_plot.scales = {"x": _scale(data[0], pad=0.0, least=2.0),
-                                    "y": _scale(*data[1:4]), "d": _scale(data[4])}
+        scales = {"x": _scale(data[0], pad=0.0, least=2.0), "y": _scale(*data[1:4]),
+                  "d": _scale(data[4])}
+        if scales != self.fitness_plot.scales:
+            self.fitness_plot.scales = scales
         self.fitness_plot.data = data
 
     def _on_status(self, s: Status) -> None:
@@ -213,7 +219,8 @@ class Lab:
                 self.playback_md.content = "_Nothing to show yet: start the run._"
                 return
             genomes, config, labels = chosen
-            rec = record(genomes, config, self._seconds(), labels)
+            rec = self._simulator.submit(record, genomes, config, self._seconds(),
+                                         labels).result()
             if ticket != self._record_ticket:
                 return  # a newer request is on its way
             self._cpg_cache = None
@@ -358,6 +365,7 @@ class Lab:
     def close(self) -> None:
         self.playback.stop()
         self._recorder.shutdown(wait=False, cancel_futures=True)
+        self._simulator.shutdown(wait=False, cancel_futures=True)
 
 
 def _scale(*columns: np.ndarray, pad: float = 0.06, least: float = 1.0) -> up.Scale:
@@ -368,7 +376,11 @@ def _scale(*columns: np.ndarray, pad: float = 0.06, least: float = 1.0) -> up.Sc
         mid = (lo + hi) / 2 if pad else lo
         lo, hi = (mid - least / 2, mid + least / 2) if pad else (lo, lo + least)
     margin = (hi - lo) * pad
-    return up.Scale(time=False, auto=False, range=(lo - margin, hi + margin))
+    lo, hi = lo - margin, hi + margin
+    if pad:  # snap outwards to a round step, so the range (and the chart) changes rarely
+        step = 10 ** np.floor(np.log10(hi - lo)) / 2
+        lo, hi = np.floor(lo / step) * step, np.ceil(hi / step) * step
+    return up.Scale(time=False, auto=False, range=(float(lo), float(hi)))
 
 
 def _duration(seconds: float) -> str:

@@ -15,7 +15,7 @@ import viser
 from .. import __version__
 from . import assets
 from .playback import Recording
-from .scene import CreatureScene
+from .scene import CAMERA_LOOK_AT, CAMERA_POSITION, CreatureScene
 
 EXPORT_FPS = 30
 
@@ -30,8 +30,8 @@ def playback_html(rec: Recording) -> str:
     server = viser.ViserServer(host="127.0.0.1", port=_free_port(), verbose=False)
     try:
         server.scene.set_up_direction("+z")
-        server.initial_camera.position = (14.0, -42.0, 16.0)
-        server.initial_camera.look_at = (14.0, 0.0, 2.0)
+        server.initial_camera.position = CAMERA_POSITION
+        server.initial_camera.look_at = CAMERA_LOOK_AT
         scene = CreatureScene(server.scene, rec.config.body, lanes=rec.frames.shape[0])
         scene.pose(rec.frame(0.0))
         serializer = server.get_scene_serializer()

@@ -19,7 +19,7 @@ from ..genome import Genome
 from ..simulation import simulate
 from .scene import CreatureScene
 
-FPS = 30
+FPS = 40  # playback frames per wall-clock second (the target is at least 30)
 
 
 @dataclass(frozen=True)
@@ -103,7 +103,8 @@ class Playback:
         self.on_tick(t, rec)
 
     def _loop(self) -> None:
-        last = time.perf_counter()
+        period = 1.0 / FPS
+        last = deadline = time.perf_counter()
         while not self._stop.is_set():
             now = time.perf_counter()
             wall, last = now - last, now
@@ -113,4 +114,6 @@ class Playback:
                     if self.t > self.recording.seconds:
                         self.t = 0.0  # loop
                 self._draw()
-            time.sleep(max(0.0, 1.0 / FPS - (time.perf_counter() - now)))
+            # Absolute deadlines: a late frame (the GIL is shared) does not slow the rate.
+            deadline = max(deadline + period, time.perf_counter() - period)
+            time.sleep(max(0.0, deadline - time.perf_counter()))

@@ -24,6 +24,8 @@ CIRCLE_DEPTH = 3.2
 BEAM_COLOURS = [(240, 140, 40), (70, 160, 230), (120, 200, 90), (200, 90, 190), (230, 200, 60),
                 (90, 210, 200), (230, 90, 90), (150, 150, 150)]
 CIRCLE_COLOUR = (60, 60, 70)
+CAMERA_POSITION = (2.0, -30.0, 9.0)  # the world slides under a camera that stays put
+CAMERA_LOOK_AT = (2.0, 0.0, 2.0)
 MARK_EVERY = 10
 MARKS_TO = 600
 

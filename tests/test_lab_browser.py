@@ -1,0 +1,318 @@
+"""The lab end to end in headless Chromium (Debian's /usr/bin/chromium, driven by Playwright).
+
+One lab runs for the whole module, with the paper's defaults (4 segments, population 100),
+evolving in worker processes while the tests drive the page. Screenshots and measurements go
+to tests/artifacts/.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, run_cli
+
+CHROMIUM = "/usr/bin/chromium"
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+ARTIFACTS = ROOT / "tests" / "artifacts"
+
+pytestmark = pytest.mark.browser
+
+if not Path(CHROMIUM).exists() or os.environ.get("CREEPTURE_SKIP_BROWSER"):
+    if os.environ.get("CREEPTURE_REQUIRE_BROWSER"):
+        raise RuntimeError(f"browser tests required but {CHROMIUM} is missing")
+    pytest.skip(f"{CHROMIUM} not installed (apt-get install chromium)", allow_module_level=True)
+
+playwright_api = pytest.importorskip("playwright.sync_api")
+Image = pytest.importorskip("PIL.Image")
+
+
+def wait_until(predicate, timeout=60.0, every=0.1, what="condition"):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(every)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def colour_pixels(png: bytes, rgb: tuple[int, int, int], tol: int = 40) -> int:
+    img = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
+    return int((np.abs(img - np.array(rgb)).sum(axis=2) < tol).sum())
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    from creepture_lab.config import LabConfig
+    from creepture_lab.lab.server import LabServer
+
+    out = tmp_path_factory.mktemp("lab")
+    server = LabServer(LabConfig(), host="127.0.0.1", port=0 or _free_port(), out=out,
+                       workers=2)
+    yield server
+    server.close()
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def browser(tmp_path_factory):
+    with playwright_api.sync_playwright() as p:
+        ctx = p.chromium.launch_persistent_context(
+            str(tmp_path_factory.mktemp("chromium-profile")), executable_path=CHROMIUM,
+            headless=True, args=ARGS, viewport={"width": 1400, "height": 900},
+            accept_downloads=True)
+        yield ctx
+        ctx.close()
+
+
+@pytest.fixture(scope="module")
+def page(lab, browser):
+    ARTIFACTS.mkdir(exist_ok=True)
+    page = browser.new_page()
+    page.goto(lab.url)
+    page.get_by_text(re.compile(r"generation\s+0\s*/\s*150")).wait_for(timeout=60_000)
+    page.wait_for_timeout(1500)
+    dismiss_webgl_notice(page)
+    return page
+
+
+def dismiss_webgl_notice(page):
+    """Close the 'Software WebGL rendering detected' notice that covers screenshots."""
+    notice = page.get_by_text("Software WebGL rendering detected")
+    if notice.count():
+        notice.first.locator("xpath=ancestor::*[.//button][1]//button").first.click()
+
+
+def tab(page, name):
+    page.get_by_role("tab", name=name).click()
+    page.wait_for_timeout(300)
+
+
+def input_for(page, label):
+    """The element viser labels ``label`` (its id is in the label's for attribute)."""
+    target = page.locator(f'label:text-is("{label}")').first.get_attribute("for")
+    return page.locator(f'[id="{target}"]')
+
+
+def number_box(page, label):
+    el = input_for(page, label)
+    if el.evaluate("e => e.tagName") == "INPUT":
+        return el
+    return page.locator(f'[id="{el.get_attribute("id")}"] + .mantine-NumberInput-root input')
+
+
+def chart_png(page, title):
+    """A screenshot of the chart with this title (retried: a chart is redrawn as it grows)."""
+    for _ in range(20):
+        box = page.locator(".uplot").filter(has_text=title).first.bounding_box()
+        if box and box["width"] > 50:
+            return page.screenshot(clip=box)
+        page.wait_for_timeout(200)
+    raise AssertionError(f"could not capture the chart {title!r}")
+
+
+def test_page_loads_and_connects(page, lab):
+    tab(page, "Run")
+    assert page.get_by_text("Creepture Lab", exact=False).first.is_visible()
+    assert page.get_by_text("idle").first.is_visible()
+    assert page.locator("div[data-camera-controls-version] canvas").count() == 1
+    page.screenshot(path=ARTIFACTS / "lab-panel.png")
+
+
+PAPER_VALUES = {"tau": 0.6, "tau'": 0.6, "beta": 5.5, "w0": 2, "ue": 1, "m1": 700, "m2": 700,
+                "population": 100, "max generations": 150, "elites": 30,
+                "crossover rate": 0.7, "mutation rate": 0.05, "mutation range": 0.01}
+
+
+def test_table_1_and_2_controls_show_the_papers_values(page):
+    tab(page, "Settings")
+    for label, value in PAPER_VALUES.items():
+        box = number_box(page, label)
+        assert float(box.input_value().replace(",", "")) == pytest.approx(value), label
+    assert page.get_by_text("crossover", exact=True).is_visible()
+    page.screenshot(path=ARTIFACTS / "lab-settings.png")
+
+
+def test_start_makes_the_fitness_chart_gain_points(page, lab):
+    tab(page, "Run")
+    before = colour_pixels(chart_png(page, "Fitness per generation"), (214, 118, 31))
+    page.get_by_role("button", name="Start", exact=True).click()
+    wait_until(lambda: lab.engine.status.generation >= 4, 120, what="4 generations")
+    page.wait_for_timeout(1500)
+    after = colour_pixels(chart_png(page, "Fitness per generation"), (214, 118, 31))
+    assert after > before + 150, (before, after)  # the best-fitness line is drawn
+    assert page.get_by_text("running").first.is_visible()
+    page.screenshot(path=ARTIFACTS / "lab-curves.png")
+
+
+def test_slider_change_is_used_by_the_engine_next_generation(page, lab):
+    tab(page, "Settings")
+    run_dir = Path(lab.engine.status.run)
+    box = number_box(page, "mutation rate")
+    # When the browser handles the edit (page clock = this machine's clock).
+    box.evaluate("e => { for (const k of ['input', 'keydown']) e.addEventListener(k, "
+                 "() => { window.__editedAt = window.__editedAt || Date.now(); }, true); }")
+    box.fill("0.2")
+    box.press("Enter")
+    wait_until(lambda: any(k == "ga.mutation_rate" and v == 0.2
+                           for _, k, v in lab.engine.received), 10,
+               what="the server to see the change")
+    seen = next(t for t, k, v in lab.engine.received if k == "ga.mutation_rate" and v == 0.2)
+    sent = page.evaluate("window.__editedAt") / 1000
+    generation = lab.engine.status.generation
+    wait_until(lambda: "mutation_rate: 0.2" in (run_dir / "config.yaml").read_text(), 30,
+               what="config.yaml to change")
+    wait_until(lambda: lab.engine.status.generation >= generation + 2, 60,
+               what="two more generations")
+    assert lab.engine.evolution.config.ga.mutation_rate == 0.2
+    assert lab.engine.evolution.ga.config.ga.mutation_rate == 0.2
+    _record("slider_to_server_ms", 1000 * (seen - sent))
+
+
+def test_refused_value_reverts_and_notifies(page, lab):
+    tab(page, "Settings")
+    box = number_box(page, "elites")
+    box.fill("100")  # elites must stay below the population
+    box.press("Enter")
+    page.get_by_text("Setting refused").first.wait_for(timeout=10_000)
+    wait_until(lambda: number_box(page, "elites").input_value() == "30", 10, what="revert")
+    assert lab.engine.config.ga.elites == 30
+
+
+def test_pause_stops_the_generation_count(page, lab):
+    tab(page, "Run")
+    page.get_by_role("button", name="Pause", exact=True).click()
+    wait_until(lambda: lab.engine.status.state == "paused", 30, what="pause")
+    shown = _shown_generation(page)
+    time.sleep(3)
+    assert _shown_generation(page) == shown == lab.engine.status.generation
+    page.get_by_role("button", name="Resume", exact=True).click()
+    wait_until(lambda: _shown_generation(page) > shown, 60, what="resume")
+
+
+def _shown_generation(page) -> int:
+    text = page.get_by_text(re.compile(r"generation\s+\d+\s*/\s*150")).first.inner_text()
+    return int(re.search(r"generation\s+(\d+)", text).group(1))
+
+
+def test_playback_shows_the_creature_at_speed(page, lab):
+    tab(page, "Playback")
+    page.wait_for_timeout(2000)
+    start, frames0 = time.monotonic(), lab.lab.playback.frames_shown
+    canvas = page.locator("div[data-camera-controls-version] canvas")
+    first = canvas.screenshot()
+    time.sleep(4)
+    rate = (lab.lab.playback.frames_shown - frames0) / (time.monotonic() - start)
+    _record("playback_frames_per_s", rate)
+    assert rate >= 30
+    png = canvas.screenshot()
+    Path(ARTIFACTS / "lab-creature.png").write_bytes(png)
+    assert colour_pixels(png, (240, 140, 40), tol=90) > 50  # orange beams on screen
+    moved = np.abs(np.asarray(Image.open(io.BytesIO(png)).convert("L"), dtype=int)
+                   - np.asarray(Image.open(io.BytesIO(first)).convert("L"), dtype=int))
+    assert (moved > 30).sum() > 100  # the browser shows it moving
+    page.screenshot(path=ARTIFACTS / "lab-playback.png")
+
+
+def test_genome_download_replays_to_the_same_fitness(page, lab, tmp_path):
+    tab(page, "Files")
+    with page.expect_download(timeout=30_000) as info:
+        page.get_by_role("button", name="Download best genome").click()
+    path = tmp_path / "best.yaml"
+    info.value.save_as(path)
+    from creepture_lab.genome import SavedGenome
+
+    saved = SavedGenome.from_yaml(path.read_text())
+    proc = run_cli("replay", path, "--json")
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["fitness"] == saved.result["fitness"]
+
+
+def test_history_and_config_downloads(page, lab, tmp_path):
+    tab(page, "Files")
+    with page.expect_download(timeout=30_000) as info:
+        page.get_by_role("button", name="Download history CSV").click()
+    info.value.save_as(tmp_path / "h.csv")
+    rows = (tmp_path / "h.csv").read_text().splitlines()
+    assert rows[0].startswith("generation,best_fitness,mean_fitness") and len(rows) > 3
+    with page.expect_download(timeout=30_000) as info:
+        page.get_by_role("button", name="Download config YAML").click()
+    info.value.save_as(tmp_path / "c.yaml")
+    from creepture_lab.config import LabConfig
+
+    assert LabConfig.from_yaml((tmp_path / "c.yaml").read_text()).ga.mutation_rate == 0.2
+
+
+def _upload(page, label, name, content: bytes):
+    button = page.get_by_role("button", name=label)
+    button_id = button.get_attribute("id")
+    page.locator(f'input[type=file][id="file_upload_{button_id}"]').set_input_files(
+        {"name": name, "mimeType": "application/x-yaml", "buffer": content})
+
+
+def test_malformed_upload_shows_an_error_and_the_run_goes_on(page, lab):
+    tab(page, "Files")
+    generation = lab.engine.status.generation
+    _upload(page, "Upload genome", "broken.yaml", b"format: creepture-genome/1\nsegments: [")
+    page.get_by_text("Upload refused: broken.yaml").first.wait_for(timeout=15_000)
+    assert page.get_by_text("not valid YAML").first.is_visible()
+    _upload(page, "Upload config", "bad-config.yaml", b"cpg:\n  tau: .nan\n")
+    page.get_by_text("Upload refused: bad-config.yaml").first.wait_for(timeout=15_000)
+    page.screenshot(path=ARTIFACTS / "lab-upload-error.png")
+    assert lab.engine.config.cpg.tau == 0.6
+    wait_until(lambda: lab.engine.status.generation > generation + 1, 60, what="the run")
+
+
+def test_exported_html_plays_from_disk(page, lab, browser, tmp_path):
+    tab(page, "Files")
+    with page.expect_download(timeout=120_000) as info:
+        page.get_by_role("button", name="Export playback HTML").click()
+    path = tmp_path / "playback.html"
+    info.value.save_as(path)
+    assert path.stat().st_size > 200_000 and "creepture-overlay" in path.read_text()
+    offline = browser.new_page()
+    offline.goto(path.as_uri())
+    canvas = offline.locator("div[data-camera-controls-version] canvas")
+    canvas.wait_for(timeout=30_000)
+    offline.wait_for_timeout(4000)
+    dismiss_webgl_notice(offline)
+    offline.wait_for_timeout(1000)
+    png = canvas.screenshot()
+    offline.screenshot(path=ARTIFACTS / "export-from-file.png")
+    assert colour_pixels(png, (240, 140, 40), tol=90) > 50
+    offline.close()
+
+
+def test_a_new_tab_shows_the_current_run(lab, browser):
+    other = browser.new_page()
+    other.goto(lab.url)
+    shown = other.get_by_text(re.compile(r"generation\s+\d+\s*/\s*150")).first
+    shown.wait_for(timeout=60_000)
+    generation = int(re.search(r"generation\s+(\d+)", shown.inner_text()).group(1))
+    assert generation >= 4
+    other.wait_for_timeout(1500)
+    assert colour_pixels(chart_png(other, "Fitness per generation"), (214, 118, 31)) > 150
+    other.close()
+
+
+def _record(name: str, value: float) -> None:
+    path = ARTIFACTS / "lab-measurements.json"
+    data = json.loads(path.read_text()) if path.exists() else {}
+    data[name] = value
+    path.write_text(json.dumps(data, indent=2))

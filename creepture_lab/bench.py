@@ -4,20 +4,22 @@ The floor is what pymunk alone costs: the same creatures, the same number of pla
 ``space.step`` calls, motor rates held constant, no CPG and no Python around it. Each figure
 is the median of ``repeats`` timed samples, each ``passes`` evaluations of the population
 (long enough that scheduler jitter averages out), interleaved in one process run so that
-the machine's noise hits all of them alike.
+the machine's noise hits all of them alike. ``floor_speedup`` runs the floor itself on N
+processes at once: the ceiling this machine puts on any parallel speedup of the physics.
 """
 
 from __future__ import annotations
 
 import statistics
 import time
+from concurrent.futures import ProcessPoolExecutor
 from typing import Any, TextIO
 
 import numpy as np
 
 from .body import build_creature
 from .config import LabConfig
-from .evaluation import LocalEvaluator, ProcessEvaluator
+from .evaluation import LocalEvaluator, ProcessEvaluator, worker_context
 from .genome import Genome
 
 
@@ -38,6 +40,16 @@ def _floor_seconds(config: LabConfig, count: int) -> float:
     return time.perf_counter() - start
 
 
+def _floor_parallel(config: LabConfig, count: int, pool: ProcessPoolExecutor, workers: int
+                    ) -> float:
+    """Wall time of the floor with the same creatures split over ``workers`` processes: the
+    machine's own ceiling for parallel physics (shared caches, memory, clock)."""
+    share = [count // workers + (k < count % workers) for k in range(workers)]
+    start = time.perf_counter()
+    list(pool.map(_floor_seconds, [config] * workers, share))
+    return time.perf_counter() - start
+
+
 def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 5,
               seconds: float = 20.0, log: TextIO | None = None) -> dict[str, Any]:
     config = LabConfig().with_overrides({"body.segments": segments,
@@ -50,9 +62,11 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
         if log:
             print(msg, file=log, flush=True)
 
-    times: dict[str, list[float]] = {"one": [], "many": [], "floor": []}
-    with LocalEvaluator() as one, ProcessEvaluator(workers) as many:
-        many.evaluate(genomes[: 2 * workers], config)  # start and warm the pool
+    times: dict[str, list[float]] = {"one": [], "many": [], "floor": [], "floor_n": []}
+    with LocalEvaluator() as one, ProcessEvaluator(workers) as many, \
+            ProcessPoolExecutor(workers, mp_context=worker_context()) as floor_pool:
+        many.evaluate(genomes[: 2 * workers], config)  # start and warm the pools
+        list(floor_pool.map(_floor_seconds, [config] * workers, [1] * workers))
         reference = one.evaluate(genomes, config)
         for r in range(repeats):
             for name, evaluator in (("one", one), ("many", many)):
@@ -64,12 +78,17 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
                     raise AssertionError(f"{name}: results differ between repeats")
             times["floor"].append(sum(_floor_seconds(config, population)
                                       for _ in range(PASSES)) / PASSES)
+            times["floor_n"].append(sum(_floor_parallel(config, population, floor_pool, workers)
+                                        for _ in range(PASSES)) / PASSES)
             say(f"repeat {r + 1}/{repeats}: 1 worker {times['one'][-1]:.2f} s, "
                 f"{workers} workers {times['many'][-1]:.2f} s, floor {times['floor'][-1]:.2f} s"
-                f" for {population} evaluations")
-    one_s, many_s, floor_s = (statistics.median(times[k]) for k in ("one", "many", "floor"))
+                f" (on {workers} processes {times['floor_n'][-1]:.2f} s) for {population} "
+                "evaluations")
+    one_s, many_s, floor_s, floor_n_s = (statistics.median(times[k])
+                                         for k in ("one", "many", "floor", "floor_n"))
     e1, en, ef = population / one_s, population / many_s, population / floor_s
     return {"evals_per_s_1": e1, "evals_per_s_n": en, "workers": workers,
             "floor_evals_per_s": ef, "overhead_ratio": ef / e1, "speedup": en / e1,
+            "floor_evals_per_s_n": population / floor_n_s, "floor_speedup": floor_s / floor_n_s,
             "segments": segments, "population": population, "seconds": seconds,
             "repeats": repeats, "passes": PASSES, "ms_per_eval_1": 1000 * one_s / population}

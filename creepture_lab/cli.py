@@ -63,13 +63,15 @@ def _evolve(args: argparse.Namespace) -> int:
     from .run import Evolution
 
     if args.resume:
-        if args.config or args.segments or args.population or args.seed is not None:
+        if args.config or args.segments or args.population or args.elites or \
+                args.seed is not None:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
         raise ConfigError("evolve needs --out DIR (or --resume DIR)")
     overrides = {"body.segments": args.segments, "ga.population": args.population,
-                 "ga.generations": args.generations, "ga.seed": args.seed}
+                 "ga.elites": args.elites, "ga.generations": args.generations,
+                 "ga.seed": args.seed}
     config = None if args.resume else load_config(args.config, overrides)
     with make_evaluator(args.workers, getattr(args, "scheduler", None)) as evaluator:
         if args.resume:
@@ -156,6 +158,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--config", help="config YAML (defaults: the paper's values)")
     e.add_argument("--segments", type=int)
     e.add_argument("--population", type=int)
+    e.add_argument("--elites", type=int)
     e.add_argument("--generations", type=int)
     e.add_argument("--seed", type=int)
     e.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import logging
 import queue
+from collections import deque
 import re
 import threading
 import time
@@ -66,7 +67,9 @@ class LabEngine:
         self._running = False
         self._steps = 0              # generations to run before pausing (Step)
         self._stop = threading.Event()
-        self.received: list[tuple[float, str, Any]] = []  # (time, key, value) of proposals
+        self.resumed = False
+        # (time, key, value) of the latest proposals: when the server saw each change.
+        self.received: deque[tuple[float, str, Any]] = deque(maxlen=1000)
         self.evolution = self._open_run(config, resume=True)
         self._thread = threading.Thread(target=self._loop, name="creepture-engine", daemon=True)
 
@@ -110,6 +113,7 @@ class LabEngine:
             if field_info(key)["reset"]:
                 section, name = key.split(".")
                 self._reset_pending[key] = getattr(getattr(candidate, section), name)
+                self._publish_status()  # show "pending until Reset" at once
             else:
                 self._config = candidate
         self._commands.put(("config", None))
@@ -239,7 +243,8 @@ class LabEngine:
 
     # --- helpers -----------------------------------------------------------------------
     def _open_run(self, config: LabConfig, resume: bool = False) -> Evolution:
-        """A new numbered run; with ``resume``, continue the newest one if it can be."""
+        """A new numbered run; with ``resume``, continue the newest one if it was made under
+        this same config (another config starts a new run beside it: nothing is mixed)."""
         self.root.mkdir(parents=True, exist_ok=True)
         numbers = [int(m.group(1)) for p in self.root.iterdir()
                    if (m := re.fullmatch(r"run-(\d{3,})", p.name))]
@@ -247,8 +252,12 @@ class LabEngine:
         if latest is not None and resume:
             try:
                 ev = Evolution.resume(latest, self.evaluator)
-                self._config = ev.config
-                return ev
+                if ev.config.evaluation_key() == config.evaluation_key() and \
+                        ev.config.body.segments == config.body.segments:
+                    self._config = ev.config
+                    self.resumed = True
+                    return ev
+                log.warning("%s was made under another config: starting a new run", latest)
             except CreeptureError as exc:
                 log.warning("not resuming %s: %s", latest, exc)
         path = self.root / f"run-{(max(numbers) + 1 if numbers else 1):03d}"

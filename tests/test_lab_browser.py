@@ -45,6 +45,13 @@ def wait_until(predicate, timeout=60.0, every=0.1, what="condition"):
     raise AssertionError(f"timed out waiting for {what}")
 
 
+def beam_pixels(png: bytes) -> int:
+    """Pixels of the creature's beams: orange to tan under any lighting (not the beige ground,
+    not the red start line)."""
+    r, g, b = np.moveaxis(np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int), 2, 0)
+    return int(((r > 140) & (r - b > 70) & (g > 80) & (g < r - 15)).sum())
+
+
 def colour_pixels(png: bytes, rgb: tuple[int, int, int], tol: int = 40) -> int:
     img = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
     return int((np.abs(img - np.array(rgb)).sum(axis=2) < tol).sum())
@@ -190,20 +197,24 @@ def test_refused_value_reverts_and_notifies(page, lab):
     box = number_box(page, "elites")
     box.fill("100")  # elites must stay below the population
     box.press("Enter")
-    page.get_by_text("Setting refused").first.wait_for(timeout=10_000)
-    wait_until(lambda: number_box(page, "elites").input_value() == "30", 10, what="revert")
-    assert lab.engine.config.ga.elites == 30
+    page.get_by_text("Setting refused").first.wait_for(timeout=20_000)
+    box.press("Tab")  # a focused input keeps what was typed; the page shows the revert after
+    wait_until(lambda: number_box(page, "elites").input_value() == "30", 20, what="revert")
+    assert lab.engine.config.ga.elites == 30 and lab.lab.settings.handles["ga.elites"].value == 30
 
 
 def test_pause_stops_the_generation_count(page, lab):
     tab(page, "Run")
     page.get_by_role("button", name="Pause", exact=True).click()
-    wait_until(lambda: lab.engine.status.state == "paused", 30, what="pause")
-    shown = _shown_generation(page)
-    time.sleep(3)
-    assert _shown_generation(page) == shown == lab.engine.status.generation
-    page.get_by_role("button", name="Resume", exact=True).click()
-    wait_until(lambda: _shown_generation(page) > shown, 60, what="resume")
+    try:
+        wait_until(lambda: lab.engine.status.state == "paused", 30, what="pause")
+        paused_at = lab.engine.status.generation
+        wait_until(lambda: _shown_generation(page) == paused_at, 30, what="the page to catch up")
+        time.sleep(3)
+        assert _shown_generation(page) == paused_at == lab.engine.status.generation
+    finally:
+        page.get_by_role("button", name="Resume", exact=True).click()
+    wait_until(lambda: _shown_generation(page) > paused_at, 60, what="resume")
 
 
 def _shown_generation(page) -> int:
@@ -221,9 +232,9 @@ def test_playback_shows_the_creature_at_speed(page, lab):
     rate = (lab.lab.playback.frames_shown - frames0) / (time.monotonic() - start)
     _record("playback_frames_per_s", rate)
     assert rate >= 30
-    png = canvas.screenshot()
+    png = wait_until(lambda: (lambda p: p if beam_pixels(p) > 50 else None)(canvas.screenshot()),
+                     30, 0.5, "the creature on screen")
     Path(ARTIFACTS / "lab-creature.png").write_bytes(png)
-    assert colour_pixels(png, (240, 140, 40), tol=90) > 50  # orange beams on screen
     moved = np.abs(np.asarray(Image.open(io.BytesIO(png)).convert("L"), dtype=int)
                    - np.asarray(Image.open(io.BytesIO(first)).convert("L"), dtype=int))
     assert (moved > 30).sum() > 100  # the browser shows it moving
@@ -290,12 +301,11 @@ def test_exported_html_plays_from_disk(page, lab, browser, tmp_path):
     offline.goto(path.as_uri())
     canvas = offline.locator("div[data-camera-controls-version] canvas")
     canvas.wait_for(timeout=30_000)
-    offline.wait_for_timeout(4000)
+    offline.wait_for_timeout(3000)
     dismiss_webgl_notice(offline)
-    offline.wait_for_timeout(1000)
-    png = canvas.screenshot()
+    wait_until(lambda: beam_pixels(canvas.screenshot()) > 50, 45, 0.5,
+               "the creature in the exported page")
     offline.screenshot(path=ARTIFACTS / "export-from-file.png")
-    assert colour_pixels(png, (240, 140, 40), tol=90) > 50
     offline.close()
 
 

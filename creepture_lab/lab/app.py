@@ -10,6 +10,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from dataclasses import replace
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any
 
@@ -36,6 +37,7 @@ SHOW_MODES = ("best so far", "best of a generation", "top K of the current gener
 SPEEDS = ("0.25x", "0.5x", "1x", "2x", "4x", "8x")
 LENGTHS = ("20 s", "40 s", "60 s")
 CURSOR_EVERY = 0.2  # s of wall time between updates of the CPG chart's cursor
+STATUS_EVERY = 0.25  # s between redraws of the status within one generation
 
 
 class Lab:
@@ -49,6 +51,8 @@ class Lab:
         self._record_lock = threading.Lock()
         self._record_ticket = 0
         self._last_cursor = 0.0
+        self._status_key: Status | None = None
+        self._status_at = 0.0
         self._cpg_cache: tuple[int, np.ndarray, tuple[np.ndarray, ...]] | None = None
         config = engine.config
 
@@ -126,6 +130,13 @@ class Lab:
         self.fitness_plot.data = data
 
     def _on_status(self, s: Status) -> None:
+        # Progress arrives per chunk: redraw at most every STATUS_EVERY seconds unless the
+        # generation or state changed, so slow clients are not flooded.
+        now = time.monotonic()
+        key = replace(s, done=0, asked=0, evals_per_s=0.0, eta_seconds=None)
+        if key == self._status_key and now - self._status_at < STATUS_EVERY:
+            return
+        self._status_key, self._status_at = key, now
         best = "-" if s.best_fitness is None else f"{s.best_fitness:.3f}"
         dist = "-" if s.best_distance is None else f"{s.best_distance:.2f}"
         eta = "" if s.eta_seconds is None else f" · ETA {_duration(s.eta_seconds)}"

@@ -52,9 +52,13 @@ def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
     if host not in ("127.0.0.1", "localhost", "::1"):
         print(f"warning: the lab has no authentication; listening on {host} lets anyone who "
               "can reach this machine control it", file=sys.stderr)
+    if not 0 <= port <= 65535:
+        raise CreeptureError(f"--port must be in [0, 65535]; got {port}")
     lab = LabServer(config, host, port, out, workers, scheduler)
-    print(f"Creepture Lab at {lab.url} (run directory {lab.engine.evolution.out}); "
-          "Ctrl-C to stop", flush=True)
+    ev = lab.engine.evolution
+    how = f"continuing {ev.out} at generation {ev.generation}" if lab.engine.resumed \
+        else f"run directory {ev.out}"
+    print(f"Creepture Lab at {lab.url} ({how}); Ctrl-C to stop", flush=True)
     try:
         threading.Event().wait()
     except KeyboardInterrupt:

@@ -115,6 +115,8 @@ class ProcessEvaluator(Evaluator):
     """A pool of worker processes. A worker that dies takes only its chunk with it: the pool
     is replaced and the lost chunks run again, so results do not change."""
 
+    task = staticmethod(evaluate_packed)  # what a worker runs on one chunk
+
     def __init__(self, workers: int | None = None) -> None:
         self.workers = max(1, workers or os.cpu_count() or 1)
         self._pool: ProcessPoolExecutor | None = None
@@ -149,7 +151,7 @@ class ProcessEvaluator(Evaluator):
             broke = False
             for k, part in enumerate(batch):
                 try:
-                    futures[pool.submit(evaluate_packed, *pack(genomes[part]), config)] = part
+                    futures[pool.submit(self.task, *pack(genomes[part]), config)] = part
                 except BrokenProcessPool:
                     retry, broke = batch[k:], True
                     break

@@ -234,4 +234,7 @@ class Evolution:
             ga.best = Best(Genome(arrays["best_weights"], arrays["best_states"]), b["fitness"],
                            Evaluation(b["fitness"], b["distance"], b["energy"]), b["generation"])
         run.ga = ga
+        for stale in out.glob(".*.tmp"):  # a write that a crash interrupted
+            stale.unlink(missing_ok=True)
+        run.save()  # history.csv and best.yaml as of the checkpoint
         return run

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from . import __version__
-from .config import LabConfig
+from .config import MAX_POPULATION, MAX_SEGMENTS, LabConfig
 from .errors import ConfigError, CreeptureError
 from .genome import SavedGenome
 from .yamlio import read_text
@@ -36,6 +36,20 @@ def _workers(text: str) -> int:
     if not 1 <= n <= MAX_WORKERS:
         raise argparse.ArgumentTypeError(f"--workers must be in [1, {MAX_WORKERS}]; got {n}")
     return n
+
+
+def _bounded(name: str, lo: int, hi: int):
+    """An argparse type: an integer in [lo, hi], refused before anything is allocated."""
+    def parse(text: str) -> int:
+        try:
+            n = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer; got {text!r}") \
+                from None
+        if not lo <= n <= hi:
+            raise argparse.ArgumentTypeError(f"{name} must be in [{lo}, {hi}]; got {n}")
+        return n
+    return parse
 
 
 def _seconds(text: str) -> float:
@@ -173,17 +187,19 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=_replay)
 
     b = sub.add_parser("bench", help="evaluations per second against the physics floor")
-    b.add_argument("--segments", type=int, default=4)
-    b.add_argument("--population", type=int, default=100)
+    b.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), default=4)
+    b.add_argument("--population", type=_bounded("--population", 2, MAX_POPULATION),
+                   default=100)
     b.add_argument("--workers", type=_workers)
-    b.add_argument("--repeats", type=int, default=5, help="timed samples (medians reported)")
+    b.add_argument("--repeats", type=_bounded("--repeats", 1, 100), default=5,
+                   help="timed samples (medians reported)")
     b.add_argument("--seconds", type=_seconds, default=20.0, help="simulated seconds per eval")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_bench)
 
     s = sub.add_parser("serve", help="start the browser lab")
     s.add_argument("--host", default="127.0.0.1")
-    s.add_argument("--port", type=int, default=8080)
+    s.add_argument("--port", type=_bounded("--port", 0, 65535), default=8080)
     s.add_argument("--config")
     s.add_argument("--out", default="runs/lab", help="run directory (default: runs/lab)")
     s.add_argument("--workers", type=_workers)

@@ -8,6 +8,7 @@ current run, curves and playback as they are.
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from dataclasses import replace
@@ -175,25 +176,41 @@ class Lab:
             (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="Output")),
             title="CPG outputs (eq. 5) of the shown creature", height=220)
 
-        for handle in (self.show_mode, self.show_generation, self.show_k, self.length):
-            handle.on_update(lambda e: e.client is not None and self._refresh_playback())
+        # Values from a client are checked here, at the edge: a modified client can send
+        # anything, and a bad value is refused (and reverted) instead of reaching the clock.
+        checks = [(self.show_mode, lambda v: v in SHOW_MODES),
+                  (self.show_generation, lambda v: _whole(v, 1, 10**6)),
+                  (self.show_k, lambda v: _whole(v, 2, 8)),
+                  (self.length, lambda v: v in LENGTHS), (self.speed, lambda v: v in SPEEDS),
+                  (self.scrubber, lambda v: _number(v, 0.0, 60.0)),
+                  (self.playing, lambda v: isinstance(v, bool)),
+                  (self.follow, lambda v: isinstance(v, bool))]
+        for handle, ok in checks:
+            handle.on_update(self._playback_control(handle, ok))
 
-        @self.playing.on_update
-        def _(_: viser.GuiEvent) -> None:
-            self.playback.playing = self.playing.value
+    def _playback_control(self, handle: Any, ok: Any) -> Any:
+        last_good = [handle.value]
 
-        @self.speed.on_update
-        def _(_: viser.GuiEvent) -> None:
-            self.playback.speed = float(self.speed.value.rstrip("x"))
+        def changed(event: viser.GuiEvent) -> None:
+            if event.client_id is None:  # our own assignment, not a client's
+                return
+            if not ok(handle.value):
+                self._notify(event.client, "Value refused", f"{handle.label}: {handle.value!r}")
+                handle.value = last_good[0]
+                return
+            last_good[0] = handle.value
+            if handle is self.speed:
+                self.playback.speed = float(handle.value.rstrip("x"))
+            elif handle is self.playing:
+                self.playback.playing = handle.value
+            elif handle is self.follow:
+                self.playback.follow = handle.value
+            elif handle is self.scrubber:
+                self.playback.seek(handle.value)
+            else:  # what to show, or for how long: re-simulate
+                self._refresh_playback()
 
-        @self.follow.on_update
-        def _(_: viser.GuiEvent) -> None:
-            self.playback.follow = self.follow.value
-
-        @self.scrubber.on_update
-        def _(event: viser.GuiEvent) -> None:
-            if event.client is not None:
-                self.playback.seek(self.scrubber.value)
+        return changed
 
     def _seconds(self) -> float:
         return float(self.length.value.split()[0])
@@ -361,11 +378,14 @@ class Lab:
             self.settings.show(self.engine.pending_config())
             self._refresh_playback()
         elif event == "error":
-            self._notify(None, "Run stopped", payload)
+            self._notify(None, "Run stopped", payload, everyone=True)
 
     def _notify(self, client: viser.ClientHandle | None, title: str, body: str,
-                ok: bool = False, loading: bool = False) -> Any:
-        targets = [client] if client is not None else list(self.server.get_clients().values())
+                ok: bool = False, loading: bool = False, everyone: bool = False) -> Any:
+        """Tell one client (None: a connection viser has not registered yet, so nobody),
+        or ``everyone``."""
+        targets = list(self.server.get_clients().values()) if everyone else \
+            [client] if client is not None else []
         handle = None
         for c in targets:
             handle = c.add_notification(title, body, loading=loading,
@@ -392,6 +412,15 @@ def _scale(*columns: np.ndarray, pad: float = 0.06, least: float = 1.0) -> up.Sc
         step = 10 ** np.floor(np.log10(hi - lo)) / 2
         lo, hi = np.floor(lo / step) * step, np.ceil(hi / step) * step
     return up.Scale(time=False, auto=False, range=(float(lo), float(hi)))
+
+
+def _number(value: Any, lo: float, hi: float) -> bool:
+    return not isinstance(value, bool) and isinstance(value, (int, float)) and \
+        math.isfinite(value) and lo <= value <= hi
+
+
+def _whole(value: Any, lo: int, hi: int) -> bool:
+    return _number(value, lo, hi) and float(value).is_integer()
 
 
 def _duration(seconds: float) -> str:

@@ -98,7 +98,7 @@ class SettingsPanel:
 
         @handle.on_update
         def _(event: viser.GuiEvent) -> None:
-            if event.client is None:  # our own update (a revert, a load): not a proposal
+            if event.client_id is None:  # our own update (a revert, a load): not a proposal
                 return
             self._changed(c, handle, event.client)
 

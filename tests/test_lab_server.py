@@ -1,0 +1,185 @@
+"""The lab server under raw WebSocket clients: a modified client sending hostile values, and
+20 clients at once (some vanishing mid-download) while the GA evolves."""
+
+from __future__ import annotations
+
+import socket
+import statistics
+import threading
+import time
+
+import msgspec
+import pytest
+import viser
+import zstandard
+from websockets.sync.client import connect
+
+from creepture_lab.config import LabConfig
+from creepture_lab.lab.server import LabServer
+
+PROTOCOL = f"viser-v{viser.__version__}"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class RawClient:
+    """A WebSocket client that speaks just enough of viser's protocol: it counts what
+    arrives, and can send a GUI update as a (modified) browser would."""
+
+    def __init__(self, url: str) -> None:
+        self.ws = connect(url.replace("http", "ws"), subprotocols=[PROTOCOL],
+                          max_size=None, open_timeout=20)
+        self.messages = 0
+        self.bytes = 0
+        self.last = time.monotonic()
+        self.chunks: list[bytes] = []
+        self.keep = False
+        self._thread = threading.Thread(target=self._read, daemon=True)
+        self._thread.start()
+
+    def _read(self) -> None:
+        try:
+            for data in self.ws:
+                self.messages += 1
+                self.bytes += len(data)
+                self.last = time.monotonic()
+                if self.keep:
+                    self.chunks.append(data if isinstance(data, bytes) else data.encode())
+        except Exception:
+            pass
+
+    def texts(self) -> str:
+        """Everything received so far, decoded (viser sends zstd-compressed msgpack)."""
+        out = []
+        for data in self.chunks:
+            inner_len = int.from_bytes(data[:8], "little")
+            size = int.from_bytes(data[8:16], "little")
+            inner = zstandard.ZstdDecompressor().decompress(data[16:16 + size],
+                                                             max_output_size=inner_len)
+            out.append(repr(msgspec.msgpack.decode(inner)["messages"]))
+        return "".join(out)
+
+    def register(self) -> None:
+        """Send a camera message: viser counts a connection as a client after its first."""
+        self.ws.send(msgspec.msgpack.encode({
+            "type": "ViewerCameraMessage", "wxyz": (1.0, 0.0, 0.0, 0.0),
+            "position": (0.0, -30.0, 9.0), "fov": 1.0, "near": 0.01, "far": 1000.0,
+            "image_height": 600, "image_width": 800, "look_at": (0.0, 0.0, 0.0),
+            "up_direction": (0.0, 0.0, 1.0)}))
+
+    def send_value(self, uuid: str, value) -> None:
+        self.ws.send(msgspec.msgpack.encode({"type": "GuiUpdateMessage", "uuid": uuid,
+                                             "updates": {"value": value}}))
+
+    def vanish(self) -> None:
+        """Drop the connection without a closing handshake."""
+        self.ws.socket.shutdown(socket.SHUT_RDWR)
+        self.ws.socket.close()
+
+    def close(self) -> None:
+        try:
+            self.ws.close()
+        except Exception:
+            pass
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    server = LabServer(LabConfig(), port=free_port(), out=tmp_path_factory.mktemp("lab"),
+                       workers=2)
+    yield server
+    server.close()
+
+
+def wait_for(predicate, timeout=30.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return
+        time.sleep(0.05)
+    raise AssertionError("timed out")
+
+
+HOSTILE = [
+    ("cpg.tau", 1e9), ("cpg.tau", -1.0), ("cpg.beta", float("nan")), ("cpg.m1", float("inf")),
+    ("ga.population", 10**9), ("ga.population", 2.5), ("ga.elites", 500),
+    ("ga.mutation_rate", 7.0), ("fitness.seconds", 1e6), ("body.segments", 10**6),
+    ("ga.crossover", "sideways"), ("fitness.distance", "teleport"),
+]
+
+
+def test_hostile_values_from_a_modified_client_are_refused(lab):
+    client = RawClient(lab.url)
+    client.keep = True
+    try:
+        wait_for(lambda: client.messages >= 1)  # the page's initial state
+        client.register()
+        wait_for(lambda: len(lab.server.get_clients()) >= 1)
+        before = lab.engine.pending_config()
+        for key, value in HOSTILE:
+            handle = lab.lab.settings.handles[key]
+            client.send_value(handle._impl.uuid, value)
+        time.sleep(2.0)
+        assert lab.engine.pending_config() == before
+        for key, _ in HOSTILE:
+            section, name = key.split(".")
+            assert lab.lab.settings.handles[key].value == getattr(getattr(before, section), name)
+        assert client.texts().count("Setting refused") >= 8  # one notification per refusal
+        # playback controls: a length of a billion seconds, a NaN scrub, an unknown speed
+        for handle, value in ((lab.lab.length, "1000000000 s"), (lab.lab.scrubber, float("nan")),
+                              (lab.lab.speed, "99x"), (lab.lab.show_k, 10**6)):
+            client.send_value(handle._impl.uuid, value)
+        time.sleep(1.5)
+        assert lab.lab.length.value == "20 s" and lab.lab.speed.value == "1x"
+        assert lab.lab.playback.speed == 1.0 and lab.lab.show_k.value == 4
+        assert client.texts().count("Value refused") >= 3
+    finally:
+        client.close()
+
+
+def evals_per_second(lab, seconds: float) -> float:
+    ev = lab.engine
+    start_n, start_t = ev.evolution.evaluations, time.monotonic()
+    time.sleep(seconds)
+    return (ev.evolution.evaluations - start_n) / (time.monotonic() - start_t)
+
+
+def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab):
+    lab.engine.start()
+    wait_for(lambda: lab.engine.status.generation >= 2, 60)
+    window = 8.0
+    quiet = [evals_per_second(lab, window)]
+    clients = [RawClient(lab.url) for _ in range(20)]
+    try:
+        wait_for(lambda: all(c.messages > 5 for c in clients), 30)
+        loaded = [evals_per_second(lab, window)]
+        # half of them vanish while a 3 MB download is being sent to everyone
+        lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
+        for c in clients[:10]:
+            c.vanish()
+        counts = [c.messages for c in clients[10:]]
+        loaded.append(evals_per_second(lab, window))
+        now = time.monotonic()
+        for c, before in zip(clients[10:], counts):
+            assert c.messages > before + 50, "a client stopped receiving updates"
+            assert now - c.last < 2.0
+        assert lab.engine.status.state == "running"
+    finally:
+        for c in clients:
+            c.close()
+    quiet.append(evals_per_second(lab, window))
+    lab.engine.pause()
+    baseline, under_load = statistics.mean(quiet), statistics.mean(loaded)
+    record = {"evals_per_s_without_clients": quiet, "evals_per_s_with_20_clients": loaded,
+              "drop": 1 - under_load / baseline}
+    print(record)
+    from pathlib import Path
+    import json
+    artifacts = Path(__file__).parent / "artifacts"
+    artifacts.mkdir(exist_ok=True)
+    (artifacts / "load-test.json").write_text(json.dumps(record, indent=2))
+    assert under_load >= 0.8 * baseline, record

@@ -52,18 +52,21 @@ def load_yaml(
             raise error_cls(f"{what} is not UTF-8 text") from None
     if "\x00" in data:
         raise error_cls(f"{what} is not text (contains NUL bytes)")
-    loader = _LimitedLoader(data, error_cls)
+    loader = None
     try:
+        loader = _LimitedLoader(data, error_cls)  # its reader already checks the characters
         return loader.get_single_data()
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        problem = getattr(exc, "problem", None) or getattr(exc, "reason", None) or \
+            str(exc).splitlines()[0]
         raise error_cls(f"{what} is not valid YAML{where}: {problem}") from None
     except RecursionError:
         raise error_cls(f"{what} is nested too deeply") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
 
 
 def dump_yaml(data: Any) -> str:

@@ -183,3 +183,13 @@ def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab):
     artifacts.mkdir(exist_ok=True)
     (artifacts / "load-test.json").write_text(json.dumps(record, indent=2))
     assert under_load >= 0.8 * baseline, record
+
+
+def test_loopback_by_default_and_a_warning_otherwise(lab):
+    from creepture_lab.cli import build_parser
+    from creepture_lab.lab.server import host_warning
+
+    assert build_parser().parse_args(["serve"]).host == "127.0.0.1"
+    assert lab.url.startswith("http://127.0.0.1:")
+    assert host_warning("127.0.0.1") is None and host_warning("localhost") is None
+    assert "no authentication" in host_warning("0.0.0.0")

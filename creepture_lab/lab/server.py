@@ -46,12 +46,20 @@ class LabServer:
         self.server.stop()
 
 
+def host_warning(host: str) -> str | None:
+    """The warning for a host other than loopback: the lab has no authentication."""
+    if host in ("127.0.0.1", "localhost", "::1"):
+        return None
+    return (f"warning: the lab has no authentication; listening on {host} lets anyone who "
+            "can reach this machine control it")
+
+
 def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
           out: str | Path = "runs/lab", workers: int | None = None,
           scheduler: str | None = None) -> int:
-    if host not in ("127.0.0.1", "localhost", "::1"):
-        print(f"warning: the lab has no authentication; listening on {host} lets anyone who "
-              "can reach this machine control it", file=sys.stderr)
+    warning = host_warning(host)
+    if warning:
+        print(warning, file=sys.stderr)
     if not 0 <= port <= 65535:
         raise CreeptureError(f"--port must be in [0, 65535]; got {port}")
     lab = LabServer(config, host, port, out, workers, scheduler)

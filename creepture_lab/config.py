@@ -42,6 +42,9 @@ class CPGConfig:
     ue: float = _num(1.0, -100.0, 100.0, "tonic input ue")
     m1: float = _num(700.0, 0.0, 10_000.0, "output gain m1 of the extensor y1 (eq. 5)")
     m2: float = _num(700.0, 0.0, 10_000.0, "output gain m2 of the flexor y2 (eq. 5)")
+    feedback: str = _choice("none", ("none", "contact"),
+                            "ground-contact feedback into the CPGs (beyond the paper)")
+    feedback_gain: float = _num(1.0, 0.0, 10.0, "gain k of the contact feedback")
 
 
 @dataclass(frozen=True)
@@ -89,6 +92,8 @@ class FitnessConfig:
                             "distance of the head circle (paper) or the centre of mass")
     energy: str = _choice("drive", ("drive", "mechanical"),
                           "sum of |y2 - y1| (paper) or of |torque * joint speed| * dt")
+    windows: int = _num(1, 1, 100, "equal parts of the window; fitness = parts x the worst "
+                        "part's eq. 6 (1: the paper)")
 
 
 _SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,

@@ -10,6 +10,9 @@ cpg:                    # Table 1: Matsuoka CPG constants (one CPG per joint)
   ue: 1.0               # tonic input ue
   m1: 700.0             # output gain of y1: Output = -m1*y1 + m2*y2 (rad/s of motor speed)
   m2: 700.0             # output gain of y2
+  feedback: none        # none (the paper) or contact: ground contact of each joint's circle
+                        # feeds its CPG, +k into the extensor and -k into the flexor
+  feedback_gain: 1.0    # k, the contact feedback's gain
 
 ga:                     # Table 2: the genetic algorithm
   population: 100       # individuals per generation
@@ -43,3 +46,5 @@ fitness:                # eq. 6: fitness = distance - gamma * energy / num
   gamma: 0.01           # energy penalty gamma
   distance: head        # head (the head circle, as the original) or com (centre of mass)
   energy: drive         # drive (sum of |y2 - y1|, as the original) or mechanical (|torque*speed|*dt)
+  windows: 1            # split the window in this many parts; fitness = parts x the worst
+                        # part's eq. 6, so a gait that stalls scores low (1: the paper)

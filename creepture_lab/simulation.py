@@ -18,7 +18,7 @@ from pymunk._chipmunk import lib
 from .body import Creature, build_creature
 from .config import LabConfig
 from .cpg import CPGBatch
-from .fitness import INVALID_FITNESS, fitness_value
+from .fitness import INVALID_FITNESS, fitness_value, worst_window_fitness
 from .errors import GenomeError
 from .genome import Genome
 from .motors import MotorRates
@@ -26,6 +26,7 @@ from .motors import MotorRates
 CHECK_EVERY = 30          # ticks between blow-up checks (0.5 s)
 MAX_SPEED = 1000.0        # units/s; no real gait comes near it
 MAX_HEIGHT = 1000.0
+CONTACT_MARGIN = 0.15     # a circle this close to the ground touches it (pymunk's slop is 0.1)
 
 
 @dataclass
@@ -55,6 +56,7 @@ class _Probe:
         self.weights = [m / sum(masses) for m in masses]
         self.head = creature.head._body  # noqa: SLF001
         self.measure = measure
+        self.joint_circles = [(b._body, off[0]) for b, off in creature.joint_circles]  # noqa: SLF001
         self.x0 = self.x()
 
     def x(self) -> float:
@@ -76,6 +78,14 @@ class _Probe:
             if p.y > MAX_HEIGHT:
                 return "flew off"
         return ""
+
+    def contacts(self, radius: float) -> list[float]:
+        """1.0 for each joint whose circle touches the ground (within CONTACT_MARGIN)."""
+        out = []
+        for body, offset in self.joint_circles:
+            p, a = lib.cpBodyGetPosition(body), lib.cpBodyGetAngle(body)
+            out.append(1.0 if p.y + offset * math.sin(a) - radius < CONTACT_MARGIN else 0.0)
+        return out
 
     def frame(self) -> list[tuple[float, float, float]]:
         out = []
@@ -99,8 +109,9 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     dt = body.step
     fit_ticks = config.fitness_ticks
     time_ticks = {t: ticks_for(t, dt) for t in times}
+    window_ticks = [round(k * fit_ticks / fit.windows) for k in range(1, fit.windows + 1)]
     total = max([fit_ticks, *time_ticks.values()])
-    stops = sorted({fit_ticks, *time_ticks.values()})
+    stops = sorted({fit_ticks, *time_ticks.values(), *window_ticks})
     checks = set(range(CHECK_EVERY, total + 1, CHECK_EVERY)) | set(stops)
     mechanical = fit.energy == "mechanical"
 
@@ -111,7 +122,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     n = len(genomes)
     drive_sum = np.zeros((n, config.num))
     mech_sum = [0.0] * n
-    at_tick: list[dict[int, float]] = [{} for _ in range(n)]
+    at_tick: list[dict[int, float]] = [{} for _ in range(n)]      # distance at stop ticks
+    energy_at: list[dict[int, float]] = [{} for _ in range(n)]    # energy at stop ticks
     broken = [""] * n
     broken_at = [total + 1] * n
     frames = [[p.frame()] for p in probes] if record else None
@@ -123,8 +135,18 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     joints = [[(m._constraint, m.a._body, m.b._body) for m in c.motors]  # noqa: SLF001
               for c in creatures]
     running = [(b, c.space._space) for b, c in enumerate(creatures)]  # noqa: SLF001
+    feedback = None
+    contact_gain = config.cpg.feedback_gain if config.cpg.feedback == "contact" else None
+    if contact_gain is not None:
+        feedback = np.zeros((2, n, config.num))
+        contact = np.array([p.contacts(body.radius) for p in probes])
     for tick in range(1, total + 1):
-        output, drive = cpg.step()
+        if feedback is not None:
+            # Contact excites the extensor and inhibits the flexor: k * (2c - 1), +/-.
+            np.multiply(contact, 2.0 * contact_gain, out=feedback[0])
+            feedback[0] -= contact_gain
+            np.negative(feedback[0], out=feedback[1])
+        output, drive = cpg.step(feedback)
         if tick <= fit_ticks:
             drive_sum += drive
         if outputs is not None:
@@ -139,6 +161,9 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         if frames is not None:
             for b, _ in running:
                 frames[b].append(probes[b].frame())
+        if feedback is not None:
+            for b, _ in running:
+                contact[b] = probes[b].contacts(body.radius)
         if tick in checks:
             for b, _ in running:
                 why = probes[b].broken()
@@ -146,6 +171,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
                     broken[b], broken_at[b] = why, tick
                 elif tick in stops:
                     at_tick[b][tick] = probes[b].x() - probes[b].x0
+                    energy_at[b][tick] = mech_sum[b] if mechanical else \
+                        sum(drive_sum[b].tolist())
             if any(broken[b] for b, _ in running):
                 running = [r for r in running if not broken[r[0]]]
 
@@ -154,9 +181,16 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         energy = mech_sum[b] if mechanical else sum(drive_sum[b].tolist())
         valid = broken_at[b] > fit_ticks
         distance = at_tick[b].get(fit_ticks, math.nan)
+        if not valid:
+            fitness = INVALID_FITNESS
+        elif fit.windows == 1:
+            fitness = fitness_value(distance, energy, fit.gamma, config.num)
+        else:
+            fitness = worst_window_fitness([at_tick[b][k] for k in window_ticks],
+                                           [energy_at[b][k] for k in window_ticks],
+                                           fit.gamma, config.num)
         res = Evaluation(
-            fitness=fitness_value(distance, energy, fit.gamma, config.num) if valid
-            else INVALID_FITNESS,
+            fitness=fitness,
             distance=distance, energy=energy, valid=valid,
             reason=broken[b],
             distances={t: at_tick[b].get(k, math.nan) for t, k in time_ticks.items()},

@@ -143,3 +143,43 @@ def test_sinking_is_flagged(monkeypatch):
 def test_genome_must_fit_the_config():
     with pytest.raises(GenomeError, match="2 segments but the config has 4"):
         simulate(genomes(1, segments=2), CFG4)
+
+
+def test_worst_window_fitness():
+    from creepture_lab.fitness import worst_window_fitness
+
+    # parts gain 10, 10, 2 distance with no energy: 3 x the worst part
+    assert worst_window_fitness([10.0, 20.0, 22.0], [0.0, 0.0, 0.0], 0.01, 4) == 6.0
+    assert worst_window_fitness([10.0], [400.0], 0.01, 4) == 10.0 - 0.01 * 400 / 4
+
+
+def test_one_window_is_the_paper_and_windows_reward_keeping_going():
+    g = genomes(6, segments=2, seed=8)
+    base = CFG2.with_value("fitness.seconds", 30.0)
+    plain = simulate(g, base)
+    one = simulate(g, base.with_value("fitness.windows", 1))
+    three = simulate(g, base.with_value("fitness.windows", 3), times=(10.0, 20.0, 30.0))
+    assert [r.fitness for r in plain] == [r.fitness for r in one]
+    for r in three:
+        d = [r.distances[t] for t in (10.0, 20.0, 30.0)]
+        steps = [d[0], d[1] - d[0], d[2] - d[1]]
+        assert r.fitness <= 3 * min(steps) + 1e-9  # energy only lowers it
+        assert r.distance == d[2]
+
+
+def test_contact_feedback_off_by_default_and_with_zero_gain():
+    g = genomes(4, seed=6)
+    plain = [r.fitness for r in simulate(g, CFG4)]
+    zero = simulate(g, CFG4.with_overrides({"cpg.feedback": "contact", "cpg.feedback_gain": 0.0}))
+    fed = simulate(g, CFG4.with_overrides({"cpg.feedback": "contact", "cpg.feedback_gain": 1.0}))
+    assert [r.fitness for r in zero] == plain
+    assert [r.fitness for r in fed] != plain and all(r.valid for r in fed)
+
+
+def test_contacts_seen_at_rest():
+    c = build_creature(CFG4.body)
+    probe = simulation._Probe(c, "head")
+    assert probe.contacts(CFG4.body.radius) == [1.0] * 8
+    for b in c.bodies:
+        b.position = (b.position.x, b.position.y + 5.0)
+    assert probe.contacts(CFG4.body.radius) == [0.0] * 8

@@ -19,7 +19,8 @@ import numpy as np
 
 from .body import build_creature
 from .config import LabConfig
-from .evaluation import LocalEvaluator, ProcessEvaluator, worker_context
+from .evaluation import (Evaluator, LocalEvaluator, ProcessEvaluator, make_evaluator,
+                         worker_context)
 from .genome import Genome
 
 
@@ -51,7 +52,8 @@ def _floor_parallel(config: LabConfig, count: int, pool: ProcessPoolExecutor, wo
 
 
 def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 5,
-              seconds: float = 20.0, log: TextIO | None = None) -> dict[str, Any]:
+              seconds: float = 20.0, log: TextIO | None = None,
+              scheduler: str | None = None) -> dict[str, Any]:
     config = LabConfig().with_overrides({"body.segments": segments,
                                          "ga.population": max(population, 2),
                                          "ga.elites": 1, "fitness.seconds": seconds})
@@ -62,14 +64,20 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
         if log:
             print(msg, file=log, flush=True)
 
-    times: dict[str, list[float]] = {"one": [], "many": [], "floor": [], "floor_n": []}
+    times: dict[str, list[float]] = {"one": [], "many": [], "floor": [], "floor_n": [],
+                                     "dask": []}
+    evaluators: list[tuple[str, Evaluator]] = []
     with LocalEvaluator() as one, ProcessEvaluator(workers) as many, \
-            ProcessPoolExecutor(workers, mp_context=worker_context()) as floor_pool:
+            ProcessPoolExecutor(workers, mp_context=worker_context()) as floor_pool, \
+            (make_evaluator(workers, scheduler) if scheduler else LocalEvaluator()) as dask:
+        evaluators = [("one", one), ("many", many)] + ([("dask", dask)] if scheduler else [])
         many.evaluate(genomes[: 2 * workers], config)  # start and warm the pools
+        if scheduler:
+            dask.evaluate(genomes[: 2 * workers], config)
         list(floor_pool.map(_floor_seconds, [config] * workers, [1] * workers))
         reference = one.evaluate(genomes, config)
         for r in range(repeats):
-            for name, evaluator in (("one", one), ("many", many)):
+            for name, evaluator in evaluators:
                 start = time.perf_counter()
                 for _ in range(PASSES):
                     results = evaluator.evaluate(genomes, config)
@@ -90,5 +98,7 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
     return {"evals_per_s_1": e1, "evals_per_s_n": en, "workers": workers,
             "floor_evals_per_s": ef, "overhead_ratio": ef / e1, "speedup": en / e1,
             "floor_evals_per_s_n": population / floor_n_s, "floor_speedup": floor_s / floor_n_s,
+            **({"scheduler": scheduler, "evals_per_s_dask": population / statistics.median(
+                times["dask"])} if scheduler else {}),
             "segments": segments, "population": population, "seconds": seconds,
             "repeats": repeats, "passes": PASSES, "ms_per_eval_1": 1000 * one_s / population}

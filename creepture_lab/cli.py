@@ -143,7 +143,8 @@ def _bench(args: argparse.Namespace) -> int:
 
     report = run_bench(segments=args.segments, population=args.population,
                        workers=args.workers or os.cpu_count() or 1, repeats=args.repeats,
-                       seconds=args.seconds, log=None if args.json else sys.stderr)
+                       seconds=args.seconds, log=None if args.json else sys.stderr,
+                       scheduler=args.scheduler)
     if args.json:
         print(json.dumps(report))
     else:
@@ -151,7 +152,8 @@ def _bench(args: argparse.Namespace) -> int:
               f"{report['evals_per_s_n']:.1f} on {report['workers']} "
               f"(speedup {report['speedup']:.2f}); physics floor "
               f"{report['floor_evals_per_s']:.1f} evals/s "
-              f"(overhead ratio {report['overhead_ratio']:.3f})")
+              f"(overhead ratio {report['overhead_ratio']:.3f})"
+              + (f"; Dask {report['evals_per_s_dask']:.1f} evals/s" if args.scheduler else ""))
     return 0
 
 
@@ -159,7 +161,8 @@ def _serve(args: argparse.Namespace) -> int:
     from .lab.server import serve
 
     config = load_config(args.config)
-    return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers)
+    return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
+                 scheduler=args.scheduler)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -176,6 +179,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--generations", type=int)
     e.add_argument("--seed", type=int)
     e.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
+    e.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster: "
+                   "tcp://HOST:PORT, or 'local' for a LocalCluster (needs the [cluster] extra)")
     e.add_argument("--out", help="run directory to write")
     e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
     e.set_defaults(func=_evolve)
@@ -194,6 +199,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--repeats", type=_bounded("--repeats", 1, 100), default=5,
                    help="timed samples (medians reported)")
     b.add_argument("--seconds", type=_seconds, default=20.0, help="simulated seconds per eval")
+    b.add_argument("--scheduler", metavar="ADDRESS",
+                   help="also time a Dask cluster ('local': a LocalCluster) in the same run")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_bench)
 
@@ -203,6 +210,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--config")
     s.add_argument("--out", default="runs/lab", help="run directory (default: runs/lab)")
     s.add_argument("--workers", type=_workers)
+    s.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
     s.set_defaults(func=_serve)
     return p
 

@@ -1,0 +1,70 @@
+"""Evaluation on a Dask cluster (``--scheduler tcp://HOST:PORT``, or ``local`` for a
+LocalCluster on this machine). Optional: ``pip install 'creepture-lab[cluster]'``.
+
+The same chunks and the same worker task as the process pool, so the results are
+bit-identical to ``--workers N``. Dask reruns a task whose worker is lost (``retries``).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+
+from .config import LabConfig
+from .errors import ConfigError, RunError
+from .evaluation import Evaluator, Progress, chunk_slices, evaluate_packed, pack
+from .genome import Genome
+from .simulation import Evaluation
+
+RETRIES = 3
+
+
+class DaskEvaluator(Evaluator):
+    def __init__(self, scheduler: str, workers: int | None = None) -> None:
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError:
+            raise ConfigError("--scheduler needs Dask: pip install 'creepture-lab[cluster]'") \
+                from None
+        self._cluster = None
+        try:
+            if scheduler == "local":
+                self._cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
+                                             threads_per_worker=1, processes=True,
+                                             host="127.0.0.1", dashboard_address=None)
+                self._client = Client(self._cluster)
+            else:
+                self._client = Client(scheduler, timeout="20s")
+        except (OSError, TimeoutError) as exc:
+            self.close()
+            raise RunError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
+        self._scheduler = scheduler
+        self.workers = max(1, sum(self._client.nthreads().values()))
+
+    def describe(self) -> str:
+        return f"Dask at {self._scheduler} ({self.workers} worker threads)"
+
+    def evaluate(self, genomes: Sequence[Genome], config: LabConfig,
+                 progress: Progress | None = None) -> list[Evaluation]:
+        from dask.distributed import as_completed
+
+        self.workers = max(1, sum(self._client.nthreads().values()))  # the cluster may scale
+        parts = chunk_slices(len(genomes), self.workers)
+        futures = {self._client.submit(evaluate_packed, *pack(genomes[p]), config, pure=False,
+                                       retries=RETRIES): p for p in parts}
+        results: list[Evaluation | None] = [None] * len(genomes)
+        done = 0
+        for fut in as_completed(futures):
+            part = futures[fut]
+            results[part] = fut.result()
+            done += part.stop - part.start
+            if progress:
+                progress(done, len(genomes))
+        return results  # type: ignore[return-value]
+
+    def close(self) -> None:
+        client = getattr(self, "_client", None)
+        if client is not None:
+            client.close()
+        if self._cluster is not None:
+            self._cluster.close()

@@ -1,0 +1,74 @@
+"""Evaluation on a real Dask cluster on loopback: a scheduler and two workers, as separate
+processes started from the command line, must give what the process pool gives."""
+
+from __future__ import annotations
+
+import csv
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, run_cli
+
+pytest.importorskip("distributed")
+DASK = str(Path(sys.executable).parent / "dask")
+RUN = ["--segments", "2", "--population", "30", "--elites", "8", "--generations", "6",
+       "--seed", "5"]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def scheduler(tmp_path_factory):
+    port = free_port()
+    log = tmp_path_factory.mktemp("dask")
+    procs = [subprocess.Popen([DASK, "scheduler", "--host", "127.0.0.1", "--port", str(port),
+                               "--no-dashboard"], cwd=ROOT, stdout=subprocess.DEVNULL,
+                              stderr=open(log / "scheduler.log", "w"))]
+    address = f"tcp://127.0.0.1:{port}"
+    time.sleep(2)
+    for k in range(2):
+        procs.append(subprocess.Popen(
+            [DASK, "worker", address, "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
+             "--host", "127.0.0.1"], cwd=ROOT, stdout=subprocess.DEVNULL,
+            stderr=open(log / f"worker{k}.log", "w")))
+    from dask.distributed import Client
+
+    with Client(address, timeout="30s") as client:
+        client.wait_for_workers(2, timeout=60)
+    yield address
+    for p in reversed(procs):
+        p.terminate()
+    for p in procs:
+        p.wait(timeout=30)
+
+
+def fitness_columns(out: Path) -> list[list[str]]:
+    with open(out / "history.csv") as f:
+        return [row[:6] for row in csv.reader(f)]
+
+
+def test_evolve_on_a_dask_cluster_matches_the_process_pool(scheduler, tmp_path):
+    pool, dask = tmp_path / "pool", tmp_path / "dask"
+    a = run_cli("evolve", *RUN, "--workers", "2", "--out", pool)
+    b = run_cli("evolve", *RUN, "--scheduler", scheduler, "--out", dask)
+    assert a.returncode == 0, a.stderr
+    assert b.returncode == 0, b.stderr
+    assert "Dask at tcp://127.0.0.1" in b.stderr
+    assert fitness_columns(dask) == fitness_columns(pool)
+    assert (dask / "best.yaml").read_text() == (pool / "best.yaml").read_text()
+
+
+def test_unreachable_scheduler_is_one_line(tmp_path):
+    proc = run_cli("evolve", *RUN, "--scheduler", f"tcp://127.0.0.1:{free_port()}", "--out",
+                   tmp_path / "x", timeout=120)
+    assert proc.returncode == 2 and proc.stderr.startswith("error: cannot reach the Dask")
+    assert "Traceback" not in proc.stderr

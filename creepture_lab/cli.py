@@ -110,6 +110,21 @@ def _evolve(args: argparse.Namespace) -> int:
     return 0
 
 
+def _experiment(args: argparse.Namespace) -> int:
+    from .evaluation import make_evaluator
+    from .experiment import run_experiment
+
+    config = load_config(args.config, {"ga.population": args.population,
+                                       "ga.elites": args.elites,
+                                       "ga.generations": args.generations})
+    for s in args.segments:
+        config.with_value("body.segments", s)  # validate every segment count up front
+    with make_evaluator(args.workers, args.scheduler) as evaluator:
+        run_experiment(config, args.segments, args.runs, args.seed, evaluator, args.out)
+    print((Path(args.out) / "table3.md").read_text(), end="")
+    return 0
+
+
 def _replay(args: argparse.Namespace) -> int:
     from .simulation import simulate
 
@@ -184,6 +199,20 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--out", help="run directory to write")
     e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
     e.set_defaults(func=_evolve)
+
+    x = sub.add_parser("experiment", help="the paper's Table 3: several runs per segment count")
+    x.add_argument("--config", help="config YAML (defaults: the paper's values)")
+    x.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), nargs="+",
+                   default=[2, 3, 4, 5])
+    x.add_argument("--runs", type=_bounded("--runs", 1, 1000), default=3)
+    x.add_argument("--generations", type=int, default=150)
+    x.add_argument("--population", type=int, default=100)
+    x.add_argument("--elites", type=int)
+    x.add_argument("--seed", type=_bounded("--seed", 0, 2**63 - 1), default=0)
+    x.add_argument("--workers", type=_workers)
+    x.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    x.add_argument("--out", required=True, help="experiment directory (resumable)")
+    x.set_defaults(func=_experiment)
 
     r = sub.add_parser("replay", help="re-simulate a saved genome under its own config")
     r.add_argument("genome", help="genome YAML (e.g. a run's best.yaml)")

@@ -1,0 +1,161 @@
+"""The paper's experiment (section 2.4, Table 3): for each segment count, several independent
+GA runs; each run's best replayed for 60 s, its distance taken at 20, 40 and 60 s; averaged.
+
+Layout under the output directory:
+
+    segments-S/run-R/     one run directory each (config, history, best, checkpoint)
+    segments-S/run-R/replay.json   the best's distances at 20/40/60 s: written last, so its
+                          presence means the run is finished and is never redone
+    runs.csv              one row per run (seed, distances, fitness)
+    table3.csv, table3.md, table3.png   the means and spreads beside the paper's Table 3
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import statistics
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, TextIO
+
+import numpy as np
+
+from .config import LabConfig
+from .evaluation import Evaluator
+from .genome import SavedGenome
+from .progress import ProgressBar
+from .run import Evolution
+from .simulation import simulate
+from .yamlio import write_atomic
+
+PAPER_TABLE3 = {2: (58, 122, 185), 3: (53, 110, 138), 4: (37, 71, 119), 5: (37, 58, 61)}
+TIMES = (20.0, 40.0, 60.0)
+
+
+def run_seed(base: int, segments: int, run: int) -> int:
+    """An independent seed per (segments, run), derived from the experiment's seed."""
+    return int(np.random.SeedSequence([base, segments, run]).generate_state(1, np.uint64)[0]
+               >> np.uint64(1))
+
+
+def replay_distances(best_yaml: str) -> dict[str, Any]:
+    saved = SavedGenome.from_yaml(best_yaml)
+    r = simulate([saved.genome], saved.config, times=TIMES)[0]
+    return {"fitness": r.fitness, "valid": r.valid,
+            "distance": {f"{t:g}": r.distances[t] for t in TIMES}}
+
+
+def run_experiment(config: LabConfig, segments: Sequence[int], runs: int, seed: int,
+                   evaluator: Evaluator, out: str | Path,
+                   log: TextIO = sys.stderr) -> list[dict[str, Any]]:
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "experiment.json", json.dumps(
+        {"segments": list(segments), "runs": runs, "seed": seed,
+         "config": config.to_dict()}, indent=2))
+    rows = []
+    for s in segments:
+        for r in range(1, runs + 1):
+            rows.append(_one_run(config, s, r, run_seed(seed, s, r), evaluator,
+                                 out / f"segments-{s}" / f"run-{r}", log))
+    write_tables(rows, out)
+    return rows
+
+
+def _one_run(config: LabConfig, segments: int, run: int, seed: int, evaluator: Evaluator,
+             path: Path, log: TextIO) -> dict[str, Any]:
+    done = path / "replay.json"
+    label = f"{segments} segments, run {run} (seed {seed})"
+    if done.exists():
+        print(f"{label}: done earlier", file=log)
+        return json.loads(done.read_text())
+    cfg = config.with_overrides({"body.segments": segments, "ga.seed": seed})
+    if (path / "checkpoint.npz").exists():
+        ev = Evolution.resume(path, evaluator)
+        print(f"{label}: resuming at generation {ev.generation}", file=log)
+    else:
+        ev = Evolution(cfg, evaluator, path)
+        print(f"{label}: starting", file=log)
+    bar = ProgressBar(ev.config.ga.generations, log)
+    while not ev.finished:
+        bar.begin(ev.generation + 1)
+        before = ev.evaluations
+        stats = ev.step(bar.update)
+        if log.isatty() or stats.generation % 10 == 0 or ev.finished:
+            bar.end(stats, ev.evaluations - before)
+    row = {"segments": segments, "run": run, "seed": seed,
+           **replay_distances((path / "best.yaml").read_text())}
+    write_atomic(done, json.dumps(row, indent=2))
+    d = row["distance"]
+    print(f"{label}: best replayed: {d['20']:.1f} / {d['40']:.1f} / {d['60']:.1f} at "
+          "20 / 40 / 60 s", file=log)
+    return row
+
+
+def _spread(values: list[float]) -> tuple[float, float]:
+    return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0
+
+
+def write_tables(rows: list[dict[str, Any]], out: Path) -> None:
+    """runs.csv, table3.csv, table3.md and (with matplotlib) table3.png."""
+    runs = io.StringIO()
+    w = csv.writer(runs)
+    w.writerow(["segments", "run", "seed", "fitness", "d20", "d40", "d60"])
+    for r in rows:
+        w.writerow([r["segments"], r["run"], r["seed"], repr(r["fitness"]),
+                    *(repr(r["distance"][k]) for k in ("20", "40", "60"))])
+    write_atomic(out / "runs.csv", runs.getvalue())
+
+    table = io.StringIO()
+    w = csv.writer(table)
+    w.writerow(["segments", "runs", "d20_mean", "d20_sd", "d40_mean", "d40_sd", "d60_mean",
+                "d60_sd", "paper_d20", "paper_d40", "paper_d60"])
+    md = ["| segments | runs | 20 s | 40 s | 60 s | paper 20 s | paper 40 s | paper 60 s |",
+          "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    summary = {}
+    for s in sorted({r["segments"] for r in rows}):
+        mine = [r for r in rows if r["segments"] == s]
+        stats = [_spread([r["distance"][k] for r in mine]) for k in ("20", "40", "60")]
+        paper = PAPER_TABLE3.get(s, ("", "", ""))
+        summary[s] = stats
+        w.writerow([s, len(mine), *(f"{v:.6g}" for st in stats for v in st), *paper])
+        md.append(f"| {s} | {len(mine)} | " + " | ".join(f"{m:.1f} ± {sd:.1f}" for m, sd in stats)
+                  + " | " + " | ".join(str(p) if p != "" else "–" for p in paper) + " |")
+    write_atomic(out / "table3.csv", table.getvalue())
+    write_atomic(out / "table3.md", "Distance of each run's best (mean ± sd over runs) beside "
+                 "the paper's Table 3.\n\n" + "\n".join(md) + "\n")
+    _plot(summary, out / "table3.png")
+
+
+def _plot(summary: dict[int, list[tuple[float, float]]], path: Path) -> None:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return  # the tables carry the numbers; the plot needs the [plot] extra
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
+    for k, (s, stats) in enumerate(sorted(summary.items())):
+        colour = f"C{k}"
+        means = [m for m, _ in stats]
+        sds = [sd for _, sd in stats]
+        ax.errorbar(TIMES, means, yerr=sds, color=colour, marker="o", capsize=3,
+                    label=f"{s} segments")
+        if s in PAPER_TABLE3:
+            ax.plot(TIMES, PAPER_TABLE3[s], color=colour, marker="x", linestyle=":",
+                    markersize=9)
+    ax.plot([], [], "kx:", label="paper (Table 3)")
+    ax.set_xlabel("simulated time (s)")
+    ax.set_ylabel("distance travelled")
+    ax.set_xticks(TIMES)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    write_atomic(path, buf.getvalue())

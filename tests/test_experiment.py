@@ -1,0 +1,46 @@
+"""The paper's experiment at a tiny size: table structure, replay agreement, resume."""
+
+import csv
+import json
+
+from conftest import run_cli
+from creepture_lab.experiment import PAPER_TABLE3, run_seed
+
+ARGS = ["experiment", "--segments", "2", "--runs", "1", "--generations", "3",
+        "--population", "10", "--elites", "3", "--seed", "9", "--workers", "1"]
+
+
+def test_tiny_experiment_tables_match_replay_and_resume(tmp_path):
+    out = tmp_path / "exp"
+    proc = run_cli(*ARGS, "--out", out)
+    assert proc.returncode == 0, proc.stderr
+    assert "| 2 | 1 |" in proc.stdout and "| 58 | 122 | 185 |" in proc.stdout
+
+    with open(out / "table3.csv") as f:
+        table = list(csv.DictReader(f))
+    assert [r["segments"] for r in table] == ["2"]
+    assert list(table[0]) == ["segments", "runs", "d20_mean", "d20_sd", "d40_mean", "d40_sd",
+                              "d60_mean", "d60_sd", "paper_d20", "paper_d40", "paper_d60"]
+    assert (table[0]["paper_d20"], table[0]["paper_d60"]) == ("58", "185")
+    with open(out / "runs.csv") as f:
+        runs = list(csv.DictReader(f))
+    assert len(runs) == 1 and int(runs[0]["seed"]) == run_seed(9, 2, 1)
+
+    best = out / "segments-2" / "run-1" / "best.yaml"
+    replay = json.loads(run_cli("replay", best, "--json").stdout)
+    for t in ("20", "40", "60"):
+        assert float(runs[0][f"d{t}"]) == replay["distance"][t]
+        assert float(table[0][f"d{t}_mean"]) == float(f"{replay['distance'][t]:.6g}")
+    assert (out / "table3.md").read_text().count("|") > 10
+    assert (out / "table3.png").read_bytes()[:4] == b"\x89PNG"
+
+    done = out / "segments-2" / "run-1" / "replay.json"
+    stamp = done.stat().st_mtime_ns
+    again = run_cli(*ARGS, "--out", out)
+    assert again.returncode == 0 and "done earlier" in again.stderr
+    assert done.stat().st_mtime_ns == stamp  # a finished run is not redone
+
+
+def test_seeds_are_distinct_and_stable():
+    seeds = {run_seed(2014, s, r) for s in PAPER_TABLE3 for r in (1, 2, 3)}
+    assert len(seeds) == 12 and run_seed(2014, 2, 1) == run_seed(2014, 2, 1)

@@ -9,7 +9,7 @@ import logging
 import math
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -28,17 +28,7 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def _workers(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--workers must be an integer; got {text!r}") from None
-    if not 1 <= n <= MAX_WORKERS:
-        raise argparse.ArgumentTypeError(f"--workers must be in [1, {MAX_WORKERS}]; got {n}")
-    return n
-
-
-def _bounded(name: str, lo: int, hi: int):
+def _bounded(name: str, lo: int, hi: int) -> Callable[[str], int]:
     """An argparse type: an integer in [lo, hi], refused before anything is allocated."""
     def parse(text: str) -> int:
         try:
@@ -50,6 +40,9 @@ def _bounded(name: str, lo: int, hi: int):
             raise argparse.ArgumentTypeError(f"{name} must be in [{lo}, {hi}]; got {n}")
         return n
     return parse
+
+
+_workers = _bounded("--workers", 1, MAX_WORKERS)
 
 
 def _seconds(text: str) -> float:

@@ -197,9 +197,11 @@ class LabEngine:
     def _apply_config(self) -> None:
         with self._lock:
             config = self._config
-            if config != self.evolution.config:
+            changed = config != self.evolution.config
+            if changed:
                 self.evolution.set_config(config)
-        self._emit("config", config)
+        if changed:
+            self._emit("config", config)
 
     def _do_reset(self, seed: int | None) -> None:
         with self._lock:

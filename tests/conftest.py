@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import socket
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -29,3 +31,20 @@ def assert_clean_error(proc: subprocess.CompletedProcess[str], *fragments: str) 
 @pytest.fixture
 def cli():
     return run_cli
+
+
+def wait_until(predicate, timeout: float = 60.0, every: float = 0.05, what: str = "condition"):
+    """Poll ``predicate`` until it returns something true (returned), or fail."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(every)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]

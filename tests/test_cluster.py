@@ -4,15 +4,14 @@ processes started from the command line, must give what the process pool gives."
 from __future__ import annotations
 
 import csv
-import socket
 import subprocess
 import sys
 import time
 from pathlib import Path
 
 import pytest
+from conftest import ROOT, free_port, run_cli
 
-from conftest import ROOT, run_cli
 
 pytest.importorskip("distributed")
 DASK = str(Path(sys.executable).parent / "dask")
@@ -20,10 +19,6 @@ RUN = ["--segments", "2", "--population", "30", "--elites", "8", "--generations"
        "--seed", "5"]
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.fixture(scope="module")

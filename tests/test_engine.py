@@ -8,18 +8,12 @@ from creepture_lab.config import LabConfig
 from creepture_lab.engine import LabEngine
 from creepture_lab.errors import ConfigError
 from creepture_lab.evaluation import LocalEvaluator
+from conftest import wait_until
 
 SMALL = LabConfig().with_overrides({"body.segments": 1, "ga.population": 6, "ga.elites": 2,
                                     "ga.generations": 50, "fitness.seconds": 2.0})
 
 
-def wait_for(predicate, timeout=30.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return
-        time.sleep(0.02)
-    raise AssertionError("timed out")
 
 
 @pytest.fixture
@@ -35,7 +29,7 @@ def engine(tmp_path):
 
 def test_step_runs_exactly_one_generation(engine):
     engine.step()
-    wait_for(lambda: engine.status.generation == 1 and engine.status.state == "paused")
+    wait_until(lambda: engine.status.generation == 1 and engine.status.state == "paused")
     time.sleep(0.3)
     assert engine.status.generation == 1
     assert "generation" in engine.events and "best" in engine.events
@@ -43,24 +37,24 @@ def test_step_runs_exactly_one_generation(engine):
 
 def test_start_pause_resume(engine):
     engine.start()
-    wait_for(lambda: engine.status.generation >= 3)
+    wait_until(lambda: engine.status.generation >= 3)
     engine.pause()
-    wait_for(lambda: engine.status.state == "paused")
+    wait_until(lambda: engine.status.state == "paused")
     g = engine.status.generation
     time.sleep(0.5)
     assert engine.status.generation == g
     engine.resume()
-    wait_for(lambda: engine.status.generation > g)
+    wait_until(lambda: engine.status.generation > g)
 
 
 def test_proposals_apply_next_generation_and_bad_ones_are_refused(engine, tmp_path):
     engine.step()
-    wait_for(lambda: engine.status.generation == 1)
+    wait_until(lambda: engine.status.generation == 1)
     engine.propose("cpg.beta", 4.0)
     with pytest.raises(ConfigError, match="ga.elites"):
         engine.propose("ga.elites", 6)
     engine.step()
-    wait_for(lambda: engine.status.generation == 2)
+    wait_until(lambda: engine.status.generation == 2)
     assert engine.evolution.config.cpg.beta == 4.0
     assert "beta: 4.0" in (tmp_path / "run-001" / "config.yaml").read_text()
     assert engine.evolution.ga.generation == 2
@@ -68,14 +62,14 @@ def test_proposals_apply_next_generation_and_bad_ones_are_refused(engine, tmp_pa
 
 def test_segments_wait_for_reset_in_a_new_run_directory(engine, tmp_path):
     engine.step()
-    wait_for(lambda: engine.status.generation == 1)
+    wait_until(lambda: engine.status.generation == 1)
     engine.propose("body.segments", 2)
     assert engine.status.pending == {"body.segments": 2}
     engine.step()
-    wait_for(lambda: engine.status.generation == 2)
+    wait_until(lambda: engine.status.generation == 2)
     assert engine.evolution.config.body.segments == 1
     engine.reset()
-    wait_for(lambda: engine.status.run.endswith("run-002"))
+    wait_until(lambda: engine.status.run.endswith("run-002"))
     assert engine.evolution.config.body.segments == 2 and engine.status.generation == 0
     assert (tmp_path / "run-001" / "best.yaml").exists()  # the first run is kept
 
@@ -85,7 +79,7 @@ def test_a_restarted_lab_continues_the_newest_run(tmp_path):
     first.start_thread()
     for _ in range(3):
         first.step()
-    wait_for(lambda: first.status.generation == 3)
+    wait_until(lambda: first.status.generation == 3)
     first.shutdown()
     again = LabEngine(SMALL, LocalEvaluator(), tmp_path)
     assert again.resumed and again.evolution.generation == 3

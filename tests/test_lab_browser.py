@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import ROOT, free_port, run_cli, wait_until
 
-from conftest import ROOT, run_cli
 
 CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
@@ -35,14 +35,6 @@ playwright_api = pytest.importorskip("playwright.sync_api")
 Image = pytest.importorskip("PIL.Image")
 
 
-def wait_until(predicate, timeout=60.0, every=0.1, what="condition"):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(every)
-    raise AssertionError(f"timed out waiting for {what}")
 
 
 def beam_pixels(png: bytes) -> int:
@@ -63,18 +55,12 @@ def lab(tmp_path_factory):
     from creepture_lab.lab.server import LabServer
 
     out = tmp_path_factory.mktemp("lab")
-    server = LabServer(LabConfig(), host="127.0.0.1", port=0 or _free_port(), out=out,
+    server = LabServer(LabConfig(), host="127.0.0.1", port=free_port(), out=out,
                        workers=2)
     yield server
     server.close()
 
 
-def _free_port() -> int:
-    import socket
-
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.fixture(scope="module")

@@ -16,14 +16,11 @@ from websockets.sync.client import connect
 
 from creepture_lab.config import LabConfig
 from creepture_lab.lab.server import LabServer
+from conftest import free_port, wait_until
 
 PROTOCOL = f"viser-v{viser.__version__}"
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class RawClient:
@@ -95,13 +92,6 @@ def lab(tmp_path_factory):
     server.close()
 
 
-def wait_for(predicate, timeout=30.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return
-        time.sleep(0.05)
-    raise AssertionError("timed out")
 
 
 HOSTILE = [
@@ -116,9 +106,9 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
     client = RawClient(lab.url)
     client.keep = True
     try:
-        wait_for(lambda: client.messages >= 1)  # the page's initial state
+        wait_until(lambda: client.messages >= 1)  # the page's initial state
         client.register()
-        wait_for(lambda: len(lab.server.get_clients()) >= 1)
+        wait_until(lambda: len(lab.server.get_clients()) >= 1)
         before = lab.engine.pending_config()
         for key, value in HOSTILE:
             handle = lab.lab.settings.handles[key]
@@ -150,12 +140,12 @@ def evals_per_second(lab, seconds: float) -> float:
 
 def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab):
     lab.engine.start()
-    wait_for(lambda: lab.engine.status.generation >= 2, 60)
+    wait_until(lambda: lab.engine.status.generation >= 2, 60)
     window = 8.0
     quiet = [evals_per_second(lab, window)]
     clients = [RawClient(lab.url) for _ in range(20)]
     try:
-        wait_for(lambda: all(c.messages > 5 for c in clients), 30)
+        wait_until(lambda: all(c.messages > 5 for c in clients), 30)
         loaded = [evals_per_second(lab, window)]
         # half of them vanish while a 3 MB download is being sent to everyone
         lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))

@@ -55,6 +55,11 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("fitness.distance", "distance", "dropdown"),
         Control("fitness.energy", "energy", "dropdown"),
     )),
+    ("Beyond the paper", (
+        Control("cpg.feedback", "contact feedback", "dropdown"),
+        Control("cpg.feedback_gain", "feedback gain", "slider", 0.0, 5.0, 0.05),
+        Control("fitness.windows", "fitness windows", "number", 1, 12, 1),
+    )),
     ("Body and world", (
         Control("body.segments", "segments", "slider", 1, 12, 1),
         Control("body.motor_torque", "motor torque", "slider", 0.0, 5000.0, 10.0),

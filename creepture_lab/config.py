@@ -44,7 +44,7 @@ class CPGConfig:
     m2: float = _num(700.0, 0.0, 10_000.0, "output gain m2 of the flexor y2 (eq. 5)")
     feedback: str = _choice("none", ("none", "contact"),
                             "ground-contact feedback into the CPGs (beyond the paper)")
-    feedback_gain: float = _num(1.0, 0.0, 10.0, "gain k of the contact feedback")
+    feedback_gain: float = _num(0.1, 0.0, 10.0, "gain k of the contact feedback")
 
 
 @dataclass(frozen=True)

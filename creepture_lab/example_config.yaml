@@ -12,7 +12,8 @@ cpg:                    # Table 1: Matsuoka CPG constants (one CPG per joint)
   m2: 700.0             # output gain of y2
   feedback: none        # none (the paper) or contact: ground contact of each joint's circle
                         # feeds its CPG, +k into the extensor and -k into the flexor
-  feedback_gain: 1.0    # k, the contact feedback's gain
+  feedback_gain: 0.1    # k, the contact feedback's gain (a lone CPG stops oscillating
+                        # under steady contact for k above about 0.3)
 
 ga:                     # Table 2: the genetic algorithm
   population: 100       # individuals per generation

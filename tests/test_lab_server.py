@@ -131,28 +131,34 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
         client.close()
 
 
-def evals_per_second(lab, seconds: float) -> float:
-    ev = lab.engine
-    start_n, start_t = ev.evolution.evaluations, time.monotonic()
+def generation_rates(lab, seconds: float) -> list[float]:
+    """Evaluations/s of each generation that ran within the next ``seconds`` (its own
+    evaluations over its own time: no quantisation at the window's edges)."""
+    start = len(lab.engine.evolution.history)
     time.sleep(seconds)
-    return (ev.evolution.evaluations - start_n) / (time.monotonic() - start_t)
+    rows = lab.engine.evolution.history[max(start, 1):]
+    before = lab.engine.evolution.history[max(start, 1) - 1:-1]
+    rates = [(r.evaluations - p.evaluations) / max(r.wall_seconds - p.wall_seconds, 1e-6)
+             for p, r in zip(before, rows)]
+    assert len(rates) >= 3, "too few generations in the window"
+    return rates
 
 
 def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab):
     lab.engine.start()
     wait_until(lambda: lab.engine.status.generation >= 2, 60)
     window = 8.0
-    quiet = [evals_per_second(lab, window)]
+    quiet = generation_rates(lab, window)
     clients = [RawClient(lab.url) for _ in range(20)]
     try:
         wait_until(lambda: all(c.messages > 5 for c in clients), 30)
-        loaded = [evals_per_second(lab, window)]
+        loaded = generation_rates(lab, window)
         # half of them vanish while a 3 MB download is being sent to everyone
         lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
         for c in clients[:10]:
             c.vanish()
         counts = [c.messages for c in clients[10:]]
-        loaded.append(evals_per_second(lab, window))
+        loaded += generation_rates(lab, window)
         now = time.monotonic()
         for c, before in zip(clients[10:], counts):
             assert c.messages > before + 50, "a client stopped receiving updates"
@@ -161,11 +167,12 @@ def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab):
     finally:
         for c in clients:
             c.close()
-    quiet.append(evals_per_second(lab, window))
+    quiet += generation_rates(lab, window)
     lab.engine.pause()
-    baseline, under_load = statistics.mean(quiet), statistics.mean(loaded)
-    record = {"evals_per_s_without_clients": quiet, "evals_per_s_with_20_clients": loaded,
-              "drop": 1 - under_load / baseline}
+    # medians over all generations of each condition: this machine's timings jitter
+    baseline, under_load = statistics.median(quiet), statistics.median(loaded)
+    record = {"evals_per_s_without_clients": baseline, "evals_per_s_with_20_clients": under_load,
+              "generations": [len(quiet), len(loaded)], "drop": 1 - under_load / baseline}
     print(record)
     from pathlib import Path
     import json

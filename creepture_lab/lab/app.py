@@ -77,8 +77,8 @@ class Lab:
         with tabs.add_tab("Files", viser.Icon.FILES):
             self._build_files(gui)
 
-        self.scene = CreatureScene(server.scene, config.body)
-        self.playback = Playback(self.scene, self._on_tick)
+        self.scene = CreatureScene(server.scene, config.body, atomic=server.atomic)
+        self.playback = Playback(self.scene, self._on_tick, self._connections)
         engine.subscribe(self._on_event)
         self._show_history(engine.snapshot()["history"])
         self._on_status(engine.status)
@@ -392,6 +392,13 @@ class Lab:
                                         auto_close_seconds=None if loading else 6.0,
                                         color="green" if ok else ("blue" if loading else "red"))
         return handle
+
+    def _connections(self) -> int:
+        """Open WebSocket connections, registered as clients or not (viser keeps them in
+        its websocket server; fall back to the registered clients)."""
+        states = getattr(getattr(self.server, "_websock_server", None), "_client_state_from_id",
+                         None)
+        return len(states) if isinstance(states, dict) else len(self.server.get_clients())
 
     def close(self) -> None:
         self.playback.stop()

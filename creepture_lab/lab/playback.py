@@ -19,7 +19,9 @@ from ..genome import Genome
 from ..simulation import simulate
 from .scene import CreatureScene
 
-FPS = 40  # playback frames per wall-clock second (the target is at least 30)
+FPS = 40       # playback frames per wall-clock second with a few viewers
+CROWDED = 4    # with more connections than this, every frame costs each of them: 30 fps
+CROWDED_FPS = 30
 
 
 @dataclass(frozen=True)
@@ -60,8 +62,10 @@ def record(genomes: Sequence[Genome], config: LabConfig, seconds: float,
 class Playback:
     """The clock: play/pause, speed, scrubbing, follow; runs in its own thread."""
 
-    def __init__(self, scene: CreatureScene, on_tick: Callable[[float, Recording], None]) -> None:
+    def __init__(self, scene: CreatureScene, on_tick: Callable[[float, Recording], None],
+                 viewers: Callable[[], int] = lambda: 1) -> None:
         self.scene = scene
+        self.viewers = viewers
         self.on_tick = on_tick
         self.recording: Recording | None = None
         self.playing = True
@@ -103,9 +107,9 @@ class Playback:
         self.on_tick(t, rec)
 
     def _loop(self) -> None:
-        period = 1.0 / FPS
         last = deadline = time.perf_counter()
         while not self._stop.is_set():
+            period = 1.0 / (CROWDED_FPS if self.viewers() > CROWDED else FPS)
             now = time.perf_counter()
             wall, last = now - last, now
             if self.playing and self.recording is not None:

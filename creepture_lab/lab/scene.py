@@ -3,14 +3,17 @@ with a mark every 10 units and a start line.
 
 2D (x, y) maps to 3D (x, lane, y) with +z up; a body's 2D angle theta becomes a rotation of
 -theta about the 3D y axis. All beams of all shown creatures are one batched mesh, all circles
-another, so a frame of playback is two node updates whatever the number of creatures.
+another, so a frame of playback is a few node updates whatever the number of creatures.
 Everything hangs under ``/world``, which slides along x to keep the camera on the creature.
 Works on any viser scene: the live server's, or a private one used to export HTML.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from contextlib import nullcontext
 from dataclasses import dataclass
+from typing import ContextManager
 
 import numpy as np
 import viser
@@ -86,8 +89,10 @@ class Layout:
 class CreatureScene:
     """The ground, the marks and the creatures of one scene."""
 
-    def __init__(self, scene: viser.SceneApi, body: BodyConfig, lanes: int = 1) -> None:
+    def __init__(self, scene: viser.SceneApi, body: BodyConfig, lanes: int = 1,
+                 atomic: Callable[[], ContextManager[None]] = nullcontext) -> None:
         self.scene = scene
+        self._atomic = atomic  # one frame, one message window per client
         self.world = scene.add_frame("/world", show_axes=False)
         self._ground(lanes)
         self.body, self.lanes = body, 0
@@ -120,7 +125,9 @@ class CreatureScene:
         colours = np.array([BEAM_COLOURS[k % len(BEAM_COLOURS)] for k in range(lanes)
                             for _ in range(body.segments)], dtype=np.uint8)
         bv, bf = box_mesh(body.beam_width, BEAM_DEPTH, body.beam_height)
-        cv, cf = cylinder_mesh(body.radius, CIRCLE_DEPTH)
+        # A flat-shaded 9-sided prism: its facets make each circle's rotation visible
+        # without a second mesh (one node update less per frame, for every client).
+        cv, cf = cylinder_mesh(body.radius, CIRCLE_DEPTH, sides=9)
         self.beams = self.scene.add_batched_meshes_simple(
             "/world/creatures/beams", bv, bf, batched_wxyzs=np.tile([1.0, 0, 0, 0], (n_beams, 1)),
             batched_positions=np.zeros((n_beams, 3)), batched_colors=colours, flat_shading=True,
@@ -129,14 +136,7 @@ class CreatureScene:
             "/world/creatures/circles", cv, cf,
             batched_wxyzs=np.tile([1.0, 0, 0, 0], (n_circles, 1)),
             batched_positions=np.zeros((n_circles, 3)), batched_colors=CIRCLE_COLOUR,
-            side="double")
-        # A spoke on each circle makes its rotation visible.
-        sv, sf = box_mesh(body.radius * 1.6, CIRCLE_DEPTH + 0.1, 0.35)
-        self.spokes = self.scene.add_batched_meshes_simple(
-            "/world/creatures/spokes", sv, sf,
-            batched_wxyzs=np.tile([1.0, 0, 0, 0], (n_circles, 1)),
-            batched_positions=np.zeros((n_circles, 3)), batched_colors=(235, 235, 235),
-            side="double")
+            flat_shading=True, side="double")
 
     def pose(self, frames: np.ndarray, follow: bool = True) -> float:
         """Show one frame per lane: ``frames`` (lanes, bodies, 3) of x, y, angle. Returns
@@ -154,11 +154,11 @@ class CreatureScene:
         cpos = np.stack([cx, np.broadcast_to(lane_y, cx.shape), cy], -1).reshape(-1, 3)
         bq = y_rotations(beams[..., 2]).reshape(-1, 4)
         cq = y_rotations(angle).reshape(-1, 4)
-        self.beams.batched_positions, self.beams.batched_wxyzs = bpos, bq
-        self.circles.batched_positions, self.circles.batched_wxyzs = cpos, cq
-        self.spokes.batched_positions, self.spokes.batched_wxyzs = cpos, cq
         x = float(frames[0, :, 0].mean())
-        self.world.position = (-x if follow else 0.0, 0.0, 0.0)
+        with self._atomic():
+            self.beams.batched_positions, self.beams.batched_wxyzs = bpos, bq
+            self.circles.batched_positions, self.circles.batched_wxyzs = cpos, cq
+            self.world.position = (-x if follow else 0.0, 0.0, 0.0)
         return x
 
 

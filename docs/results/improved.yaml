@@ -3,7 +3,7 @@
 # Everything else is the paper's.
 cpg:
   feedback: contact
-  feedback_gain: 1.0
+  feedback_gain: 0.1
 fitness:
   seconds: 60.0
   windows: 3

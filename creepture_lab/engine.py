@@ -149,12 +149,16 @@ class LabEngine:
                 else self._config
 
     def snapshot(self) -> dict[str, Any]:
-        """History, best genome YAML and the config of the current run, consistently."""
+        """History, best genome and the config of the current run, consistently."""
         with self._lock:
             ev = self.evolution
-            return {"history": list(ev.history), "best_yaml": ev.best_yaml(),
-                    "config": ev.config, "run": ev.out,
+            return {"history": list(ev.history), "config": ev.config, "run": ev.out,
                     "best": None if ev.best is None else (ev.best.genome, ev.best_config)}
+
+    def best_yaml(self) -> str | None:
+        """The best genome file of the current run (serialised only when asked for)."""
+        with self._lock:
+            return self.evolution.best_yaml()
 
     # --- the engine thread -------------------------------------------------------------
     def _loop(self) -> None:

@@ -313,7 +313,7 @@ class Lab:
             client.send_file_download(name, content, save_immediately=True)
 
     def _dl_genome(self, event: viser.GuiEvent) -> None:
-        text = self.engine.snapshot()["best_yaml"]
+        text = self.engine.best_yaml()
         if text is None:
             self._notify(event.client, "No genome yet", "Run at least one generation first.")
             return

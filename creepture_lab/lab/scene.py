@@ -18,7 +18,6 @@ from typing import ContextManager
 import numpy as np
 import viser
 
-from ..body import geometry
 from ..config import BodyConfig
 
 LANE_WIDTH = 8.0
@@ -161,8 +160,3 @@ class CreatureScene:
             self.world.position = (-x if follow else 0.0, 0.0, 0.0)
         return x
 
-
-def creature_extent(body: BodyConfig) -> float:
-    """Length of the creature from tail circle to head circle."""
-    d, pitch, _ = geometry(body)
-    return (body.segments - 1) * pitch + 2 * d + 2 * body.radius

@@ -111,13 +111,19 @@ def number_box(page, label):
 
 
 def chart_png(page, title):
-    """A screenshot of the chart with this title (retried: a chart is redrawn as it grows)."""
-    for _ in range(20):
-        box = page.locator(".uplot").filter(has_text=title).first.bounding_box()
-        if box and box["width"] > 50:
-            return page.screenshot(clip=box)
-        page.wait_for_timeout(200)
-    raise AssertionError(f"could not capture the chart {title!r}")
+    """A screenshot of the chart with this title. Retried for up to 20 s: a chart is rebuilt
+    as it grows, and with both cores evolving the browser can be slow to lay it out again."""
+    end = time.monotonic() + 20
+    while time.monotonic() < end:
+        try:
+            box = page.locator(".uplot").filter(has_text=title).first.bounding_box(timeout=2000)
+            if box and box["width"] > 50 and box["height"] > 50:
+                return page.screenshot(clip=box)
+        except playwright_api.Error:
+            pass  # detached while being rebuilt
+        page.wait_for_timeout(250)
+    page.screenshot(path=ARTIFACTS / "missing-chart.png")
+    raise AssertionError(f"could not capture the chart {title!r} (see missing-chart.png)")
 
 
 def test_page_loads_and_connects(page, lab):

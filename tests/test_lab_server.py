@@ -3,10 +3,14 @@
 
 from __future__ import annotations
 
+import json
 import socket
 import statistics
+import subprocess
+import sys
 import threading
 import time
+from pathlib import Path
 
 import msgspec
 import pytest
@@ -144,38 +148,67 @@ def generation_rates(lab, seconds: float) -> list[float]:
     return rates
 
 
-def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab):
+class Swarm:
+    """``clients`` raw WebSocket clients in their own process (tests/swarm.py)."""
+
+    def __init__(self, url: str, clients: int, status: Path) -> None:
+        self.status = status
+        self.proc = subprocess.Popen(
+            [sys.executable, str(Path(__file__).with_name("swarm.py")),
+             url.replace("http", "ws"), str(clients), str(status)],
+            stdin=subprocess.PIPE, text=True)
+
+    def read(self) -> dict:
+        try:
+            return json.loads(self.status.read_text())
+        except (FileNotFoundError, json.JSONDecodeError):
+            return {"connected": 0, "counts": [], "ages": [], "errors": []}
+
+    def vanish(self, k: int) -> None:
+        self.proc.stdin.write(f"vanish {k}\n")
+        self.proc.stdin.flush()
+
+    def close(self) -> None:
+        self.proc.stdin.close()
+        try:
+            self.proc.wait(10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+
+
+def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab, tmp_path):
     lab.engine.start()
     wait_until(lambda: lab.engine.status.generation >= 2, 60)
     window = 8.0
     quiet = generation_rates(lab, window)
-    clients = [RawClient(lab.url) for _ in range(20)]
+    swarm = Swarm(lab.url, 20, tmp_path / "swarm.json")
     try:
-        wait_until(lambda: all(c.messages > 5 for c in clients), 30)
+        wait_until(lambda: min(swarm.read()["counts"] or [0]) > 5, 30, what="20 clients")
+        assert lab.lab._connections() == 20
+        frames, t0 = lab.lab.playback.frames_shown, time.monotonic()
         loaded = generation_rates(lab, window)
+        crowded_fps = (lab.lab.playback.frames_shown - frames) / (time.monotonic() - t0)
         # half of them vanish while a 3 MB download is being sent to everyone
         lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
-        for c in clients[:10]:
-            c.vanish()
-        counts = [c.messages for c in clients[10:]]
+        swarm.vanish(10)
+        counts = swarm.read()["counts"][10:]
         loaded += generation_rates(lab, window)
-        now = time.monotonic()
-        for c, before in zip(clients[10:], counts):
-            assert c.messages > before + 50, "a client stopped receiving updates"
-            assert now - c.last < 2.0
+        state = swarm.read()
+        for count, before, age in zip(state["counts"][10:], counts, state["ages"][10:]):
+            assert count > before + 50, "a client stopped receiving updates"
+            assert age < 2.0
+        assert not state["errors"], state["errors"]
         assert lab.engine.status.state == "running"
     finally:
-        for c in clients:
-            c.close()
+        swarm.close()
     quiet += generation_rates(lab, window)
     lab.engine.pause()
     # medians over all generations of each condition: this machine's timings jitter
     baseline, under_load = statistics.median(quiet), statistics.median(loaded)
     record = {"evals_per_s_without_clients": baseline, "evals_per_s_with_20_clients": under_load,
-              "generations": [len(quiet), len(loaded)], "drop": 1 - under_load / baseline}
+              "generations": [len(quiet), len(loaded)], "drop": 1 - under_load / baseline,
+              "frames_per_s_with_20_clients": crowded_fps}
     print(record)
-    from pathlib import Path
-    import json
     artifacts = Path(__file__).parent / "artifacts"
     artifacts.mkdir(exist_ok=True)
     (artifacts / "load-test.json").write_text(json.dumps(record, indent=2))

@@ -19,9 +19,15 @@ from ..genome import Genome
 from ..simulation import simulate
 from .scene import CreatureScene
 
-FPS = 40       # playback frames per wall-clock second with a few viewers
-CROWDED = 4    # with more connections than this, every frame costs each of them: 30 fps
-CROWDED_FPS = 30
+FPS = 40            # playback frames per wall-clock second with a few viewers
+FRAME_BUDGET = 160  # frames x connections per second: viser encodes every frame per client
+MIN_FPS = 10        # however crowded, playback keeps moving
+
+
+def frame_rate(connections: int) -> float:
+    """Frames per second for this many open connections: 40 up to 4, then a shared budget
+    (32 fps for 5, 10 fps from 16), so 20 viewers cost the GA's cores what 4 do."""
+    return float(min(FPS, max(MIN_FPS, FRAME_BUDGET / max(connections, 1))))
 
 
 @dataclass(frozen=True)
@@ -109,7 +115,7 @@ class Playback:
     def _loop(self) -> None:
         last = deadline = time.perf_counter()
         while not self._stop.is_set():
-            period = 1.0 / (CROWDED_FPS if self.viewers() > CROWDED else FPS)
+            period = 1.0 / frame_rate(self.viewers())
             now = time.perf_counter()
             wall, last = now - last, now
             if self.playing and self.recording is not None:

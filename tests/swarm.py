@@ -54,10 +54,9 @@ async def main(url: str, n: int, status: str) -> None:
     command_task = asyncio.create_task(commands())
     while not command_task.done():
         now = time.monotonic()
-        record = {"connected": len(connections), "counts": counts,
-                  "ages": [now - t for t in last], "vanished": sorted(vanished),
-                  "errors": [repr(t.exception()) for t in tasks
-                             if t.done() and t.exception() and tasks.index(t) not in vanished]}
+        record = {"counts": counts, "ages": [now - t for t in last],
+                  "errors": [repr(t.exception()) for i, t in enumerate(tasks)
+                             if i not in vanished and t.done() and t.exception()]}
         with open(status + ".tmp", "w") as f:
             json.dump(record, f)
         os.replace(status + ".tmp", status)

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import json
-import socket
 import statistics
 import subprocess
 import sys
@@ -25,20 +24,15 @@ from conftest import free_port, wait_until
 PROTOCOL = f"viser-v{viser.__version__}"
 
 
-
-
 class RawClient:
-    """A WebSocket client that speaks just enough of viser's protocol: it counts what
-    arrives, and can send a GUI update as a (modified) browser would."""
+    """A WebSocket client that speaks just enough of viser's protocol: it counts and keeps
+    what arrives, and can send a GUI update as a (modified) browser would."""
 
     def __init__(self, url: str) -> None:
         self.ws = connect(url.replace("http", "ws"), subprotocols=[PROTOCOL],
                           max_size=None, open_timeout=20)
         self.messages = 0
-        self.bytes = 0
-        self.last = time.monotonic()
         self.chunks: list[bytes] = []
-        self.keep = False
         self._thread = threading.Thread(target=self._read, daemon=True)
         self._thread.start()
 
@@ -46,10 +40,7 @@ class RawClient:
         try:
             for data in self.ws:
                 self.messages += 1
-                self.bytes += len(data)
-                self.last = time.monotonic()
-                if self.keep:
-                    self.chunks.append(data if isinstance(data, bytes) else data.encode())
+                self.chunks.append(data if isinstance(data, bytes) else data.encode())
         except Exception:
             pass
 
@@ -76,11 +67,6 @@ class RawClient:
         self.ws.send(msgspec.msgpack.encode({"type": "GuiUpdateMessage", "uuid": uuid,
                                              "updates": {"value": value}}))
 
-    def vanish(self) -> None:
-        """Drop the connection without a closing handshake."""
-        self.ws.socket.shutdown(socket.SHUT_RDWR)
-        self.ws.socket.close()
-
     def close(self) -> None:
         try:
             self.ws.close()
@@ -96,8 +82,6 @@ def lab(tmp_path_factory):
     server.close()
 
 
-
-
 HOSTILE = [
     ("cpg.tau", 1e9), ("cpg.tau", -1.0), ("cpg.beta", float("nan")), ("cpg.m1", float("inf")),
     ("ga.population", 10**9), ("ga.population", 2.5), ("ga.elites", 500),
@@ -108,7 +92,6 @@ HOSTILE = [
 
 def test_hostile_values_from_a_modified_client_are_refused(lab):
     client = RawClient(lab.url)
-    client.keep = True
     try:
         wait_until(lambda: client.messages >= 1)  # the page's initial state
         client.register()
@@ -162,7 +145,7 @@ class Swarm:
         try:
             return json.loads(self.status.read_text())
         except (FileNotFoundError, json.JSONDecodeError):
-            return {"connected": 0, "counts": [], "ages": [], "errors": []}
+            return {"counts": [], "ages": [], "errors": []}
 
     def vanish(self, k: int) -> None:
         self.proc.stdin.write(f"vanish {k}\n")

@@ -111,19 +111,23 @@ def number_box(page, label):
 
 
 def chart_png(page, title):
-    """A screenshot of the chart with this title. Retried for up to 20 s: a chart is rebuilt
-    as it grows, and with both cores evolving the browser can be slow to lay it out again."""
-    end = time.monotonic() + 20
+    """A screenshot of the chart with this title. Retried for up to 45 s: a chart is rebuilt
+    as it grows, and with both cores busy a software-rendered page can be slow to give a
+    frame; the last reason is in the error."""
+    chart = page.locator(".uplot").filter(has_text=title).first
+    end, reason = time.monotonic() + 45, "never tried"
     while time.monotonic() < end:
         try:
-            box = page.locator(".uplot").filter(has_text=title).first.bounding_box(timeout=2000)
+            box = chart.bounding_box(timeout=5000)
             if box and box["width"] > 50 and box["height"] > 50:
-                return page.screenshot(clip=box)
-        except playwright_api.Error:
-            pass  # detached while being rebuilt
+                return page.screenshot(clip=box, timeout=20_000)
+            reason = f"bounding box {box}"
+        except playwright_api.Error as exc:  # detached mid-rebuild, or no frame in time
+            reason = str(exc).splitlines()[0]
         page.wait_for_timeout(250)
     page.screenshot(path=ARTIFACTS / "missing-chart.png")
-    raise AssertionError(f"could not capture the chart {title!r} (see missing-chart.png)")
+    raise AssertionError(f"could not capture the chart {title!r}: {reason} "
+                         "(see missing-chart.png)")
 
 
 def test_page_loads_and_connects(page, lab):

@@ -76,8 +76,9 @@ class RawClient:
 
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
-    server = LabServer(LabConfig(), port=free_port(), out=tmp_path_factory.mktemp("lab"),
-                       workers=2)
+    # enough generations that the load test never sees the run finish
+    server = LabServer(LabConfig().with_value("ga.generations", 2000), port=free_port(),
+                       out=tmp_path_factory.mktemp("lab"), workers=2)
     yield server
     server.close()
 
@@ -162,29 +163,35 @@ class Swarm:
 def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab, tmp_path):
     lab.engine.start()
     wait_until(lambda: lab.engine.status.generation >= 2, 60)
-    window = 8.0
-    quiet = generation_rates(lab, window)
-    swarm = Swarm(lab.url, 20, tmp_path / "swarm.json")
-    try:
-        wait_until(lambda: min(swarm.read()["counts"] or [0]) > 5, 30, what="20 clients")
-        assert lab.lab._connections() == 20
-        frames, t0 = lab.lab.playback.frames_shown, time.monotonic()
-        loaded = generation_rates(lab, window)
-        crowded_fps = (lab.lab.playback.frames_shown - frames) / (time.monotonic() - t0)
-        # half of them vanish while a 3 MB download is being sent to everyone
-        lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
-        swarm.vanish(10)
-        counts = swarm.read()["counts"][10:]
-        loaded += generation_rates(lab, window)
-        state = swarm.read()
-        for count, before, age in zip(state["counts"][10:], counts, state["ages"][10:]):
-            assert count > before + 50, "a client stopped receiving updates"
-            assert age < 2.0
-        assert not state["errors"], state["errors"]
-        assert lab.engine.status.state == "running"
-    finally:
-        swarm.close()
-    quiet += generation_rates(lab, window)
+    window = 6.0
+    # Quiet and loaded windows alternate (Q L Q L Q L Q), so that this VM's slow drifts in
+    # speed fall on both conditions alike.
+    quiet, loaded = generation_rates(lab, window), []
+    for cycle in range(3):
+        swarm = Swarm(lab.url, 20, tmp_path / f"swarm-{cycle}.json")
+        try:
+            wait_until(lambda: min(swarm.read()["counts"] or [0]) > 5, 30, what="20 clients")
+            assert lab.lab._connections() == 20
+            frames, t0 = lab.lab.playback.frames_shown, time.monotonic()
+            loaded += generation_rates(lab, window)
+            crowded_fps = (lab.lab.playback.frames_shown - frames) / (time.monotonic() - t0)
+            if cycle == 2:
+                # half of them vanish while a 3 MB download is being sent to everyone
+                lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
+                swarm.vanish(10)
+                counts = swarm.read()["counts"][10:]
+                loaded += generation_rates(lab, window)
+                state = swarm.read()
+                for count, before, age in zip(state["counts"][10:], counts,
+                                              state["ages"][10:]):
+                    assert count > before + 50, "a client stopped receiving updates"
+                    assert age < 2.0
+                assert not state["errors"], state["errors"]
+            assert lab.engine.status.state == "running"
+        finally:
+            swarm.close()
+        wait_until(lambda: lab.lab._connections() == 0, 10, what="the clients to go")
+        quiet += generation_rates(lab, window)
     lab.engine.pause()
     # medians over all generations of each condition: this machine's timings jitter
     baseline, under_load = statistics.median(quiet), statistics.median(loaded)

@@ -1,7 +1,8 @@
 """``creepture-lab bench``: evaluations per second on 1 and N workers, against the physics floor.
 
-The floor is what pymunk alone costs: the same creatures, the same number of plain
-``space.step`` calls, motor rates held constant, no CPG and no Python around it. Each figure
+The floor is what the physics engine alone costs: the same creatures, the same number of
+bare world steps (pymunk's ``cpSpaceStep``, Box2D's ``b2World::Step``), motor speeds held
+constant, no CPG and no Python around it. Each figure
 is the median of ``repeats`` timed samples, each ``passes`` evaluations of the population
 (long enough that scheduler jitter averages out), interleaved in one process run so that
 the machine's noise hits all of them alike. ``floor_speedup`` runs the floor itself on N
@@ -17,28 +18,16 @@ from typing import Any, TextIO
 
 import numpy as np
 
-from .body import build_creature
+from . import physics
 from .config import LabConfig
-from .evaluation import (Evaluator, LocalEvaluator, ProcessEvaluator, make_evaluator,
-                         worker_context)
+from .evaluation import Evaluator, LocalEvaluator, ProcessEvaluator, make_evaluator, worker_context
 from .genome import Genome
-
 
 PASSES = 3
 
 
 def _floor_seconds(config: LabConfig, count: int) -> float:
-    creatures = [build_creature(config.body) for _ in range(count)]
-    for c in creatures:
-        for i, motor in enumerate(c.motors):
-            motor.rate = 5.0 if i % 2 else -5.0
-    ticks, dt = config.fitness_ticks, config.body.step
-    start = time.perf_counter()
-    for c in creatures:
-        space = c.space
-        for _ in range(ticks):
-            space.step(dt)
-    return time.perf_counter() - start
+    return physics.floor_seconds(config, count, config.fitness_ticks + 1)
 
 
 def _floor_parallel(config: LabConfig, count: int, pool: ProcessPoolExecutor, workers: int
@@ -53,8 +42,8 @@ def _floor_parallel(config: LabConfig, count: int, pool: ProcessPoolExecutor, wo
 
 def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 5,
               seconds: float = 20.0, log: TextIO | None = None,
-              scheduler: str | None = None) -> dict[str, Any]:
-    config = LabConfig().with_overrides({"body.segments": segments,
+              scheduler: str | None = None, engine: str = "pymunk") -> dict[str, Any]:
+    config = LabConfig().with_overrides({"body.engine": engine, "body.segments": segments,
                                          "ga.population": max(population, 2),
                                          "ga.elites": 1, "fitness.seconds": seconds})
     rng = np.random.default_rng(12345)
@@ -100,5 +89,5 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
             "floor_evals_per_s_n": population / floor_n_s, "floor_speedup": floor_s / floor_n_s,
             **({"scheduler": scheduler, "evals_per_s_dask": population / statistics.median(
                 times["dask"])} if scheduler else {}),
-            "segments": segments, "population": population, "seconds": seconds,
+            "engine": engine, "segments": segments, "population": population, "seconds": seconds,
             "repeats": repeats, "passes": PASSES, "ms_per_eval_1": 1000 * one_s / population}

@@ -14,10 +14,14 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from . import __version__
-from .config import MAX_POPULATION, MAX_SEGMENTS, LabConfig
+from . import config as config_module
+from .config import MAX_POPULATION, MAX_SEGMENTS, PRESETS, LabConfig
 from .errors import ConfigError, CreeptureError
 from .genome import SavedGenome
+from .physics import ENGINES, check_engine
 from .yamlio import read_text
+
+CONFIG_HELP = f"a preset ({', '.join(PRESETS)}; default paper) or a config YAML file"
 
 MAX_WORKERS = 512
 
@@ -56,12 +60,15 @@ def _seconds(text: str) -> float:
     return t
 
 
-def load_config(path: str | None, overrides: dict[str, Any] | None = None) -> LabConfig:
-    """The config file (or the defaults) with command-line overrides, validated together."""
-    config = LabConfig() if path is None else LabConfig.from_yaml(
-        read_text(path, "config", ConfigError))
+def load_config(name_or_path: str | None, overrides: dict[str, Any] | None = None
+                ) -> LabConfig:
+    """A preset or config file (or the defaults) with command-line overrides, validated
+    together; the engine it names must be installed."""
+    config = config_module.load_config(name_or_path)
     given = {k: v for k, v in (overrides or {}).items() if v is not None}
-    return config.with_overrides(given) if given else config
+    config = config.with_overrides(given) if given else config
+    check_engine(config.body)
+    return config
 
 
 def _evolve(args: argparse.Namespace) -> int:
@@ -71,14 +78,14 @@ def _evolve(args: argparse.Namespace) -> int:
 
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
-                args.seed is not None:
+                args.seed is not None or args.engine:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
         raise ConfigError("evolve needs --out DIR (or --resume DIR)")
     overrides = {"body.segments": args.segments, "ga.population": args.population,
                  "ga.elites": args.elites, "ga.generations": args.generations,
-                 "ga.seed": args.seed}
+                 "ga.seed": args.seed, "body.engine": args.engine}
     config = None if args.resume else load_config(args.config, overrides)
     with make_evaluator(args.workers, getattr(args, "scheduler", None)) as evaluator:
         if args.resume:
@@ -86,6 +93,7 @@ def _evolve(args: argparse.Namespace) -> int:
             if args.generations is not None:
                 run.set_config(run.config.with_value("ga.generations", args.generations))
         else:
+            assert config is not None
             run = Evolution(config, evaluator, args.out)
         bar = ProgressBar(run.config.ga.generations)
         print(f"evolving {run.config.body.segments} segments, population "
@@ -99,7 +107,7 @@ def _evolve(args: argparse.Namespace) -> int:
     best = run.best
     if best is not None:
         print(f"best fitness {best.fitness!r} (distance {best.extra.distance:.3f}) in "
-              f"generation {best.generation}; saved {run.out / 'best.yaml'}")
+              f"generation {best.generation}; saved {Path(args.resume or args.out) / 'best.yaml'}")
     return 0
 
 
@@ -109,11 +117,13 @@ def _experiment(args: argparse.Namespace) -> int:
 
     config = load_config(args.config, {"ga.population": args.population,
                                        "ga.elites": args.elites,
-                                       "ga.generations": args.generations})
+                                       "ga.generations": args.generations,
+                                       "body.engine": args.engine})
     for s in args.segments:
         config.with_value("body.segments", s)  # validate every segment count up front
     with make_evaluator(args.workers, args.scheduler) as evaluator:
-        run_experiment(config, args.segments, args.runs, args.seed, evaluator, args.out)
+        run_experiment(config, args.segments, args.runs, args.seed, evaluator, args.out,
+                       times=args.seconds or ())
     print((Path(args.out) / "table3.md").read_text(), end="")
     return 0
 
@@ -123,6 +133,15 @@ def _replay(args: argparse.Namespace) -> int:
 
     saved = SavedGenome.from_yaml(read_text(args.genome, "genome file", ConfigError))
     config = saved.config
+    if saved.legacy and not args.config:
+        print(f"note: {args.genome} was written by creepture-lab 0.1 for its earlier body "
+              "model; replaying it under the paper preset (choose another with --config)",
+              file=sys.stderr)
+    if args.config:  # what would this genome do under another preset or config?
+        config = load_config(args.config).with_value("body.segments", saved.genome.segments)
+    if args.engine:
+        config = config.with_value("body.engine", args.engine)
+    check_engine(config.body)
     times = sorted(set(args.seconds))
     result = simulate([saved.genome], config, times)[0]
     label = {t: f"{t:g}" for t in times}
@@ -140,23 +159,27 @@ def _replay(args: argparse.Namespace) -> int:
     print(f"fitness ({window}): {result.fitness!r}")
     if not result.valid:
         print(f"invalid: {result.reason}")
-    if stored is not None:
+    if stored is not None and config == saved.config:
         same = "identical" if stored == result.fitness else f"DIFFERS by {result.fitness - stored!r}"
         print(f"stored fitness: {stored!r} ({same})")
+    elif stored is not None:
+        print(f"stored fitness: {stored!r} (under the genome's own config)")
     return 0
 
 
 def _bench(args: argparse.Namespace) -> int:
     from .bench import run_bench
 
+    check_engine(LabConfig().with_value("body.engine", args.engine).body)
     report = run_bench(segments=args.segments, population=args.population,
                        workers=args.workers or os.cpu_count() or 1, repeats=args.repeats,
                        seconds=args.seconds, log=None if args.json else sys.stderr,
-                       scheduler=args.scheduler)
+                       scheduler=args.scheduler, engine=args.engine)
     if args.json:
         print(json.dumps(report))
     else:
-        print(f"{report['evals_per_s_1']:.1f} evals/s on 1 worker, "
+        print(f"{report['engine']}: {report['evals_per_s_1']:.1f} evals/s on 1 worker "
+              f"({report['ms_per_eval_1']:.2f} ms each), "
               f"{report['evals_per_s_n']:.1f} on {report['workers']} "
               f"(speedup {report['speedup']:.2f}); physics floor "
               f"{report['floor_evals_per_s']:.1f} evals/s "
@@ -168,7 +191,7 @@ def _bench(args: argparse.Namespace) -> int:
 def _serve(args: argparse.Namespace) -> int:
     from .lab.server import serve
 
-    config = load_config(args.config)
+    config = load_config(args.config, {"body.engine": args.engine})
     return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
                  scheduler=args.scheduler)
 
@@ -180,7 +203,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     e = sub.add_parser("evolve", help="run the GA headless into a run directory")
-    e.add_argument("--config", help="config YAML (defaults: the paper's values)")
+    e.add_argument("--config", help=CONFIG_HELP)
+    e.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
     e.add_argument("--segments", type=int)
     e.add_argument("--population", type=int)
     e.add_argument("--elites", type=int)
@@ -194,7 +218,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.set_defaults(func=_evolve)
 
     x = sub.add_parser("experiment", help="the paper's Table 3: several runs per segment count")
-    x.add_argument("--config", help="config YAML (defaults: the paper's values)")
+    x.add_argument("--config", help=CONFIG_HELP)
+    x.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
     x.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), nargs="+",
                    default=[2, 3, 4, 5])
     x.add_argument("--runs", type=_bounded("--runs", 1, 1000), default=3)
@@ -204,11 +229,16 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--seed", type=_bounded("--seed", 0, 2**63 - 1), default=0)
     x.add_argument("--workers", type=_workers)
     x.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    x.add_argument("--seconds", type=_seconds, nargs="+", metavar="T",
+                   help="also replay each best to these times (beside 20, 40, 60 s)")
     x.add_argument("--out", required=True, help="experiment directory (resumable)")
     x.set_defaults(func=_experiment)
 
-    r = sub.add_parser("replay", help="re-simulate a saved genome under its own config")
+    r = sub.add_parser("replay", help="re-simulate a saved genome (under its own config, or "
+                       "another)")
     r.add_argument("genome", help="genome YAML (e.g. a run's best.yaml)")
+    r.add_argument("--config", help=f"evaluate under this instead: {CONFIG_HELP}")
+    r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
     r.add_argument("--seconds", type=_seconds, nargs="+", default=[20.0, 40.0, 60.0])
     r.add_argument("--json", action="store_true", help="print one JSON object")
     r.set_defaults(func=_replay)
@@ -223,13 +253,15 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--seconds", type=_seconds, default=20.0, help="simulated seconds per eval")
     b.add_argument("--scheduler", metavar="ADDRESS",
                    help="also time a Dask cluster ('local': a LocalCluster) in the same run")
+    b.add_argument("--engine", choices=ENGINES, default="pymunk")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_bench)
 
     s = sub.add_parser("serve", help="start the browser lab")
     s.add_argument("--host", default="127.0.0.1")
     s.add_argument("--port", type=_bounded("--port", 0, 65535), default=8080)
-    s.add_argument("--config")
+    s.add_argument("--config", help=CONFIG_HELP)
+    s.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
     s.add_argument("--out", default="runs/lab", help="run directory (default: runs/lab)")
     s.add_argument("--workers", type=_workers)
     s.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")

@@ -10,11 +10,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from dataclasses import dataclass, field, fields
+from importlib import resources
+from pathlib import Path
 from typing import Any, ClassVar
 
 from .errors import ConfigError
-from .yamlio import dump_yaml, load_yaml
+from .yamlio import dump_yaml, load_yaml, read_text
 
 MAX_SEGMENTS = 64
 MAX_POPULATION = 10_000
@@ -26,8 +29,8 @@ def _num(default: float, lo: float, hi: float, doc: str, *, lo_open: bool = Fals
                                                 reset=reset))
 
 
-def _choice(default: str, choices: tuple[str, ...], doc: str) -> Any:
-    return field(default=default, metadata=dict(choices=choices, doc=doc, reset=False))
+def _choice(default: str, choices: tuple[str, ...], doc: str, *, reset: bool = False) -> Any:
+    return field(default=default, metadata=dict(choices=choices, doc=doc, reset=reset))
 
 
 @dataclass(frozen=True)
@@ -42,9 +45,13 @@ class CPGConfig:
     ue: float = _num(1.0, -100.0, 100.0, "tonic input ue")
     m1: float = _num(700.0, 0.0, 10_000.0, "output gain m1 of the extensor y1 (eq. 5)")
     m2: float = _num(700.0, 0.0, 10_000.0, "output gain m2 of the flexor y2 (eq. 5)")
-    feedback: str = _choice("none", ("none", "contact"),
-                            "ground-contact feedback into the CPGs (beyond the paper)")
-    feedback_gain: float = _num(0.1, 0.0, 10.0, "gain k of the contact feedback")
+    feedback: str = _choice("none", ("none", "contact", "contact_events", "joint_angle"),
+                            "sensory feedback into the CPGs (beyond the paper): contact (a "
+                            "level while a foot touches), contact_events (decaying pulses at "
+                            "touch-down and lift-off), joint_angle (a stretch reflex)")
+    feedback_gain: float = _num(0.1, -10.0, 10.0, "gain k of the feedback")
+    feedback_tau: float = _num(0.1, 0.0, 10.0, "decay time of a contact event's pulse (s)",
+                               lo_open=True)
 
 
 @dataclass(frozen=True)
@@ -57,29 +64,71 @@ class GAConfig:
     crossover_rate: float = _num(0.7, 0.0, 1.0, "probability that a non-elite is crossed")
     mutation_rate: float = _num(0.05, 0.0, 1.0, "per-gene mutation probability")
     mutation_range: float = _num(0.01, 0.0, 2.0, "largest step of a state mutation (+-)")
-    crossover: str = _choice("npoint", ("npoint", "uniform"), "crossover kind")
+    crossover: str = _choice("npoint", ("npoint", "uniform", "original"),
+                             "crossover kind: npoint (the paper), uniform (each gene a coin "
+                             "toss), original (each gene copied from the elite with the "
+                             "original's coin, 1 - 1/int(1/(1 - crossover_rate)))")
     points: int = _num(2, 1, 64, "cut points of the N-point crossover")
+    mutation: str = _choice("paper", ("paper", "original"),
+                            "state mutation: paper (a uniform step in +-mutation_range) or "
+                            "original (x + s * mutation_range * x, a random sign s)")
+    state_grid: float = _num(0.0, 0.0, 0.5, "initial states drawn on this grid in (-1, 1) "
+                             "(0: continuous; the original: 0.001)")
     seed: int = _num(0, 0, 2**63 - 1, "seed of the GA's random generator", reset=True)
 
 
 @dataclass(frozen=True)
 class BodyConfig:
-    """The creature and its world (model.md, Body); units are pymunk's."""
+    """The creature as the original program built it (model.md, Body), and the engine that
+    simulates it. Frictions mix as Box2D mixes them (sqrt(f1 * f2)) in either engine."""
 
+    engine: str = _choice("pymunk", ("pymunk", "box2d"),
+                          "physics engine: pymunk, or box2d (the original's; needs the "
+                          "[box2d] extra)", reset=True)
     segments: int = _num(4, 1, MAX_SEGMENTS, "number of segments (modules)", reset=True)
-    beam_width: float = _num(4.0, 0.0, 100.0, "beam box width", lo_open=True)
+    beam_width: float = _num(4.0, 0.0, 100.0, "beam box width B", lo_open=True)
     beam_height: float = _num(2.0, 0.0, 100.0, "beam box height", lo_open=True)
     radius: float = _num(2.0, 0.0, 100.0, "circle radius R", lo_open=True)
-    joint_inset: float = _num(0.25, 0.0, 50.0, "joint distance from the beam's end")
-    joint_offset: float = _num(1.0, 0.0, 100.0, "joint distance J from the circle's centre")
+    joint_inset: float = _num(0.25, 0.0, 50.0, "beam's joint anchor in from the beam's end")
+    joint_offset: float = _num(1.0, 0.0, 100.0, "circle's joint anchor J from its centre")
+    circle_spacing: float = _num(3.25, 0.0, 100.0, "beam centre to circle centre at the start "
+                                 "(before the original's truncation to integers)",
+                                 lo_open=True)
+    pitch: float = _num(11.5, 0.0, 1000.0, "beam to beam at the start (before truncation)",
+                        lo_open=True)
     joint_limit: float = _num(90.0, 0.0, 180.0, "joint limit (+- degrees)", lo_open=True)
     motor_torque: float = _num(500.0, 0.0, 1e7, "motor maximum torque")
-    friction: float = _num(1.0, 0.0, 100.0, "friction of creature and ground")
+    friction: float = _num(1.0, 0.0, 100.0, "friction of the creature's parts")
+    first_beam_friction: float = _num(1.0, 0.0, 100.0, "friction of the tail's beam (the "
+                                      "original left it at Box2D's default, 0.2)")
     density: float = _num(1.0, 0.0, 1000.0, "density of every shape", lo_open=True)
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """The world the creature lives in: gravity, time step, solver and ground."""
+
     gravity: float = _num(-9.8, -1000.0, 1000.0, "gravity (y)")
     step: float = _num(1 / 60, 0.0, 0.1, "physics and CPG time step dt (s)", lo_open=True)
-    iterations: int = _num(10, 1, 1000, "solver iterations per step")
-    ground_half_length: float = _num(1500.0, 1.0, 1e6, "ground extends over x in +-this")
+    iterations: int = _num(8, 1, 1000, "velocity iterations of the solver per step "
+                           "(Box2D's, as the original; pymunk's iterations)")
+    position_iterations: int = _num(3, 1, 1000, "position iterations per step (Box2D; in "
+                                    "pymunk, joint position passes while the start settles)")
+    ground_friction: float = _num(1.0, 0.0, 100.0, "friction of the ground")
+    ground_half_length: float = _num(1500.0, 1.0, 1e6, "the ground spans x in +-this")
+    terrain: str = _choice("flat", ("flat", "slope", "steps", "rough"),
+                           "the ground ahead of (and behind) the starting pad", reset=True)
+    slope_angle: float = _num(5.0, -45.0, 45.0, "slope terrain: angle (degrees, + is uphill)",
+                              reset=True)
+    stair_height: float = _num(0.5, -10.0, 10.0, "steps terrain: height of each step "
+                               "(+ is up)", reset=True)
+    stair_spacing: float = _num(10.0, 0.5, 1000.0, "steps terrain: run of each step",
+                                reset=True)
+    rough_amplitude: float = _num(1.0, 0.0, 20.0, "rough terrain: height of its highest bump",
+                                  reset=True)
+    rough_wavelength: float = _num(8.0, 1.0, 1000.0, "rough terrain: typical bump length",
+                                   reset=True)
+    terrain_seed: int = _num(0, 0, 2**63 - 1, "rough terrain: seed of its bumps", reset=True)
 
 
 @dataclass(frozen=True)
@@ -94,10 +143,17 @@ class FitnessConfig:
                           "sum of |y2 - y1| (paper) or of |torque * joint speed| * dt")
     windows: int = _num(1, 1, 100, "equal parts of the window; fitness = parts x the worst "
                         "part's eq. 6 (1: the paper)")
+    window: str = _choice("fixed", ("fixed", "random"),
+                          "fixed (the paper), or random: each generation draws its window "
+                          "length in [min_seconds, seconds], the same for all its members, "
+                          "and fitness is scaled to seconds")
+    min_seconds: float = _num(20.0, 0.0, 3600.0, "shortest random window (s)", lo_open=True)
+    scale: float = _num(1.0, 0.0, 1e6, "factor on the fitness (a random window's generation "
+                        "sets it to seconds / its window)", lo_open=True)
 
 
 _SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,
-                              "fitness": FitnessConfig}
+                              "world": WorldConfig, "fitness": FitnessConfig}
 
 
 def _check_value(key: str, meta: dict[str, Any], kind: type, value: Any) -> Any:
@@ -145,11 +201,13 @@ def _kind(f: dataclasses.Field[Any]) -> type:
 
 @dataclass(frozen=True)
 class LabConfig:
-    """The whole configuration: ``cpg`` (Table 1), ``ga`` (Table 2), ``body``, ``fitness``."""
+    """The whole configuration: ``cpg`` (Table 1), ``ga`` (Table 2), ``body``, ``world``,
+    ``fitness``. The defaults are the ``paper`` preset."""
 
     cpg: CPGConfig = field(default_factory=CPGConfig)
     ga: GAConfig = field(default_factory=GAConfig)
     body: BodyConfig = field(default_factory=BodyConfig)
+    world: WorldConfig = field(default_factory=WorldConfig)
     fitness: FitnessConfig = field(default_factory=FitnessConfig)
 
     SECTIONS: ClassVar[dict[str, type]] = _SECTIONS
@@ -159,18 +217,21 @@ class LabConfig:
 
     def _check_relations(self) -> None:
         """Constraints between fields, which single-field ranges cannot express."""
-        ga, body, cpg, fit = self.ga, self.body, self.cpg, self.fitness
+        ga, body, cpg, fit, world = self.ga, self.body, self.cpg, self.fitness, self.world
         if ga.elites >= ga.population:
             raise ConfigError(f"ga.elites must be in [1, population - 1 = {ga.population - 1}];"
                               f" got {ga.elites}")
         if body.joint_inset >= body.beam_width / 2:
             raise ConfigError(f"body.joint_inset must be in [0, beam_width / 2 = "
                               f"{body.beam_width / 2:g}); got {body.joint_inset!r}")
-        if min(cpg.tau, cpg.tau_prime) < 2 * body.step:
-            raise ConfigError(f"cpg.tau and cpg.tau_prime must be at least 2 * body.step = "
-                              f"{2 * body.step:g} for Euler integration to stay stable")
-        if fit.seconds < body.step:
-            raise ConfigError(f"fitness.seconds must be at least body.step = {body.step:g}")
+        if min(cpg.tau, cpg.tau_prime) < 2 * world.step:
+            raise ConfigError(f"cpg.tau and cpg.tau_prime must be at least 2 * world.step = "
+                              f"{2 * world.step:g} for Euler integration to stay stable")
+        if fit.seconds < world.step:
+            raise ConfigError(f"fitness.seconds must be at least world.step = {world.step:g}")
+        if fit.window == "random" and not world.step <= fit.min_seconds <= fit.seconds:
+            raise ConfigError(f"fitness.min_seconds must be in [world.step, fitness.seconds = "
+                              f"{fit.seconds:g}] for a random window; got {fit.min_seconds!r}")
 
     # --- derived values -------------------------------------------------------------------
     @property
@@ -181,11 +242,11 @@ class LabConfig:
     @property
     def fitness_ticks(self) -> int:
         """Ticks in the fitness window (20 s at 1/60 s: 1200)."""
-        return max(1, round(self.fitness.seconds / self.body.step))
+        return max(1, round(self.fitness.seconds / self.world.step))
 
     def evaluation_key(self) -> tuple[Any, ...]:
         """What a cached fitness depends on: everything but the GA settings."""
-        return (self.cpg, self.body, self.fitness)
+        return (self.cpg, self.body, self.world, self.fitness)
 
     # --- dict / YAML ----------------------------------------------------------------------
     def to_dict(self) -> dict[str, dict[str, Any]]:
@@ -224,6 +285,34 @@ class LabConfig:
                 raise ConfigError(f"unknown key {key}")
             data[section][name] = value
         return LabConfig.from_dict(data)
+
+
+PRESETS = ("paper", "original", "original-main")
+"""Bundled configs: ``paper`` (the defaults: Tables 1 and 2 on the original body),
+``original`` (the original program as it ran: motor gain 720, first-beam friction 0.2, its
+GA operators) and ``original-main`` (``original`` with its main program's 70 elites and
+1900-tick window)."""
+
+
+def preset_text(name: str) -> str:
+    """The YAML text of a bundled preset."""
+    if name not in PRESETS:
+        raise ConfigError(f"unknown preset {name!r} (presets: {', '.join(PRESETS)})")
+    return resources.files("creepture_lab.presets").joinpath(f"{name}.yaml").read_text("utf-8")
+
+
+def load_config(name_or_path: str | os.PathLike[str] | None) -> LabConfig:
+    """A preset by name (``paper``, ``original``, ``original-main``) or a YAML file by path;
+    None gives the defaults (``paper``). A file that exists wins over a preset's name."""
+    if name_or_path is None:
+        return LabConfig()
+    path = Path(name_or_path)
+    if not path.exists() and str(name_or_path) in PRESETS:
+        return LabConfig.from_yaml(preset_text(str(name_or_path)))
+    if not path.exists() and path.suffix == "" and os.sep not in str(name_or_path):
+        raise ConfigError(f"no config file or preset named {str(name_or_path)!r} "
+                          f"(presets: {', '.join(PRESETS)})")
+    return LabConfig.from_yaml(read_text(path, "config", ConfigError))
 
 
 def field_info(key: str) -> dict[str, Any]:

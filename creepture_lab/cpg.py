@@ -9,9 +9,9 @@ Per CPG i, neurons 1 (extensor) and 2 (flexor), with y_k = max(0, u_k):
 
 integrated with explicit Euler at the physics step. State is one array shaped
 (4, batch, num) holding u1, u2, v1, v2, so each tick is a fixed couple of dozen numpy
-operations whatever the batch size. Each creature's coupling sum is its own small matrix
-product (eqs. 3-4), which numpy computes matrix by matrix in the same order for any batch
-size or position, so a creature's numbers do not depend on its batch.
+operations whatever the batch size. Each creature's coupling sum (eqs. 3-4) is its own
+small vector-matrix product, which numpy computes matrix by matrix in the same order for any
+batch size or position, so a creature's numbers do not depend on its batch.
 """
 
 from __future__ import annotations
@@ -40,12 +40,12 @@ class CPGBatch:
         self._kt_prime = dt / cpg.tau_prime
         self._s = np.empty((2, batch, num))
         self._tmp = np.empty((2, batch, num))
+        self._wt = np.ascontiguousarray(w.transpose(0, 2, 1))  # row vector times matrix
 
     def coupling(self) -> np.ndarray:
         """s1, s2 (eqs. 3-4) as (2, batch, num)."""
         s = self._s
-        for k in (0, 1):
-            np.matmul(self._w, self.state[k][..., None], out=s[k][..., None])
+        np.matmul(self.state[0:2, :, None, :], self._wt, out=s[:, :, None, :])
         s *= -1.0 / self.num
         np.exp(s, out=s)
         s += 1.0

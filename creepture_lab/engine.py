@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import logging
 import queue
-from collections import deque
 import re
 import threading
 import time
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path

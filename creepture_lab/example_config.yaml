@@ -22,24 +22,37 @@ ga:                     # Table 2: the genetic algorithm
   crossover_rate: 0.7   # probability that a non-elite is crossed with a random elite
   mutation_rate: 0.05   # per-gene mutation probability
   mutation_range: 0.01  # a state gene moves by a uniform step in +-this, clipped to [-1, 1]
-  crossover: npoint     # npoint (the paper) or uniform (the original program)
+  crossover: npoint     # npoint (the paper), uniform (a coin per gene) or original (every
+                        # gene copied from the elite with the original's coin: 2/3 at 0.7)
   points: 2             # cut points of the N-point crossover
+  mutation: paper       # paper (a state moves by +-mutation_range) or original
+                        # (x + s * mutation_range * x, a random sign s: +-1 % of its value)
+  state_grid: 0.0       # initial states on this grid (0: continuous; the original: 0.001)
   seed: 0               # seed of the GA's random generator: same seed, same run
 
-body:                   # the creature and its world (pymunk units)
+body:                   # the creature as the original program built it (model.md)
+  engine: pymunk        # physics engine: pymunk, or box2d (the original's; pip extra [box2d])
   segments: 4           # modules in the chain; 2 CPGs (joints) each
-  beam_width: 4.0       # beam box width
+  beam_width: 4.0       # beam box width B
   beam_height: 2.0      # beam box height
   radius: 2.0           # circle radius R
-  joint_inset: 0.25     # joint's distance in from the beam's end
-  joint_offset: 1.0     # joint's distance J from the circle's centre
+  joint_inset: 0.25     # the beam's joint anchor in from its end (at +-1.75)
+  joint_offset: 1.0     # the circle's joint anchor J from its centre
+  circle_spacing: 3.25  # beam centre to circle centre at the start, before the original's
+                        # truncation to integers (so +3 and -3 or -4: small joint gaps)
+  pitch: 11.5           # beam to beam at the start, before truncation (0, 11, 22, ...)
   joint_limit: 90.0     # joint limit, +- degrees
   motor_torque: 500.0   # motor maximum torque
-  friction: 1.0         # friction of creature and ground
+  friction: 1.0         # friction of the creature's parts (mixed as sqrt(f1 * f2))
+  first_beam_friction: 1.0  # the tail's beam (the original left it at Box2D's 0.2)
   density: 1.0          # density of every shape
+
+world:                  # the world it lives in
   gravity: -9.8         # gravity along y
   step: 0.016666666666666666  # physics and CPG time step dt (1/60 s)
-  iterations: 10        # pymunk solver iterations per step
+  iterations: 8         # solver velocity iterations per step (Box2D's 8, as the original)
+  position_iterations: 3  # Box2D's position iterations (pymunk: joint passes at the start)
+  ground_friction: 1.0  # friction of the ground
   ground_half_length: 1500.0  # the ground spans x in +-this
 
 fitness:                # eq. 6: fitness = distance - gamma * energy / num

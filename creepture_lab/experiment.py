@@ -41,16 +41,20 @@ def run_seed(base: int, segments: int, run: int) -> int:
                >> np.uint64(1))
 
 
-def replay_distances(best_yaml: str) -> dict[str, Any]:
+def replay_distances(best_yaml: str, times: Sequence[float] = TIMES) -> dict[str, Any]:
+    """The fitness of a run's best genome, under its own config, and its distance at each of
+    ``times`` (s): what ``creepture-lab replay --json`` prints for it."""
     saved = SavedGenome.from_yaml(best_yaml)
-    r = simulate([saved.genome], saved.config, times=TIMES)[0]
+    times = sorted({*TIMES, *times})
+    r = simulate([saved.genome], saved.config, times=times)[0]
     return {"fitness": r.fitness, "valid": r.valid,
-            "distance": {f"{t:g}": r.distances[t] for t in TIMES}}
+            "distance": {f"{t:g}": r.distances[t] for t in times}}
 
 
 def run_experiment(config: LabConfig, segments: Sequence[int], runs: int, seed: int,
-                   evaluator: Evaluator, out: str | Path,
-                   log: TextIO = sys.stderr) -> list[dict[str, Any]]:
+                   evaluator: Evaluator, out: str | Path, log: TextIO = sys.stderr,
+                   times: Sequence[float] = ()) -> list[dict[str, Any]]:
+    """Run (or resume) the experiment; ``times`` adds replay times to the 20, 40, 60 s."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "experiment.json", json.dumps(
@@ -60,18 +64,23 @@ def run_experiment(config: LabConfig, segments: Sequence[int], runs: int, seed: 
     for s in segments:
         for r in range(1, runs + 1):
             rows.append(_one_run(config, s, r, run_seed(seed, s, r), evaluator,
-                                 out / f"segments-{s}" / f"run-{r}", log))
+                                 out / f"segments-{s}" / f"run-{r}", log, times))
     write_tables(rows, out)
     return rows
 
 
 def _one_run(config: LabConfig, segments: int, run: int, seed: int, evaluator: Evaluator,
-             path: Path, log: TextIO) -> dict[str, Any]:
+             path: Path, log: TextIO, times: Sequence[float]) -> dict[str, Any]:
     done = path / "replay.json"
     label = f"{segments} segments, run {run} (seed {seed})"
     if done.exists():
+        row: dict[str, Any] = json.loads(done.read_text())
+        missing = [t for t in times if f"{t:g}" not in row["distance"]]
+        if missing:  # asked for more replay times than were recorded: replay again
+            row.update(replay_distances((path / "best.yaml").read_text(), times))
+            write_atomic(done, json.dumps(row, indent=2))
         print(f"{label}: done earlier", file=log)
-        return json.loads(done.read_text())
+        return row
     cfg = config.with_overrides({"body.segments": segments, "ga.seed": seed})
     if (path / "checkpoint.npz").exists():
         ev = Evolution.resume(path, evaluator)
@@ -87,7 +96,7 @@ def _one_run(config: LabConfig, segments: int, run: int, seed: int, evaluator: E
         if log.isatty() or stats.generation % 10 == 0 or ev.finished:
             bar.end(stats, ev.evaluations - before)
     row = {"segments": segments, "run": run, "seed": seed,
-           **replay_distances((path / "best.yaml").read_text())}
+           **replay_distances((path / "best.yaml").read_text(), times)}
     write_atomic(done, json.dumps(row, indent=2))
     d = row["distance"]
     print(f"{label}: best replayed: {d['20']:.1f} / {d['40']:.1f} / {d['60']:.1f} at "
@@ -103,10 +112,11 @@ def write_tables(rows: list[dict[str, Any]], out: Path) -> None:
     """runs.csv, table3.csv, table3.md and (with matplotlib) table3.png."""
     runs = io.StringIO()
     w = csv.writer(runs)
-    w.writerow(["segments", "run", "seed", "fitness", "d20", "d40", "d60"])
+    keys = sorted({k for r in rows for k in r["distance"]}, key=float)
+    w.writerow(["segments", "run", "seed", "fitness", *(f"d{k}" for k in keys)])
     for r in rows:
         w.writerow([r["segments"], r["run"], r["seed"], repr(r["fitness"]),
-                    *(repr(r["distance"][k]) for k in ("20", "40", "60"))])
+                    *(repr(r["distance"][k]) if k in r["distance"] else "" for k in keys)])
     write_atomic(out / "runs.csv", runs.getvalue())
 
     table = io.StringIO()

@@ -7,11 +7,19 @@
 
 Each generation the evaluated population is sorted by fitness; the ``elites`` best pass
 unchanged (and keep their cached fitness while the evaluation settings do not change); every
-other member is crossed, with probability ``crossover_rate``, with a randomly chosen elite
-(N-point over the flattened genome, or uniform), then each of its genes mutates with
-probability ``mutation_rate``: a weight is redrawn from {-1, 0, 1}, a state moves by a uniform
-step in +-``mutation_range``, clipped to [-1, 1]. All randomness comes from one seeded numpy
-Generator, drawn in a fixed order, so a seed fixes the run.
+other member is crossed with a randomly chosen elite, then each of its genes mutates with
+probability ``mutation_rate`` (a weight is redrawn from {-1, 0, 1}; a state moves, clipped to
+[-1, 1]). The operators (``ga.crossover``, ``ga.mutation``):
+
+- ``npoint`` (the paper): with probability ``crossover_rate``, N-point crossover over the
+  flattened genome; ``uniform``: the same, each gene a fair coin;
+- ``original`` (the original program): every non-elite copies each gene from its elite with
+  probability 1 - 1/int(1 / (1 - crossover_rate)) (2/3 for 0.7, its ``rand() % 3 != 0``);
+- mutation ``paper``: a state moves by a uniform step in +-``mutation_range``; ``original``:
+  x + s * mutation_range * x with a random sign s (0 counts as 0.01).
+
+All randomness comes from one seeded numpy Generator, drawn in a fixed order, so a seed
+fixes the run.
 """
 
 from __future__ import annotations
@@ -37,6 +45,14 @@ class Best:
     generation: int
 
 
+def original_copy_probability(rate: float) -> float:
+    """The original's per-gene coin: ``rand() % int(1 / (1 - rate)) != 0``."""
+    if rate >= 1.0:
+        return 1.0
+    sides = int(1.0 / (1.0 - rate))
+    return 1.0 - 1.0 / sides
+
+
 class GeneticAlgorithm:
     """Elitist GA over CPG genomes; see the module docstring."""
 
@@ -52,6 +68,7 @@ class GeneticAlgorithm:
         self.cached = np.zeros(0, dtype=bool)  # which members' fitness is still valid
         self.best: Best | None = None
         self._asked: np.ndarray | None = None
+        self.evaluation_config = config  # what the asked generation is evaluated under
 
     # --- settings ------------------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:
@@ -75,6 +92,9 @@ class GeneticAlgorithm:
                 self._random_population()
             else:
                 self._breed()
+            self.evaluation_config = self._draw_window()
+            if self.evaluation_config is not self.config:
+                self.cached[:] = False  # last generation's window was another one
             self._asked = np.flatnonzero(~self.cached)
         return [Genome(self.weights[i], self.states[i]) for i in self._asked]
 
@@ -82,11 +102,11 @@ class GeneticAlgorithm:
         """Give the fitness (and optionally any per-genome record) of the genomes from ``ask``."""
         if self._asked is None:
             raise RuntimeError("tell() without ask()")
-        fitness = np.asarray(fitness, dtype=np.float64)
-        if fitness.shape != self._asked.shape:
-            raise ValueError(f"expected {len(self._asked)} fitness values, got {fitness.size}")
-        extras = list(extras) if extras is not None else [None] * len(fitness)
-        self.fitness[self._asked] = np.where(np.isnan(fitness), -np.inf, fitness)
+        values = np.asarray(fitness, dtype=np.float64)
+        if values.shape != self._asked.shape:
+            raise ValueError(f"expected {len(self._asked)} fitness values, got {values.size}")
+        extras = list(extras) if extras is not None else [None] * len(values)
+        self.fitness[self._asked] = np.where(np.isnan(values), -np.inf, values)
         for i, extra in zip(self._asked.tolist(), extras):
             self.extras[i] = extra
         self.cached[:] = True
@@ -100,11 +120,32 @@ class GeneticAlgorithm:
             self.best = Best(Genome(self.weights[0].copy(), self.states[0].copy()),
                              float(self.fitness[0]), self.extras[0], self.generation)
 
+    def _draw_window(self) -> LabConfig:
+        """The generation's evaluation config: the run's, or with a ``random`` window, a
+        fixed window of a length drawn here (whole ticks, the same for every member) and
+        the fitness scaled to ``fitness.seconds``."""
+        fit, dt = self.config.fitness, self.config.world.step
+        if fit.window != "random":
+            return self.config
+        ticks = round(self.rng.uniform(fit.min_seconds, fit.seconds) / dt)
+        seconds = max(1, ticks) * dt
+        return self.config.with_overrides({"fitness.window": "fixed",
+                                           "fitness.seconds": seconds,
+                                           "fitness.scale": fit.seconds / seconds})
+
     # --- breeding ------------------------------------------------------------------------
+    def _random_states(self, shape: tuple[int, ...]) -> np.ndarray:
+        """Initial states uniform in [-1, 1], or on the ``state_grid`` in (-1, 1)."""
+        grid = self.config.ga.state_grid
+        if grid == 0:
+            return self.rng.uniform(-1.0, 1.0, size=shape)
+        steps = max(1, round(1.0 / grid))
+        return self.rng.integers(1 - steps, steps, size=shape) / steps
+
     def _random_population(self) -> None:
         size, num = self.config.ga.population, self.config.num
         self.weights = self.rng.integers(-1, 2, size=(size, num, num), dtype=np.int8)
-        self.states = self.rng.uniform(-1.0, 1.0, size=(size, num, 4))
+        self.states = self._random_states((size, num, 4))
         self.fitness = np.full(size, -np.inf)
         self.extras = [None] * size
         self.cached = np.zeros(size, dtype=bool)
@@ -122,20 +163,31 @@ class GeneticAlgorithm:
         base[:keep, nw:] = self.states[elites:elites + keep].reshape(keep, 4 * num)
         fresh = children - keep
         base[keep:, :nw] = rng.integers(-1, 2, size=(fresh, nw))
-        base[keep:, nw:] = rng.uniform(-1.0, 1.0, size=(fresh, 4 * num))
+        base[keep:, nw:] = self._random_states((fresh, 4 * num))
 
         partners = rng.integers(0, min(elites, old), size=children)
         elite_genes = np.concatenate([self.weights[partners].reshape(children, nw),
                                       self.states[partners].reshape(children, 4 * num)], 1)
-        crossed = rng.random(children) < ga.crossover_rate
-        from_elite = self._crossover_mask(children, base.shape[1]) & crossed[:, None]
+        if ga.crossover == "original":
+            from_elite = rng.random((children, base.shape[1])) < original_copy_probability(
+                ga.crossover_rate)
+        else:
+            crossed = rng.random(children) < ga.crossover_rate
+            from_elite = self._crossover_mask(children, base.shape[1]) & crossed[:, None]
         genes = np.where(from_elite, elite_genes, base)
 
         mutate = rng.random(genes.shape) < ga.mutation_rate
         redraw = rng.integers(-1, 2, size=(children, nw))
-        nudge = rng.uniform(-ga.mutation_range, ga.mutation_range, size=(children, 4 * num))
+        states = genes[:, nw:]
+        if ga.mutation == "original":
+            sign = np.where(rng.random((children, 4 * num)) < 0.5, -1.0, 1.0)
+            start = np.where(states == 0.0, 0.01, states)
+            moved = start + sign * ga.mutation_range * start
+        else:
+            moved = states + rng.uniform(-ga.mutation_range, ga.mutation_range,
+                                         size=(children, 4 * num))
         w = np.where(mutate[:, :nw], redraw, genes[:, :nw])
-        s = np.where(mutate[:, nw:], np.clip(genes[:, nw:] + nudge, -1.0, 1.0), genes[:, nw:])
+        s = np.where(mutate[:, nw:], np.clip(moved, -1.0, 1.0), states)
 
         self.weights = np.concatenate([self.weights[:elites],
                                        w.reshape(children, num, num).astype(np.int8)])

@@ -17,7 +17,8 @@ from .config import MAX_SEGMENTS, LabConfig
 from .errors import ConfigError, GenomeError
 from .yamlio import dump_yaml, load_yaml
 
-GENOME_FORMAT = "creepture-genome/1"
+GENOME_FORMAT = "creepture-genome/2"
+LEGACY_FORMAT = "creepture-genome/1"  # creepture-lab 0.1: its config is for the old body
 RESULT_KEYS = ("fitness", "distance", "energy", "generation", "seed")
 
 
@@ -110,6 +111,7 @@ class SavedGenome:
     genome: Genome
     config: LabConfig
     result: dict[str, Any] = field(default_factory=dict)
+    legacy: bool = False  # a creepture-lab 0.1 file: config is the paper preset, not its own
 
     def to_yaml(self) -> str:
         if self.config.body.segments != self.genome.segments:
@@ -136,7 +138,8 @@ class SavedGenome:
                                "result"}
         if unknown:
             raise GenomeError(f"unknown key in genome file: {sorted(map(str, unknown))[0]}")
-        if data.get("format") != GENOME_FORMAT:
+        legacy = data.get("format") == LEGACY_FORMAT
+        if data.get("format") != GENOME_FORMAT and not legacy:
             raise GenomeError(f"not a genome file: format must be {GENOME_FORMAT!r}; "
                               f"got {data.get('format')!r}")
         segments = data.get("segments")
@@ -148,7 +151,10 @@ class SavedGenome:
         weights = _matrix(data.get("weights"), num, num, "weights", "int")
         states = _matrix(data.get("initial_state"), num, 4, "initial_state", "float")
         try:
-            config = LabConfig.from_dict(data.get("config") or {"body": {"segments": segments}})
+            # A 0.1 file's config describes the earlier body model, which no longer exists.
+            config = LabConfig.from_dict({"body": {"segments": segments}} if legacy
+                                         else data.get("config") or
+                                         {"body": {"segments": segments}})
         except ConfigError as exc:
             raise GenomeError(f"genome file's config: {exc}") from None
         if config.body.segments != segments:
@@ -162,4 +168,4 @@ class SavedGenome:
                 raise GenomeError(f"unknown key result.{k} (known: {', '.join(RESULT_KEYS)})")
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 raise GenomeError(f"result.{k} must be a number; got {v!r}")
-        return cls(Genome(weights, states), config, result)
+        return cls(Genome(weights, states), config, {} if legacy else result, legacy)

@@ -113,8 +113,8 @@ class Evolution:
     def step(self, progress: Progress | None = None) -> GenerationStats:
         """Run one generation and record it."""
         start = time.perf_counter()
-        config = self.config
         genomes = self.ga.ask()
+        config = self.ga.evaluation_config
         results = self.evaluator.evaluate(genomes, config, progress)
         previous_best = self.ga.best
         self.ga.tell([r.fitness for r in results], results)
@@ -186,7 +186,7 @@ class Evolution:
                 generation_best_weights=np.stack([g.weights for g in self.generation_bests]),
                 generation_best_states=np.stack([g.initial_state for g in self.generation_bests]))
         buf = io.BytesIO()
-        np.savez(buf, **arrays)
+        np.savez(buf, **arrays)  # type: ignore[arg-type]
         return buf.getvalue()
 
     @classmethod
@@ -217,7 +217,8 @@ class Evolution:
         run.config, run.evaluator, run.out = config, evaluator, out
         run.best_config = LabConfig.from_yaml(meta["best_config"])
         run.evaluations, run.wall_seconds = meta["evaluations"], meta["wall_seconds"]
-        run.history = [GenerationStats(int(r[0]), *r[1:5].tolist(), int(r[5]), float(r[6]))
+        run.history = [GenerationStats(int(r[0]), float(r[1]), float(r[2]), float(r[3]),
+                                       float(r[4]), int(r[5]), float(r[6]))
                        for r in arrays["history"]]
         run.generation_bests = [Genome(w, s) for w, s in zip(
             arrays.get("generation_best_weights", ()), arrays.get("generation_best_states", ()))]

@@ -1,32 +1,34 @@
 """Simulate a batch of creatures: the CPG batch drives each creature's motors, tick by tick.
 
-The hot loop is one vectorised CPG tick for the whole batch, then per creature the motor rates
-and one physics step, called straight through pymunk's cffi layer (its Python wrappers cost
-more than the physics at this size). Nothing of one creature touches another: each has its own
-space, so a result is the same whatever batch, position or process computed it.
+The tick loop of one evaluation is the original's (model.md): one world step with the motors
+at rest (the pre-step), then x0 is read; then per tick a CPG tick (Output from the state
+before the update), every motor speed set, one world step. The physics engine is whichever
+``body.engine`` names (``creepture_lab.physics``); this module only sees its protocol.
+
+Nothing of one creature touches another: each has its own world, so a result is the same
+whatever batch, position or process computed it.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from pymunk._chipmunk import lib
 
-from .body import Creature, build_creature
+from . import physics
 from .config import LabConfig
 from .cpg import CPGBatch
-from .fitness import INVALID_FITNESS, fitness_value, worst_window_fitness
 from .errors import GenomeError
+from .feedback import Feedback
+from .fitness import INVALID_FITNESS, fitness_value, worst_window_fitness
 from .genome import Genome
-from .motors import MotorRates
+from .physics import ANGLE, SPIN, VX, VY, X, Y
 
 CHECK_EVERY = 30          # ticks between blow-up checks (0.5 s)
 MAX_SPEED = 1000.0        # units/s; no real gait comes near it
 MAX_HEIGHT = 1000.0
-CONTACT_MARGIN = 0.15     # a circle this close to the ground touches it (pymunk's slop is 0.1)
+CONTACT_MARGIN = 0.15     # a circle this close to the ground touches it
 
 
 @dataclass
@@ -41,163 +43,173 @@ class Evaluation:
     distances: dict[float, float] = field(default_factory=dict)  # at requested times (s)
     frames: np.ndarray | None = None  # (ticks + 1, bodies, 3): x, y, angle, if recorded
     outputs: np.ndarray | None = None  # (ticks, num): Output_i, if recorded
+    contacts: np.ndarray | None = None  # (ticks + 1, num): joint i's circle on the ground
+    joint_angles: np.ndarray | None = None  # (ticks + 1, num): circle - beam angle (rad)
 
 
 def ticks_for(seconds: float, step: float) -> int:
     return max(1, round(seconds / step))
 
 
-class _Probe:
-    """Reads one creature's state through cffi: the distance measure and blow-up checks."""
+class _Measures:
+    """What the loop reads off the engine's state: distance, contacts, joint angles."""
 
-    def __init__(self, creature: Creature, measure: str) -> None:
-        self.bodies = [b._body for b in creature.bodies]  # noqa: SLF001
-        masses = [b.mass for b in creature.bodies]
-        self.weights = [m / sum(masses) for m in masses]
-        self.head = creature.head._body  # noqa: SLF001
-        self.measure = measure
-        self.joint_circles = [(b._body, off[0]) for b, off in creature.joint_circles]  # noqa: SLF001
-        self.x0 = self.x()
+    def __init__(self, layout: physics.Layout, terrain: physics.Terrain, measure: str) -> None:
+        self.head = layout.head
+        self.weights = layout.masses / layout.masses.sum()
+        self.com = measure == "com"
+        self.feet = layout.hinge_circles
+        self.beams = layout.hinge_beams
+        self.radius = layout.body.radius
+        self.terrain = terrain
 
-    def x(self) -> float:
-        if self.measure == "head":
-            return lib.cpBodyGetPosition(self.head).x
-        return sum(w * lib.cpBodyGetPosition(b).x for w, b in zip(self.weights, self.bodies))
+    def x(self, state: np.ndarray) -> np.ndarray:
+        if self.com:
+            return (state[:, :, X] * self.weights).sum(axis=1)
+        return state[:, self.head, X]
 
-    def broken(self) -> str:
-        """Why this creature's physics is not believable any more, or ''."""
-        for b in self.bodies:
-            p, v = lib.cpBodyGetPosition(b), lib.cpBodyGetVelocity(b)
-            values = (p.x, p.y, v.x, v.y, lib.cpBodyGetAngle(b))
-            if not all(map(math.isfinite, values)):
-                return "non-finite state"
-            if math.hypot(v.x, v.y) > MAX_SPEED:
-                return "absurd speed"
-            if p.y < 0.0:
-                return "sank through the ground"
-            if p.y > MAX_HEIGHT:
-                return "flew off"
-        return ""
+    def contacts(self, state: np.ndarray) -> np.ndarray:
+        """(creatures, joints): 1.0 where joint i's circle touches the ground."""
+        gap = self.terrain.clearance(state[:, self.feet, X], state[:, self.feet, Y],
+                                     self.radius + CONTACT_MARGIN) - self.radius
+        return (gap < CONTACT_MARGIN).astype(np.float64)
 
-    def contacts(self, radius: float) -> list[float]:
-        """1.0 for each joint whose circle touches the ground (within CONTACT_MARGIN)."""
-        out = []
-        for body, offset in self.joint_circles:
-            p, a = lib.cpBodyGetPosition(body), lib.cpBodyGetAngle(body)
-            out.append(1.0 if p.y + offset * math.sin(a) - radius < CONTACT_MARGIN else 0.0)
-        return out
+    def broken(self, state: np.ndarray) -> list[str]:
+        """Per creature, why its physics is not believable any more, or ''."""
+        with np.errstate(invalid="ignore"):
+            ground = self.terrain.height(state[..., X])
+        return broken(state, ground)
 
-    def frame(self) -> list[tuple[float, float, float]]:
-        out = []
-        for b in self.bodies:
-            p = lib.cpBodyGetPosition(b)
-            out.append((p.x, p.y, lib.cpBodyGetAngle(b)))
-        return out
+    def joint_angles(self, state: np.ndarray) -> np.ndarray:
+        return state[:, self.feet, ANGLE] - state[:, self.beams, ANGLE]
+
+    def spins(self, state: np.ndarray) -> np.ndarray:
+        return state[:, self.feet, SPIN] - state[:, self.beams, SPIN]
+
+
+def broken(state: np.ndarray, ground: np.ndarray | float = 0.0) -> list[str]:
+    """Per creature, why its physics is not believable any more, or '': ``ground`` is the
+    ground's height under each body (sinking below it is not believable either)."""
+    finite: np.ndarray = np.isfinite(state).all(axis=(1, 2))
+    with np.errstate(invalid="ignore"):
+        fast = np.any(np.hypot(state[..., VX], state[..., VY]) > MAX_SPEED, axis=1)
+        sunk = np.any(state[..., Y] < ground, axis=1)
+        flown = np.any(state[..., Y] > MAX_HEIGHT, axis=1)
+    out = []
+    for ok, f, s, h in zip(finite.tolist(), fast.tolist(), sunk.tolist(), flown.tolist()):
+        out.append("non-finite state" if not ok else "absurd speed" if f else
+                   "sank through the ground" if s else "flew off" if h else "")
+    return out
 
 
 def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float] = (),
              record: bool = False) -> list[Evaluation]:
     """Evaluate ``genomes`` under ``config``: fitness over the fitness window, plus the
-    distance at each of ``times`` (s), and optionally every body's pose and CPG output."""
+    distance at each of ``times`` (s), and optionally every body's pose, the CPG outputs,
+    the feet's contacts and the joint angles at every tick."""
     if not genomes:
         return []
     for g in genomes:
         if g.num != config.num:
             raise GenomeError(f"genome has {g.segments} segments but the config has "
                               f"{config.body.segments}")
-    body, fit = config.body, config.fitness
-    dt = body.step
+    fit = config.fitness
+    dt = config.world.step
     fit_ticks = config.fitness_ticks
     time_ticks = {t: ticks_for(t, dt) for t in times}
     window_ticks = [round(k * fit_ticks / fit.windows) for k in range(1, fit.windows + 1)]
     total = max([fit_ticks, *time_ticks.values()])
     stops = sorted({fit_ticks, *time_ticks.values(), *window_ticks})
-    checks = set(range(CHECK_EVERY, total + 1, CHECK_EVERY)) | set(stops)
+    stop_set = set(stops)
+    checks = set(range(CHECK_EVERY, total + 1, CHECK_EVERY)) | stop_set
     mechanical = fit.energy == "mechanical"
 
-    creatures = [build_creature(body) for _ in genomes]
-    probes = [_Probe(c, fit.distance) for c in creatures]
+    n = len(genomes)
+    world = physics.build(config, n)
+    measures = _Measures(world.layout, physics.Terrain.of(config.world, world.layout),
+                         fit.distance)
     cpg = CPGBatch(np.stack([g.weights for g in genomes]),
                    np.stack([g.initial_state for g in genomes]), config.cpg, dt)
-    n = len(genomes)
+    world.step()  # the pre-step, motors at rest
+    state = world.state()
+    x0 = measures.x(state)
     drive_sum = np.zeros((n, config.num))
-    mech_sum = [0.0] * n
-    at_tick: list[dict[int, float]] = [{} for _ in range(n)]      # distance at stop ticks
-    energy_at: list[dict[int, float]] = [{} for _ in range(n)]    # energy at stop ticks
-    broken = [""] * n
-    broken_at = [total + 1] * n
-    frames = [[p.frame()] for p in probes] if record else None
+    mech_sum = np.zeros(n)
+    at_tick = np.full((n, total + 1), np.nan)     # distance at stop ticks
+    energy_at = np.full((n, total + 1), np.nan)   # energy at stop ticks
+    why = [""] * n
+    broken_at = np.full(n, total + 1)
+    alive = np.ones(n, dtype=bool)
+    frames = np.empty((total + 1, n, len(world.layout.bodies), 3)) if record else None
     outputs = np.empty((total, n, config.num)) if record else None
+    contacts = np.empty((total + 1, n, config.num)) if record else None
+    angles = np.empty((total + 1, n, config.num)) if record else None
+    if record:
+        assert frames is not None and contacts is not None and angles is not None
+        frames[0] = state[..., :3]
+        contacts[0] = measures.contacts(state)
+        angles[0] = measures.joint_angles(state)
+    feedback = Feedback(config.cpg, dt, n, config.num) if config.cpg.feedback != "none" \
+        else None
+    every_tick = record or feedback is not None or mechanical
 
-    space_step = lib.cpSpaceStep
-    motor_rates = MotorRates([m for c in creatures for m in c.motors])
-    get_impulse, get_spin = lib.cpConstraintGetImpulse, lib.cpBodyGetAngularVelocity
-    joints = [[(m._constraint, m.a._body, m.b._body) for m in c.motors]  # noqa: SLF001
-              for c in creatures]
-    running = [(b, c.space._space) for b, c in enumerate(creatures)]  # noqa: SLF001
-    feedback = None
-    contact_gain = config.cpg.feedback_gain if config.cpg.feedback == "contact" else None
-    if contact_gain is not None:
-        feedback = np.zeros((2, n, config.num))
-        contact = np.array([p.contacts(body.radius) for p in probes])
     for tick in range(1, total + 1):
-        if feedback is not None:
-            # Contact excites the extensor and inhibits the flexor: k * (2c - 1), +/-.
-            np.multiply(contact, 2.0 * contact_gain, out=feedback[0])
-            feedback[0] -= contact_gain
-            np.negative(feedback[0], out=feedback[1])
-        output, drive = cpg.step(feedback)
+        signal = None
+        if feedback is not None:  # sensed after the last step, fed into this tick
+            signal = feedback(measures.contacts(state) if feedback.needs_contacts else None,
+                              measures.joint_angles(state) if feedback.needs_angles else None)
+        output, drive = cpg.step(signal)
         if tick <= fit_ticks:
             drive_sum += drive
-        if outputs is not None:
-            outputs[tick - 1] = output
-        motor_rates.set(output)
-        for _, space in running:
-            space_step(space, dt)
+        world.set_rates(output)
+        world.step()
+        if not (every_tick or tick in checks):
+            continue
+        state = world.state()
         if mechanical and tick <= fit_ticks:
-            for b, _ in running:
-                mech_sum[b] += sum(abs(get_impulse(m) * (get_spin(a) - get_spin(c)))
-                                   for m, a, c in joints[b])
-        if frames is not None:
-            for b, _ in running:
-                frames[b].append(probes[b].frame())
-        if feedback is not None:
-            for b, _ in running:
-                contact[b] = probes[b].contacts(body.radius)
+            mech_sum += np.abs(world.motor_impulses() * measures.spins(state)).sum(axis=1)
+        if record:
+            assert outputs is not None and frames is not None
+            assert contacts is not None and angles is not None
+            outputs[tick - 1] = output
+            frames[tick] = state[..., :3]
+            contacts[tick] = measures.contacts(state)
+            angles[tick] = measures.joint_angles(state)
         if tick in checks:
-            for b, _ in running:
-                why = probes[b].broken()
-                if why:
-                    broken[b], broken_at[b] = why, tick
-                elif tick in stops:
-                    at_tick[b][tick] = probes[b].x() - probes[b].x0
-                    energy_at[b][tick] = mech_sum[b] if mechanical else \
-                        sum(drive_sum[b].tolist())
-            if any(broken[b] for b, _ in running):
-                running = [r for r in running if not broken[r[0]]]
+            reasons = measures.broken(state)
+            for b in np.flatnonzero(alive).tolist():
+                if reasons[b]:
+                    why[b], broken_at[b], alive[b] = reasons[b], tick, False
+                    world.retire(b)
+            if tick in stop_set:
+                at_tick[:, tick] = np.where(alive, measures.x(state) - x0, np.nan)
+                energy_at[:, tick] = mech_sum if mechanical else drive_sum.sum(axis=1)
 
     results = []
     for b in range(n):
-        energy = mech_sum[b] if mechanical else sum(drive_sum[b].tolist())
-        valid = broken_at[b] > fit_ticks
-        distance = at_tick[b].get(fit_ticks, math.nan)
+        energy = float(mech_sum[b]) if mechanical else sum(drive_sum[b].tolist())
+        valid = bool(broken_at[b] > fit_ticks)
+        distance = float(at_tick[b, fit_ticks])
         if not valid:
             fitness = INVALID_FITNESS
         elif fit.windows == 1:
             fitness = fitness_value(distance, energy, fit.gamma, config.num)
         else:
-            fitness = worst_window_fitness([at_tick[b][k] for k in window_ticks],
-                                           [energy_at[b][k] for k in window_ticks],
+            fitness = worst_window_fitness([float(at_tick[b, k]) for k in window_ticks],
+                                           [float(energy_at[b, k]) for k in window_ticks],
                                            fit.gamma, config.num)
-        res = Evaluation(
-            fitness=fitness,
-            distance=distance, energy=energy, valid=valid,
-            reason=broken[b],
-            distances={t: at_tick[b].get(k, math.nan) for t, k in time_ticks.items()},
-        )
+        if fit.scale != 1.0 and valid:
+            fitness *= fit.scale
+        res = Evaluation(fitness=fitness, distance=distance, energy=energy, valid=valid,
+                         reason=why[b],
+                         distances={t: float(at_tick[b, k]) for t, k in time_ticks.items()})
         if record:
-            last = min(broken_at[b], total + 1)
-            res.frames = np.asarray(frames[b][:last], dtype=np.float64)
+            assert frames is not None and outputs is not None
+            assert contacts is not None and angles is not None
+            last = int(min(broken_at[b], total + 1))
+            res.frames = frames[:last, b].copy()
             res.outputs = outputs[:, b].copy()
+            res.contacts = contacts[:last, b] > 0.5
+            res.joint_angles = angles[:last, b].copy()
         results.append(res)
     return results

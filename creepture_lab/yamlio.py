@@ -27,7 +27,7 @@ class _LimitedLoader(yaml.SafeLoader):
         self._depth = 0
         self._error_cls = error_cls
 
-    def compose_node(self, parent: Any, index: Any) -> Any:  # type: ignore[override]
+    def compose_node(self, parent: Any, index: Any) -> Any:
         if self.check_event(yaml.AliasEvent):
             raise self._error_cls("YAML aliases (*name) are not allowed")
         self._depth += 1

@@ -12,7 +12,6 @@ from pathlib import Path
 import pytest
 from conftest import ROOT, free_port, run_cli
 
-
 pytest.importorskip("distributed")
 DASK = str(Path(sys.executable).parent / "dask")
 RUN = ["--segments", "2", "--population", "30", "--elites", "8", "--generations", "6",

@@ -3,7 +3,7 @@ from importlib import resources
 
 import pytest
 
-from creepture_lab.config import LabConfig, field_info
+from creepture_lab.config import PRESETS, LabConfig, field_info, load_config
 from creepture_lab.errors import ConfigError
 
 
@@ -15,8 +15,10 @@ def test_defaults_are_the_papers_tables():
             c.ga.mutation_rate, c.ga.mutation_range) == (100, 150, 30, 0.7, 0.05, 0.01)
     assert c.ga.crossover == "npoint"
     assert (c.body.radius, c.body.beam_width, c.body.joint_offset, c.body.joint_limit,
-            c.body.motor_torque, c.body.gravity, c.body.step) == (2.0, 4.0, 1.0, 90.0, 500.0,
-                                                                  -9.8, 1 / 60)
+            c.body.motor_torque, c.world.gravity, c.world.step) == (2.0, 4.0, 1.0, 90.0, 500.0,
+                                                                    -9.8, 1 / 60)
+    assert (c.world.iterations, c.world.position_iterations) == (8, 3)  # Box2D's, as the original
+    assert c.body.engine == "pymunk" and c.body.first_beam_friction == 1.0
     assert (c.fitness.seconds, c.fitness.gamma) == (20.0, 0.01)
     assert c.fitness_ticks == 1200 and c.num == 8
 
@@ -52,13 +54,17 @@ def test_partial_config_keeps_other_defaults():
     ("ga: {population: 1000000000}", "ga.population must be in [2, 10000]"),
     ("body: {segments: 0}", "body.segments must be in [1, 64]"),
     ("body: {segments: 1000000}", "body.segments must be in [1, 64]"),
-    ("body: {step: 0}", "body.step must be in (0, 0.1]"),
-    ("body: {step: -0.01}", "body.step must be in (0, 0.1]"),
-    ("ga: {crossover: twopoint}", "ga.crossover must be one of npoint, uniform"),
+    ("world: {step: 0}", "world.step must be in (0, 0.1]"),
+    ("world: {step: -0.01}", "world.step must be in (0, 0.1]"),
+    ("body: {step: 0.01}", "unknown key body.step"),
+    ("body: {engine: ode}", "body.engine must be one of pymunk, box2d"),
+    ("ga: {crossover: twopoint}", "ga.crossover must be one of npoint, uniform, original"),
+    ("ga: {mutation: gauss}", "ga.mutation must be one of paper, original"),
+    ("ga: {state_grid: 0.6}", "ga.state_grid must be in [0, 0.5]"),
     ("fitness: {distance: tail}", "fitness.distance must be one of head, com"),
     ("cpg: [1, 2]", "section cpg must be a mapping"),
     ("- 1\n- 2\n", "a config must be a mapping"),
-    ("cpg: {tau: 0.01}", "cpg.tau and cpg.tau_prime must be at least 2 * body.step"),
+    ("cpg: {tau: 0.01}", "cpg.tau and cpg.tau_prime must be at least 2 * world.step"),
     ("cpg: {tau: [", "config is not valid YAML at line 1"),
     ("a: &x [1]\nb: *x\n", "aliases"),
     ("x: " + "[" * 50 + "]" * 50, "nested deeper than"),
@@ -87,3 +93,25 @@ def test_with_value_validates_and_field_info_describes():
     info = field_info("body.segments")
     assert info["reset"] is True and info["lo"] == 1 and info["default"] == 4
     assert field_info("cpg.tau")["reset"] is False
+
+
+def test_presets_load_by_name_and_differ_as_model_md_says():
+    paper, original, main = (load_config(name) for name in PRESETS)
+    assert paper == LabConfig() == load_config(None)
+    assert (original.cpg.m1, original.cpg.m2, original.body.first_beam_friction) == \
+        (720.0, 720.0, 0.2)
+    assert (original.ga.crossover, original.ga.mutation, original.ga.mutation_rate,
+            original.ga.mutation_range, original.ga.state_grid) == \
+        ("original", "original", 0.01, 0.01, 0.001)
+    assert main.ga.elites == 70 and main.fitness_ticks == 1900
+    assert main.with_overrides({"ga.elites": 30, "fitness.seconds": 20.0}) == original
+
+
+def test_a_config_path_still_works_and_unknown_names_are_one_line(tmp_path):
+    path = tmp_path / "mine.yaml"
+    path.write_text("body: {segments: 3}\n")
+    assert load_config(str(path)).body.segments == 3
+    with pytest.raises(ConfigError, match="no config file or preset named 'papr'"):
+        load_config("papr")
+    with pytest.raises(ConfigError, match="cannot read config"):
+        load_config(str(tmp_path / "missing.yaml"))

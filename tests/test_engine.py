@@ -3,12 +3,12 @@
 import time
 
 import pytest
+from conftest import wait_until
 
 from creepture_lab.config import LabConfig
 from creepture_lab.engine import LabEngine
 from creepture_lab.errors import ConfigError
 from creepture_lab.evaluation import LocalEvaluator
-from conftest import wait_until
 
 SMALL = LabConfig().with_overrides({"body.segments": 1, "ga.population": 6, "ga.elites": 2,
                                     "ga.generations": 50, "fitness.seconds": 2.0})

@@ -2,15 +2,18 @@
 
 import csv
 import json
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
-
 from conftest import assert_clean_error, run_cli
+
+from creepture_lab.config import LabConfig
 from creepture_lab.genome import Genome, SavedGenome
 from creepture_lab.run import HISTORY_COLUMNS
 from creepture_lab.simulation import simulate
-from creepture_lab.config import LabConfig
 
 
 def history(path):
@@ -52,10 +55,10 @@ def test_it_evolves_far_beyond_random_genomes(evolved):
     rng = np.random.default_rng(0)
     cfg = saved.config
     random = simulate([Genome.random(2, rng) for _ in range(60)], cfg)
-    random_best = max(r.distance for r in random)
-    assert saved.result["distance"] > 10
-    assert saved.result["distance"] > 1.5 * random_best
-    assert saved.result["distance"] > np.median([r.distance for r in random]) + 10
+    distances = [r.distance for r in random]
+    assert saved.result["distance"] > 15
+    assert saved.result["distance"] > 1.5 * np.percentile(distances, 95)
+    assert saved.result["distance"] > np.median(distances) + 15
 
 
 def test_replay_reproduces_the_stored_fitness_bit_for_bit(evolved):
@@ -79,6 +82,41 @@ def test_same_seed_same_history_whatever_the_worker_count(evolved, tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert without_wall(history(again)) == without_wall(history(out))
     assert (again / "best.yaml").read_text() == (out / "best.yaml").read_text()
+
+
+def test_box2d_runs_are_the_same_on_1_and_2_workers_and_replay_bit_for_bit(tmp_path):
+    args = ("evolve", "--config", "original", "--engine", "box2d", "--segments", 2,
+            "--population", 24, "--elites", 6, "--generations", 4, "--seed", 5)
+    one, two = tmp_path / "one", tmp_path / "two"
+    for out, workers in ((one, 1), (two, 2)):
+        proc = run_cli(*args, "--workers", workers, "--out", out)
+        assert proc.returncode == 0, proc.stderr
+    assert without_wall(history(one)) == without_wall(history(two))
+    assert (one / "best.yaml").read_text() == (two / "best.yaml").read_text()
+    saved = SavedGenome.from_yaml((one / "best.yaml").read_text())
+    assert saved.config.body.engine == "box2d" and saved.config.cpg.m1 == 720.0
+    proc = run_cli("replay", one / "best.yaml", "--json")
+    assert json.loads(proc.stdout)["fitness"] == saved.result["fitness"]
+    # the same genome under another engine or preset: a different creature
+    other = json.loads(run_cli("replay", one / "best.yaml", "--engine", "pymunk",
+                               "--json").stdout)
+    assert other["fitness"] != saved.result["fitness"]
+    paper = run_cli("replay", one / "best.yaml", "--config", "paper")
+    assert paper.returncode == 0 and "(under the genome's own config)" in paper.stdout
+
+
+def test_box2d_not_installed_is_one_line_saying_how_to_install(tmp_path):
+    fake = tmp_path / "site" / "Box2D"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text("raise ImportError('no Box2D here')\n")
+    env = {**os.environ, "PYTHONPATH": str(tmp_path / "site")}
+    for args in (("evolve", "--engine", "box2d", "--out", tmp_path / "x"),
+                 ("bench", "--engine", "box2d"),
+                 ("serve", "--config", "original", "--engine", "box2d", "--port", "0")):
+        proc = subprocess.run([sys.executable, "-m", "creepture_lab", *map(str, args)],
+                              capture_output=True, text=True, env=env, timeout=60)
+        assert_clean_error(proc, "pip install 'creepture-lab[box2d]'")
+    assert not (tmp_path / "x").exists()
 
 
 def test_bench_reports_json(tmp_path):

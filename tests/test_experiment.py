@@ -4,6 +4,7 @@ import csv
 import json
 
 from conftest import run_cli
+
 from creepture_lab.experiment import PAPER_TABLE3, run_seed
 
 ARGS = ["experiment", "--segments", "2", "--runs", "1", "--generations", "3",

@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
+
 from creepture_lab.config import LabConfig
 from creepture_lab.evaluation import LocalEvaluator, ProcessEvaluator, evaluate_packed
 from creepture_lab.genome import Genome

@@ -28,8 +28,18 @@ def test_file_round_trip_is_bit_exact():
     assert saved.config == cfg
     assert saved.result == {"fitness": 1.5, "distance": 2.0, "energy": 50.0, "generation": 3,
                             "seed": 7}
-    assert text.startswith("format: creepture-genome/1\n")
+    assert text.startswith("format: creepture-genome/2\n")
     assert Genome.from_yaml(text) == g
+    assert not saved.legacy
+
+
+def test_a_version_0_1_file_keeps_its_genome_but_not_its_old_body_config():
+    g, _, text = _saved(2, seed=3)
+    old = text.replace("format: creepture-genome/2", "format: creepture-genome/1").replace(
+        "  engine: pymunk\n", "  gravity: -9.8\n  step: 0.016666666666666666\n")
+    saved = SavedGenome.from_yaml(old)
+    assert saved.legacy and saved.genome == g and saved.result == {}
+    assert saved.config == LabConfig().with_value("body.segments", 2)
 
 
 def _mutate(text, old, new):
@@ -38,7 +48,7 @@ def _mutate(text, old, new):
 
 
 @pytest.mark.parametrize("edit, fragment", [
-    (lambda t: _mutate(t, "format: creepture-genome/1", "format: other/9"), "not a genome file"),
+    (lambda t: _mutate(t, "format: creepture-genome/2", "format: other/9"), "not a genome file"),
     (lambda t: _mutate(t, "segments: 2\n", "segments: 3\n"), "weights must be a list of 6 rows"),
     (lambda t: _mutate(t, "segments: 2\n", "segments: 1000000\n"), "segments must be an integer in [1, 64]"),
     (lambda t: _mutate(t, "segments: 2\n", "segments: two\n"), "segments must be an integer"),

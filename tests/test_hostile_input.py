@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+from conftest import run_cli
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conftest import run_cli
 from creepture_lab.config import LabConfig
 from creepture_lab.errors import CreeptureError
 from creepture_lab.genome import Genome, SavedGenome

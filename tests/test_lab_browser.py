@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 from conftest import ROOT, free_port, run_cli, wait_until
 
-
 CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]

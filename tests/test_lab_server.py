@@ -15,11 +15,11 @@ import msgspec
 import pytest
 import viser
 import zstandard
+from conftest import free_port, wait_until
 from websockets.sync.client import connect
 
 from creepture_lab.config import LabConfig
 from creepture_lab.lab.server import LabServer
-from conftest import free_port, wait_until
 
 PROTOCOL = f"viser-v{viser.__version__}"
 

@@ -1,19 +1,25 @@
+"""The simulation and both physics engines, held to the same expectations (model.md)."""
+
 import math
 
 import numpy as np
 import pytest
 
-from creepture_lab import simulation
-from creepture_lab.body import build_creature
+from creepture_lab import physics, simulation
 from creepture_lab.config import LabConfig
-from creepture_lab.evaluation import LocalEvaluator, ProcessEvaluator
 from creepture_lab.errors import GenomeError
+from creepture_lab.evaluation import LocalEvaluator, ProcessEvaluator
 from creepture_lab.genome import Genome
-from creepture_lab.motors import MotorRates
+from creepture_lab.physics import Layout
 from creepture_lab.simulation import simulate
 
-CFG4 = LabConfig()
-CFG2 = LabConfig().with_value("body.segments", 2)
+pytest.importorskip("Box2D", reason="the box2d engine needs the [box2d] extra")
+ENGINES = ("pymunk", "box2d")
+
+
+def config(engine: str, segments: int = 4, **overrides) -> LabConfig:
+    return LabConfig().with_overrides({"body.engine": engine, "body.segments": segments,
+                                       **overrides})
 
 
 def genomes(n, segments=4, seed=0):
@@ -21,90 +27,154 @@ def genomes(n, segments=4, seed=0):
     return [Genome.random(segments, rng) for _ in range(n)]
 
 
-def test_body_geometry_matches_model_md():
-    c = build_creature(CFG4.body)
-    assert len(c.beams) == 4 and len(c.circles) == 5 and len(c.motors) == 8
-    xs = [b.position.x for b in c.beams]
-    assert np.allclose(np.diff(xs), 9.5) and xs[0] == 0
-    assert c.circles[0].position.x == pytest.approx(-2.75)
-    assert c.head.position.x == pytest.approx(3 * 9.5 + 2.75)
-    assert all(b.position.y == 2.0 for b in c.bodies)
-    assert c.beams[0].mass == pytest.approx(8.0)               # 4 x 2 box, density 1
-    assert c.circles[1].mass == pytest.approx(2 * math.pi * 4)  # two fused circles
+def test_layout_is_the_original_body_as_built():
+    lay = Layout.of(LabConfig().body)
+    beams = [lay.bodies[i] for i in lay.beams]
+    assert [b.x for b in beams] == [0, 11, 22, 33] and all(b.y == 2.0 for b in lay.bodies)
+    right = [lay.bodies[h.circle].x for h in lay.hinges[1::2]]
+    left = [lay.bodies[h.circle].x for h in lay.hinges[0::2]]
+    assert right == [3, 14, 25, 36] and left == [-3, 7, 18, 29]  # truncated toward zero
+    assert lay.hinges[1].beam_anchor == (1.75, 0.0) and lay.hinges[1].circle_anchor == (-1.0, 0.0)
+    assert lay.hinges[0].beam_anchor == (-1.75, 0.0) and lay.hinges[0].circle_anchor == (1.0, 0.0)
+    assert [w.anchor for w in lay.welds] == [(5.0, 2.0), (16.0, 2.0), (27.0, 2.0)]  # midpoints
+    assert lay.head == lay.hinges[-1].circle and lay.bodies[lay.head].x == 36
+    assert lay.masses[0] == 8.0 and lay.masses[1] == pytest.approx(4 * math.pi)
+    # Box2D's island order: from the newest body, each body's joints newest first.
+    assert Layout.of(config("pymunk", 2).body).box2d_solve_order() == \
+        [("weld", 0), ("hinge", 2), ("hinge", 3), ("hinge", 1), ("hinge", 0)]
+    assert config("pymunk", 1, **{"body.first_beam_friction": 0.2}).body.first_beam_friction \
+        == 0.2
 
 
-def test_motor_sign_positive_output_turns_circle_counter_clockwise():
-    cfg = LabConfig().with_overrides({"body.segments": 1, "body.gravity": 0.0})
-    c = build_creature(cfg.body)
-    c.motors[1].rate = 1.0
-    for _ in range(30):
-        c.space.step(cfg.body.step)
-    head, beam = c.circles[1], c.beams[0]
-    assert head.angular_velocity - beam.angular_velocity == pytest.approx(1.0, abs=1e-6)
+@pytest.mark.parametrize("engine", ENGINES)
+def test_engine_builds_the_layout_at_rest(engine):
+    cfg = config(engine, 3)
+    world = physics.build(cfg, 2)
+    state = world.state()
+    lay = world.layout
+    assert state.shape == (2, 9, 6)
+    assert np.allclose(state[0, :, 0], [p.x for p in lay.bodies])
+    assert np.allclose(state[..., 1], 2.0) and not state[..., 3:].any()
 
 
-def test_vectorised_motor_rates_reach_chipmunk():
-    creatures = [build_creature(CFG2.body) for _ in range(3)]
-    motors = [m for c in creatures for m in c.motors]
-    rates = MotorRates(motors)
-    assert rates.vectorised
-    values = np.arange(len(motors), dtype=float) * 1.5 - 4
-    rates.set(values)
-    assert [m.rate for m in motors] == values.tolist()
+@pytest.mark.parametrize("engine", ENGINES)
+def test_motor_sign_positive_output_turns_circle_counter_clockwise(engine):
+    cfg = config(engine, 1, **{"world.gravity": 0.0})
+    world = physics.build(cfg, 1)
+    for _ in range(60):
+        world.set_rates(np.array([[0.0, 1.0]]))  # joint 1: the right hinge
+        world.step()
+    s = world.state()[0]
+    right = world.layout.hinges[1]
+    assert s[right.circle, physics.SPIN] - s[right.beam, physics.SPIN] == \
+        pytest.approx(1.0, abs=1e-4)
 
 
-def test_still_creature_stays_put():
-    cfg = CFG4.with_overrides({"cpg.m1": 0.0, "cpg.m2": 0.0})
-    r = simulate(genomes(1), cfg, times=(20.0,))[0]
-    assert r.valid and abs(r.distance) < 0.05 and r.distances[20.0] == r.distance
+@pytest.mark.parametrize("engine", ENGINES)
+def test_batched_struct_views_agree_with_the_bindings(engine):
+    world = physics.build(config(engine, 2), 3)
+    rates = np.arange(12, dtype=float).reshape(3, 4) * 1.5 - 4
+    world.set_rates(rates)
+    if engine == "pymunk":
+        assert world._rates is not None and world._poses is not None  # vectorised
+        got = [m.rate for c in world._creatures for m in c.motors]
+        assert got == rates.ravel().tolist()
+        slow = world._read_slow().reshape(3, 6, 6)
+    else:
+        assert world._speeds is not None and world._poses is not None
+        got = [j.motorSpeed for j in world._hinges]
+        assert got == rates.astype(np.float32).ravel().tolist()
+        slow = np.array([(b.position.x, b.position.y, b.angle, b.linearVelocity.x,
+                          b.linearVelocity.y, b.angularVelocity)
+                         for b in world._bodies]).reshape(3, 6, 6)
+    for _ in range(20):
+        world.step()
+    if engine == "pymunk":
+        slow = world._read_slow().reshape(3, 6, 6)
+    else:
+        slow = np.array([(b.position.x, b.position.y, b.angle, b.linearVelocity.x,
+                          b.linearVelocity.y, b.angularVelocity)
+                         for b in world._bodies]).reshape(3, 6, 6)
+    assert np.array_equal(world.state(), slow)
 
 
-def test_random_genomes_mostly_go_nowhere():
-    rs = simulate(genomes(40, seed=9), CFG4)
+@pytest.mark.parametrize("engine", ENGINES)
+def test_still_creature_settles_then_stays_put(engine):
+    # With the motors at rest, the starting gaps close in the first half second (the head
+    # moves back by about 2, as in the original); after that nothing moves.
+    cfg = config(engine, **{"cpg.m1": 0.0, "cpg.m2": 0.0})
+    r = simulate(genomes(1), cfg, times=(1.0, 5.0, 20.0))[0]
+    assert r.valid and -2.1 < r.distances[1.0] < -1.9 and r.distances[20.0] == r.distance
+    assert abs(r.distances[20.0] - r.distances[1.0]) < 0.01
+
+
+def test_pymunk_closes_the_starting_gaps_as_box2d_does():
+    still = {"cpg.m1": 0.0, "cpg.m2": 0.0}
+    for segments in (2, 3, 5):
+        a, b = (simulate(genomes(1, segments), config(engine, segments, **still),
+                         times=(0.25, 1.0))[0] for engine in ENGINES)
+        for t in (0.25, 1.0):
+            assert abs(a.distances[t] - b.distances[t]) < 0.01, (segments, t)
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_random_genomes_mostly_go_nowhere(engine):
+    rs = simulate(genomes(40, seed=9), config(engine))
     fit = np.array([r.fitness for r in rs])
     assert all(r.valid for r in rs)
     assert -15 < np.median(fit) < 0
     assert np.mean([r.distance > 0 for r in rs]) < 0.5
 
 
-def test_result_does_not_depend_on_batch_position_or_process():
+@pytest.mark.parametrize("engine", ENGINES)
+def test_result_does_not_depend_on_batch_position_or_process(engine):
+    cfg = config(engine)
     pool = genomes(50, seed=1)
     target = pool[17]
-    alone = simulate([target], CFG4)[0].fitness
-    in_batch = [r.fitness for r in simulate(pool, CFG4)]
+    alone = simulate([target], cfg)[0].fitness
+    in_batch = [r.fitness for r in simulate(pool, cfg)]
     assert in_batch[17] == alone
     moved = pool[:17] + pool[18:]
     for at in (0, 31, 49):
         batch = moved[:at] + [target] + moved[at:]
-        assert simulate(batch, CFG4)[at].fitness == alone
+        assert simulate(batch, cfg)[at].fitness == alone
     with ProcessEvaluator(2) as ev:
-        through_pool = [r.fitness for r in ev.evaluate(pool, CFG4)]
+        through_pool = [r.fitness for r in ev.evaluate(pool, cfg)]
     assert through_pool == in_batch
-    assert [r.fitness for r in LocalEvaluator().evaluate(pool, CFG4)] == in_batch
+    assert [r.fitness for r in LocalEvaluator().evaluate(pool, cfg)] == in_batch
 
 
-def test_built_late_in_a_busy_process_gives_the_same_result():
+@pytest.mark.parametrize("engine", ENGINES)
+def test_built_late_in_a_busy_process_gives_the_same_result(engine):
+    cfg = config(engine, 2)
     g = genomes(1, segments=2, seed=5)
-    first = simulate(g, CFG2)[0].fitness
-    junk = [build_creature(CFG4.body) for _ in range(30)]  # moves pymunk's global id counter
-    assert simulate(g, CFG2)[0].fitness == first
+    first = simulate(g, cfg)[0].fitness
+    junk = physics.build(config(engine), 30)  # moves the engine's global counters
+    assert simulate(g, cfg)[0].fitness == first
     del junk
 
 
-def test_longer_simulation_does_not_change_the_fitness_window():
+@pytest.mark.parametrize("engine", ENGINES)
+def test_longer_simulation_does_not_change_the_fitness_window(engine):
+    cfg = config(engine, 2)
     g = genomes(3, segments=2, seed=2)
-    short = simulate(g, CFG2)
-    long = simulate(g, CFG2, times=(20.0, 40.0, 60.0), record=True)
+    short = simulate(g, cfg)
+    long = simulate(g, cfg, times=(20.0, 40.0, 60.0), record=True)
     for a, b in zip(short, long):
         assert a.fitness == b.fitness and a.distances == {} and b.distances[20.0] == a.distance
-        assert b.frames.shape == (3601, 5, 3) and b.outputs.shape == (3600, 4)
+        assert b.frames.shape == (3601, 6, 3) and b.outputs.shape == (3600, 4)
+        assert b.contacts.shape == (3601, 4) and b.joint_angles.shape == (3601, 4)
+        assert b.contacts[0].all()  # every circle starts on the ground
+        assert np.abs(b.joint_angles).max() < math.pi / 2 + 0.3  # the +-90 degree limits (soft)
 
 
-def test_energy_measures_and_distance_measures():
+@pytest.mark.parametrize("engine", ENGINES)
+def test_energy_measures_and_distance_measures(engine):
+    cfg = config(engine)
     g = genomes(2, seed=4)
-    drive = simulate(g, CFG4)
-    mech = simulate(g, CFG4.with_value("fitness.energy", "mechanical"))
-    com = simulate(g, CFG4.with_value("fitness.distance", "com"))
+    drive = simulate(g, cfg)
+    mech = simulate(g, cfg.with_value("fitness.energy", "mechanical"))
+    com = simulate(g, cfg.with_value("fitness.distance", "com"))
     for d, m, c in zip(drive, mech, com):
         assert d.distance == m.distance and d.energy > 0 and m.energy > 0
         assert d.energy != m.energy
@@ -112,37 +182,57 @@ def test_energy_measures_and_distance_measures():
         assert d.fitness == pytest.approx(d.distance - 0.01 * d.energy / 8)
 
 
-def test_blown_up_physics_is_flagged_never_a_winner(monkeypatch):
-    real = simulation.build_creature
-
-    def sabotaged(body):
-        c = real(body)
-        c.beams[0].velocity = (5e4, 0.0)  # absurd speed from the start
-        return c
-
-    monkeypatch.setattr(simulation, "build_creature", sabotaged)
-    r = simulate(genomes(2), CFG4)
-    assert [x.valid for x in r] == [False, False]
-    assert r[0].fitness == -math.inf and r[0].reason
+def test_both_engines_run_the_same_cpg_and_the_same_drive_energy():
+    g = genomes(3, seed=12)
+    a = simulate(g, config("pymunk"), record=True)
+    b = simulate(g, config("box2d"), record=True)
+    for x, y in zip(a, b):
+        assert np.array_equal(x.outputs, y.outputs) and x.energy == y.energy
+        assert x.distance != y.distance  # two different engines
 
 
-def test_sinking_is_flagged(monkeypatch):
-    real = simulation.build_creature
+class _Poisoned:
+    """An engine whose first creature reports ``bad`` values after ``after`` steps."""
 
-    def sunk(body):
-        c = real(body)
-        for b in c.bodies:  # the whole creature below the ground slab
-            b.position = (b.position.x, b.position.y - 20.0)
-        return c
+    def __init__(self, world, after, bad):
+        self.world, self.after, self.bad, self.steps = world, after, bad, 0
+        self.layout, self.count = world.layout, world.count
 
-    monkeypatch.setattr(simulation, "build_creature", sunk)
-    r = simulate(genomes(1), CFG4)[0]
-    assert not r.valid and r.fitness == -math.inf
+    def set_rates(self, rates):
+        self.world.set_rates(rates)
+
+    def step(self):
+        self.world.step()
+        self.steps += 1
+
+    def state(self):
+        s = self.world.state()
+        if self.steps > self.after:
+            s[0, :, self.bad[0]] = self.bad[1]
+        return s
+
+    def motor_impulses(self):
+        return self.world.motor_impulses()
+
+    def retire(self, creature):
+        self.world.retire(creature)
+
+
+@pytest.mark.parametrize("bad, reason", [((physics.VX, 5e4), "absurd speed"),
+                                         ((physics.Y, -18.0), "sank through the ground"),
+                                         ((physics.X, math.nan), "non-finite state")])
+def test_blown_up_physics_is_flagged_never_a_winner(monkeypatch, bad, reason):
+    real = physics.build
+    monkeypatch.setattr(simulation.physics, "build",
+                        lambda cfg, n: _Poisoned(real(cfg, n), 100, bad))
+    r = simulate(genomes(2), LabConfig())
+    assert not r[0].valid and r[0].fitness == -math.inf and r[0].reason == reason
+    assert r[1].valid and math.isfinite(r[1].fitness)
 
 
 def test_genome_must_fit_the_config():
     with pytest.raises(GenomeError, match="2 segments but the config has 4"):
-        simulate(genomes(1, segments=2), CFG4)
+        simulate(genomes(1, segments=2), LabConfig())
 
 
 def test_worst_window_fitness():
@@ -155,7 +245,7 @@ def test_worst_window_fitness():
 
 def test_one_window_is_the_paper_and_windows_reward_keeping_going():
     g = genomes(6, segments=2, seed=8)
-    base = CFG2.with_value("fitness.seconds", 30.0)
+    base = config("pymunk", 2, **{"fitness.seconds": 30.0})
     plain = simulate(g, base)
     one = simulate(g, base.with_value("fitness.windows", 1))
     three = simulate(g, base.with_value("fitness.windows", 3), times=(10.0, 20.0, 30.0))
@@ -169,17 +259,9 @@ def test_one_window_is_the_paper_and_windows_reward_keeping_going():
 
 def test_contact_feedback_off_by_default_and_with_zero_gain():
     g = genomes(4, seed=6)
-    plain = [r.fitness for r in simulate(g, CFG4)]
-    zero = simulate(g, CFG4.with_overrides({"cpg.feedback": "contact", "cpg.feedback_gain": 0.0}))
-    fed = simulate(g, CFG4.with_overrides({"cpg.feedback": "contact", "cpg.feedback_gain": 1.0}))
+    cfg = LabConfig()
+    plain = [r.fitness for r in simulate(g, cfg)]
+    zero = simulate(g, cfg.with_overrides({"cpg.feedback": "contact", "cpg.feedback_gain": 0.0}))
+    fed = simulate(g, cfg.with_overrides({"cpg.feedback": "contact", "cpg.feedback_gain": 1.0}))
     assert [r.fitness for r in zero] == plain
     assert [r.fitness for r in fed] != plain and all(r.valid for r in fed)
-
-
-def test_contacts_seen_at_rest():
-    c = build_creature(CFG4.body)
-    probe = simulation._Probe(c, "head")
-    assert probe.contacts(CFG4.body.radius) == [1.0] * 8
-    for b in c.bodies:
-        b.position = (b.position.x, b.position.y + 5.0)
-    assert probe.contacts(CFG4.body.radius) == [0.0] * 8

@@ -11,8 +11,8 @@ import logging
 import math
 import threading
 import time
-from dataclasses import replace
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from dataclasses import replace
 from typing import Any
 
 import numpy as np

@@ -57,10 +57,10 @@ def record(genomes: Sequence[Genome], config: LabConfig, seconds: float,
     fitness as the engine's evaluation)."""
     times = [t for t in (20.0, 40.0, 60.0) if t <= seconds] or [seconds]
     results = simulate(list(genomes), config, times=times, record=True)
-    ticks = round(seconds / config.body.step) + 1
+    ticks = round(seconds / config.world.step) + 1
     frames = np.stack([np.concatenate([r.frames, np.repeat(r.frames[-1:], max(
         0, ticks - len(r.frames)), 0)])[:ticks] for r in results])
-    return Recording(frames, results[0].outputs[:ticks - 1], config.body.step, config,
+    return Recording(frames, results[0].outputs[:ticks - 1], config.world.step, config,
                      tuple(labels), tuple(r.fitness for r in results),
                      tuple(r.distances for r in results))
 

@@ -12,13 +12,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from contextlib import nullcontext
-from dataclasses import dataclass
 from typing import ContextManager
 
 import numpy as np
 import viser
 
 from ..config import BodyConfig
+from ..physics import Layout
 
 LANE_WIDTH = 8.0
 BEAM_DEPTH = 2.0
@@ -62,29 +62,6 @@ def y_rotations(theta: np.ndarray) -> np.ndarray:
     return q
 
 
-@dataclass
-class Layout:
-    """Where each shape sits on its body, for one creature."""
-
-    beams: int
-    circle_body: np.ndarray    # per circle shape: index of its body in the frame's body list
-    circle_offset: np.ndarray  # per circle shape: offset along the body's x axis
-
-    @classmethod
-    def of(cls, body: BodyConfig) -> Layout:
-        segs = body.segments
-        bodies, offsets = [], []
-        for c in range(segs + 1):
-            idx = segs + c  # frames list beams first, then circle bodies
-            if c in (0, segs):
-                bodies.append(idx)
-                offsets.append(0.0)
-            else:
-                bodies += [idx, idx]
-                offsets += [-body.radius, body.radius]
-        return cls(segs, np.array(bodies), np.array(offsets))
-
-
 class CreatureScene:
     """The ground, the marks and the creatures of one scene."""
 
@@ -120,7 +97,7 @@ class CreatureScene:
             return
         self.body, self.lanes = body, lanes
         self.layout = Layout.of(body)
-        n_beams, n_circles = body.segments * lanes, len(self.layout.circle_body) * lanes
+        n_beams, n_circles = body.segments * lanes, len(self.layout.circles) * lanes
         colours = np.array([BEAM_COLOURS[k % len(BEAM_COLOURS)] for k in range(lanes)
                             for _ in range(body.segments)], dtype=np.uint8)
         bv, bf = box_mesh(body.beam_width, BEAM_DEPTH, body.beam_height)
@@ -143,16 +120,14 @@ class CreatureScene:
         lay = self.layout
         lanes = frames.shape[0]
         lane_y = np.arange(lanes)[:, None] * LANE_WIDTH
-        beams = frames[:, :lay.beams]
+        beams = frames[:, lay.beams]
         bpos = np.stack([beams[..., 0], np.broadcast_to(lane_y, beams.shape[:2]),
                          beams[..., 1]], -1).reshape(-1, 3)
-        host = frames[:, lay.circle_body]  # (lanes, circles, 3)
-        angle = host[..., 2]
-        cx = host[..., 0] + lay.circle_offset * np.cos(angle)
-        cy = host[..., 1] + lay.circle_offset * np.sin(angle)
-        cpos = np.stack([cx, np.broadcast_to(lane_y, cx.shape), cy], -1).reshape(-1, 3)
+        circles = frames[:, lay.circles]  # (lanes, circles, 3)
+        cpos = np.stack([circles[..., 0], np.broadcast_to(lane_y, circles.shape[:2]),
+                         circles[..., 1]], -1).reshape(-1, 3)
         bq = y_rotations(beams[..., 2]).reshape(-1, 4)
-        cq = y_rotations(angle).reshape(-1, 4)
+        cq = y_rotations(circles[..., 2]).reshape(-1, 4)
         x = float(frames[0, :, 0].mean())
         with self._atomic():
             self.beams.batched_positions, self.beams.batched_wxyzs = bpos, bq

@@ -1,0 +1,77 @@
+"""Sensory feedback into the CPGs (beyond the paper; ``cpg.feedback``), with gain k.
+
+Each form gives CPG i a signal f_i added to its two coupling inputs with opposite signs,
+
+    s1_i += k f_i        s2_i -= k f_i
+
+so a positive f excites the extensor (y1) and inhibits the flexor (y2), as contact and stretch
+reflexes do in Taga's and Kimura's models. The forms:
+
+- ``contact``: f_i = 2 c_i - 1, with c_i = 1 while joint i's circle touches the ground. A
+  steady level: at rest it is a constant bias, which for k above about 0.3 stops a lone CPG.
+- ``contact_events``: f_i is a pulse at each touch-down (+1) and lift-off (-1) that decays
+  with time constant tau_f:  tau_f df_i/dt = -f_i,  f_i += c_i(t) - c_i(t - dt). A foot that
+  rests, or stays in the air, gives nothing: only the rhythm of contacts resets the phase.
+- ``joint_angle``: f_i = theta_i - theta_bar_i, the joint angle (circle minus beam, rad) less
+  its own slow average (tau_f dtheta_bar/dt = theta - theta_bar): a stretch reflex with a
+  washout, so a joint held still at any angle gives nothing either.
+
+References: G. Taga, Y. Yamaguchi, H. Shimizu (1991), "Self-organized control of bipedal
+locomotion by neural oscillators in unpredictable environment", Biol. Cybern. 65; H. Kimura,
+Y. Fukuoka, A. H. Cohen (2007), "Adaptive dynamic walking of a quadruped robot on natural
+ground based on biological concepts", Int. J. Robotics Research 26(5).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .config import CPGConfig
+
+FORMS = ("none", "contact", "contact_events", "joint_angle")
+
+
+class Feedback:
+    """The feedback signal of a batch of CPG networks, tick by tick."""
+
+    def __init__(self, cpg: CPGConfig, dt: float, batch: int, num: int) -> None:
+        self.form, self.gain = cpg.feedback, cpg.feedback_gain
+        self._decay = math.exp(-dt / cpg.feedback_tau)
+        self._out = np.zeros((2, batch, num))
+        self._memory: np.ndarray | None = None  # last contacts, or the angles' slow average
+        self._signal = np.zeros((batch, num))
+
+    @property
+    def needs_contacts(self) -> bool:
+        return self.form in ("contact", "contact_events")
+
+    @property
+    def needs_angles(self) -> bool:
+        return self.form == "joint_angle"
+
+    def __call__(self, contacts: np.ndarray | None, angles: np.ndarray | None) -> np.ndarray:
+        """The (2, batch, num) input to add to s1, s2, from this tick's sensors:
+        ``contacts`` (batch, num) in {0, 1}, ``angles`` (batch, num) in rad."""
+        f = self._signal
+        if self.form == "contact":
+            assert contacts is not None
+            np.multiply(contacts, 2.0, out=f)
+            f -= 1.0
+        elif self.form == "contact_events":
+            assert contacts is not None
+            if self._memory is None:
+                self._memory = contacts.copy()  # the starting pose is not an event
+            f *= self._decay
+            f += contacts - self._memory
+            self._memory[...] = contacts
+        elif self.form == "joint_angle":
+            assert angles is not None
+            if self._memory is None:
+                self._memory = angles.copy()
+            self._memory += (1.0 - self._decay) * (angles - self._memory)
+            np.subtract(angles, self._memory, out=f)
+        np.multiply(f, self.gain, out=self._out[0])
+        np.negative(self._out[0], out=self._out[1])
+        return self._out

@@ -1,0 +1,278 @@
+"""The pymunk engine: the original's body in chipmunk, calibrated to track Box2D.
+
+What makes pymunk behave like the original's Box2D (each measured on box2d-reference.json,
+see docs/results.md):
+
+- Constraints are added in the order Box2D's island solver visits them, and within a hinge
+  motor, limit, point (b2RevoluteJoint's order). A weld is a pivot plus a gear joint.
+- The starting gaps are closed Box2D's way: for the first ``SETTLE_STEPS`` steps pymunk's own
+  joint correction is off and Box2D's position solver (``_settle``) runs after each step.
+- Box2D's contact geometry: a 0.01 skin on the beams and the ground (b2_polygonRadius) and an
+  allowed overlap of 0.005 (b2_linearSlop), so a circle rests at the same height.
+- Friction: Box2D mixes sqrt(f1 * f2), chipmunk f1 * f2, so each shape gets sqrt(f).
+- Masses and inertias are Box2D's (the box without its skin), set on the bodies.
+
+Each creature lives in its own space, and its shapes get hash ids that depend only on their
+order, so the contact solver sees the same thing in any process or batch.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+
+import numpy as np
+import pymunk
+from pymunk._chipmunk import ffi, lib
+
+from ..config import WorldConfig
+from . import _structs
+from ._settle import JointSolver
+from .layout import Layout
+from .terrain import Terrain
+
+SKIN = 0.01             # b2_polygonRadius
+SLOP = 0.005            # b2_linearSlop
+SETTLE_STEPS = 30       # steps (the pre-step included) with Box2D's joint position passes
+
+
+def mass_properties(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
+    """Box2D's mass and rotational inertia of each body (about its centre)."""
+    b = layout.body
+    mass = layout.masses
+    inertia = np.array([m * (b.beam_width ** 2 + b.beam_height ** 2) / 12 if p.kind == "beam"
+                        else m * b.radius ** 2 / 2 for m, p in zip(mass, layout.bodies)])
+    return mass, inertia
+
+
+class _Creature:
+    """One creature's space, bodies (layout order), motors (joint order), settle joints."""
+
+    def __init__(self, layout: Layout, world: WorldConfig) -> None:
+        body = layout.body
+        space = pymunk.Space()
+        space.gravity = (0.0, world.gravity)
+        space.iterations = world.iterations
+        space.collision_slop = SLOP
+        shapes: list[pymunk.Shape] = []
+        ground = Terrain.of(world, layout)
+        points = list(zip(ground.xs.tolist(), ground.ys.tolist()))
+        for k, (a, b) in enumerate(zip(points[:-1], points[1:])):
+            edge = pymunk.Segment(space.static_body, a, b, SKIN)
+            edge.friction = math.sqrt(world.ground_friction)
+            if len(points) > 2:  # no bumps where two edges meet
+                edge.set_neighbors(points[max(k - 1, 0)], points[min(k + 2, len(points) - 1)])
+            shapes.append(edge)
+        mass, inertia = mass_properties(layout)
+        self.bodies: list[pymunk.Body] = []
+        for part, m, i in zip(layout.bodies, mass, inertia):
+            b = pymunk.Body(float(m), float(i))
+            b.position = (part.x, part.y)
+            shape: pymunk.Shape
+            if part.kind == "beam":
+                shape = pymunk.Poly.create_box(b, (body.beam_width, body.beam_height), SKIN)
+            else:
+                shape = pymunk.Circle(b, body.radius)
+            shape.friction = math.sqrt(part.friction)
+            shape.elasticity = 0.0
+            shapes.append(shape)
+            self.bodies.append(b)
+
+        limit = math.radians(body.joint_limit)
+        self.motors: list[pymunk.SimpleMotor | None] = [None] * len(layout.hinges)
+        self.settled: list[pymunk.Constraint] = []  # joint corrections off while settling
+        constraints: list[pymunk.Constraint] = []
+        for kind, i in layout.box2d_solve_order():
+            if kind == "hinge":
+                h = layout.hinges[i]
+                beam, circle = self.bodies[h.beam], self.bodies[h.circle]
+                # SimpleMotor(a, b, rate) drives spin(b) - spin(a) to -rate: with a = circle,
+                # b = beam, a positive rate turns the circle counter-clockwise (paper's sign).
+                motor = pymunk.SimpleMotor(circle, beam, 0.0)
+                motor.max_force = body.motor_torque
+                pivot = pymunk.PivotJoint(beam, circle, h.beam_anchor, h.circle_anchor)
+                group: tuple[pymunk.Constraint, ...] = (
+                    motor, pymunk.RotaryLimitJoint(beam, circle, -limit, limit), pivot)
+                self.motors[i] = motor
+                self.settled.append(pivot)
+            else:
+                w = layout.welds[i]
+                a, b = self.bodies[w.a], self.bodies[w.b]
+                pivot = pymunk.PivotJoint(a, b, a.world_to_local(w.anchor),
+                                          b.world_to_local(w.anchor))
+                gear = pymunk.GearJoint(a, b, 0.0, 1.0)
+                group = (pivot, gear)
+                self.settled += [pivot, gear]
+            for c in group:
+                c.collide_bodies = False
+                constraints.append(c)
+        for c in self.settled:
+            c.max_bias = 0.0
+        for index, s in enumerate(shapes):
+            s._hashid = index
+        space.add(*self.bodies, *shapes, *constraints)
+        self.space = space
+        self.pointer = space._space
+
+    def end_settling(self) -> None:
+        for c in self.settled:
+            c.max_bias = math.inf
+
+
+class PymunkCreatures:
+    """The ``Creatures`` protocol on pymunk (see the module docstring)."""
+
+    def __init__(self, layout: Layout, world: WorldConfig, count: int) -> None:
+        self.layout, self.count = layout, count
+        self._dt = world.step
+        self._creatures = [_Creature(layout, world) for _ in range(count)]
+        self._running = [c.pointer for c in self._creatures]
+        self._alive = np.ones(count, dtype=bool)
+        self._steps = 0
+        mass, inertia = mass_properties(layout)
+        self._solver = JointSolver(layout, 1.0 / mass, 1.0 / inertia, world.position_iterations)
+        motors = [m for c in self._creatures for m in c.motors if m is not None]
+        self._motor_ptrs = [m._constraint for m in motors]
+        self._body_ptrs = [b._body for c in self._creatures for b in c.bodies]
+        self._rates = _fields(self._motor_ptrs, _rate_offsets())
+        self._poses = _fields(self._body_ptrs, _body_offsets())
+        self._state = np.zeros((count, len(layout.bodies), 6))
+        if self._rates is not None:
+            self._check_rates()
+        if self._poses is not None and not np.array_equal(self._poses.gather(),
+                                                          self._read_slow()):
+            self._poses = None
+
+    # --- the protocol -------------------------------------------------------------------
+    def set_rates(self, rates: np.ndarray) -> None:
+        if self._rates is not None:
+            self._rates.scatter(0, rates.ravel())
+        else:
+            self._set_rates_slow(rates.ravel())
+
+    def step(self) -> None:
+        step, dt = lib.cpSpaceStep, self._dt
+        for space in self._running:
+            step(space, dt)
+        self._steps += 1
+        if self._steps <= SETTLE_STEPS:
+            self._settle()
+            if self._steps == SETTLE_STEPS:
+                for c in self._creatures:
+                    c.end_settling()
+
+    def state(self) -> np.ndarray:
+        flat = self._poses.gather() if self._poses is not None else self._read_slow()
+        fresh = flat.reshape(self.count, len(self.layout.bodies), 6)
+        self._state[self._alive] = fresh[self._alive]
+        return self._state.copy()
+
+    def motor_impulses(self) -> np.ndarray:
+        get = lib.cpConstraintGetImpulse
+        return np.array([get(p) for p in self._motor_ptrs]).reshape(self.count, -1)
+
+    def retire(self, creature: int) -> None:
+        if self._alive[creature]:
+            self._alive[creature] = False
+            self._running = [c.pointer for c, alive in zip(self._creatures, self._alive)
+                             if alive]
+
+    # --- helpers ------------------------------------------------------------------------
+    def _settle(self) -> None:
+        rows = np.flatnonzero(self._alive)
+        if rows.size == 0:
+            return
+        s = self.state()[rows].transpose(2, 1, 0)  # (fields, bodies, creatures)
+        x, y, a = s[0].copy(), s[1].copy(), s[2].copy()
+        self._solver.solve(x, y, a)
+        x, y, a = x.T, y.T, a.T
+        set_position, set_angle = lib.cpBodySetPosition, lib.cpBodySetAngle
+        n = len(self.layout.bodies)
+        for r, row in enumerate(rows.tolist()):
+            for k, ptr in enumerate(self._body_ptrs[row * n:(row + 1) * n]):
+                set_position(ptr, (float(x[r, k]), float(y[r, k])))
+                set_angle(ptr, float(a[r, k]))
+
+    def _read_slow(self) -> np.ndarray:
+        out = np.empty((len(self._body_ptrs), 6))
+        for k, b in enumerate(self._body_ptrs):
+            p, v = lib.cpBodyGetPosition(b), lib.cpBodyGetVelocity(b)
+            out[k] = (p.x, p.y, lib.cpBodyGetAngle(b), v.x, v.y, lib.cpBodyGetAngularVelocity(b))
+        return out
+
+    def _set_rates_slow(self, rates: np.ndarray) -> None:
+        for ptr, rate in zip(self._motor_ptrs, rates.tolist()):
+            lib.cpSimpleMotorSetRate(ptr, rate)
+
+    def _check_rates(self) -> None:
+        probe = np.linspace(-3.0, 3.0, len(self._motor_ptrs))
+        self.set_rates(probe)
+        if [lib.cpSimpleMotorGetRate(p) for p in self._motor_ptrs] != probe.tolist():
+            self._rates = None
+        self.set_rates(np.zeros(len(self._motor_ptrs)))
+
+
+def _fields(pointers: list[object], offsets: list[int] | None) -> _structs.StructFields | None:
+    if offsets is None or not pointers:
+        return None
+    try:
+        return _structs.StructFields([int(ffi.cast("uintptr_t", p)) for p in pointers],
+                                     offsets, np.float64)
+    except ValueError:
+        return None
+
+
+_OFFSETS: dict[str, list[int] | None] = {}
+
+
+def _rate_offsets() -> list[int] | None:
+    if "rate" not in _OFFSETS:
+        a, b = pymunk.Body(1, 1), pymunk.Body(1, 1)
+        motor = pymunk.SimpleMotor(a, b, 0.0)
+        ptr = motor._constraint
+        found = _structs.find_offsets(int(ffi.cast("uintptr_t", ptr)),
+                                      lambda v: lib.cpSimpleMotorSetRate(ptr, v), np.float64)
+        _OFFSETS["rate"] = found[:1] or None
+    return _OFFSETS["rate"]
+
+
+def _body_offsets() -> list[int] | None:
+    """Offsets of p.x, p.y, a, v.x, v.y, w in chipmunk's cpBody."""
+    if "body" not in _OFFSETS:
+        body = pymunk.Body(1, 1)
+        ptr = body._body
+        addr = int(ffi.cast("uintptr_t", ptr))
+        setters: list[Callable[[float], None]] = [
+            lambda v: lib.cpBodySetPosition(ptr, (v, 0.5)),
+            lambda v: lib.cpBodySetPosition(ptr, (0.5, v)),
+            lambda v: lib.cpBodySetAngle(ptr, v),
+            lambda v: lib.cpBodySetVelocity(ptr, (v, 0.5)),
+            lambda v: lib.cpBodySetVelocity(ptr, (0.5, v)),
+            lambda v: lib.cpBodySetAngularVelocity(ptr, v),
+        ]
+        # The first match is the field itself (cpBody keeps p and a before its transform).
+        found = [_structs.find_offsets(addr, s, np.float64)[:1] for s in setters]
+        _OFFSETS["body"] = [f[0] for f in found] if all(found) else None
+    return _OFFSETS["body"]
+
+
+def build(layout: Layout, world: WorldConfig, count: int) -> PymunkCreatures:
+    return PymunkCreatures(layout, world, count)
+
+
+def floor_seconds(layout: Layout, world: WorldConfig, count: int, ticks: int) -> float:
+    """Bare ``cpSpaceStep`` calls for ``count`` creatures, motor rates held constant."""
+    creatures = [_Creature(layout, world) for _ in range(count)]
+    for c in creatures:
+        c.end_settling()
+        for i, motor in enumerate(c.motors):
+            if motor is not None:
+                motor.rate = 5.0 if i % 2 else -5.0
+    step, dt = lib.cpSpaceStep, world.step
+    start = time.perf_counter()
+    for c in creatures:
+        space = c.pointer
+        for _ in range(ticks):
+            step(space, dt)
+    return time.perf_counter() - start

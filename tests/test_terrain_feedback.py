@@ -1,0 +1,175 @@
+"""Issue 10's pieces: terrains in both engines, feedback forms, the random fitness window."""
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import run_cli
+from creepture_lab.config import LabConfig
+from creepture_lab.cpg import CPGBatch
+from creepture_lab.feedback import Feedback
+from creepture_lab.genome import Genome, SavedGenome
+from creepture_lab.physics import Layout, Terrain
+from creepture_lab.simulation import simulate
+
+pytest.importorskip("Box2D", reason="the box2d engine needs the [box2d] extra")
+TERRAINS = ("flat", "slope", "steps", "rough")
+DT = 1 / 60
+DATA = Path(__file__).parent / "data"
+
+
+def genomes(n, segments=3, seed=0):
+    rng = np.random.default_rng(seed)
+    return [Genome.random(segments, rng) for _ in range(n)]
+
+
+@pytest.mark.parametrize("terrain", TERRAINS)
+def test_terrain_shape_and_the_flat_starting_pad(terrain):
+    cfg = LabConfig().with_value("world.terrain", terrain)
+    lay = Layout.of(cfg.body)
+    t = Terrain.of(cfg.world, lay)
+    x = np.linspace(-5.0, 40.0, 50)  # under the creature at the start
+    assert np.all(t.height(x) == 0.0)
+    ahead = t.height(np.array([60.0, 120.0, 200.0]))
+    if terrain == "flat":
+        assert not ahead.any()
+    elif terrain == "slope":  # 5 degrees uphill from the end of the pad
+        assert ahead[1] - ahead[0] == pytest.approx(60 * np.tan(np.radians(5.0)))
+    elif terrain == "steps":  # a 0.5 step every 10
+        assert np.all(np.diff(ahead) > 0) and ahead[1] - ahead[0] == pytest.approx(3.0)
+    else:  # bumps up to the amplitude, the same for the same seed, others for another
+        h = t.height(np.linspace(-250, 1000, 5000))
+        assert 0.9 < np.abs(h).max() <= 1.0 and np.std(h) > 0.2
+        again = Terrain.of(cfg.world, lay)
+        assert np.array_equal(again.ys, t.ys)
+        other = Terrain.of(cfg.with_value("world.terrain_seed", 1).world, lay)
+        assert not np.array_equal(other.ys, t.ys)
+    # a point 2 above the surface is 2 away from it (up to the slope's cosine)
+    x = np.array([[80.0, 130.0]])
+    gap = t.clearance(x, t.height(x) + 2.0, 3.0)
+    assert np.all((gap > 1.5) & (gap <= 2.0 + 1e-9))
+
+
+@pytest.mark.parametrize("engine", ("pymunk", "box2d"))
+@pytest.mark.parametrize("terrain", TERRAINS)
+def test_each_terrain_builds_in_each_engine_and_is_deterministic(engine, terrain):
+    cfg = LabConfig().with_overrides({"body.engine": engine, "body.segments": 3,
+                                      "world.terrain": terrain})
+    pool = genomes(6)
+    first = simulate(pool, cfg, times=(10.0,), record=True)
+    alone = simulate(pool[4:5], cfg, times=(10.0,))[0]
+    assert all(r.valid for r in first)
+    assert first[4].fitness == alone.fitness and first[4].distances == alone.distances
+    again = simulate(pool, cfg, times=(10.0,))
+    assert [r.fitness for r in again] == [r.fitness for r in first]
+    # feet touch the ground at the start on every terrain (the flat pad)
+    assert all(r.contacts[0].all() for r in first)
+
+
+@pytest.mark.parametrize("engine", ("pymunk", "box2d"))
+def test_an_evolved_gait_meets_the_terrain_ahead(engine):
+    saved = SavedGenome.from_yaml((DATA / "gait-2-segments.yaml").read_text())
+    cfg = saved.config.with_value("body.engine", engine)
+    far = {t: simulate([saved.genome], cfg.with_value("world.terrain", t), times=(60.0,))[0]
+           for t in TERRAINS}
+    assert far["flat"].distances[60.0] > 50  # it crawls
+    assert len({round(r.distances[60.0], 6) for r in far.values()}) == 4
+    assert all(r.valid for r in far.values())
+
+
+def _period(out: np.ndarray) -> float:
+    rising = np.flatnonzero((out[:-1] < 0) & (out[1:] >= 0))
+    if len(rising) < 5:
+        return float("nan")
+    t = (rising + out[rising] / (out[rising] - out[rising + 1])) * DT
+    return float(np.diff(t)[2:].mean())
+
+
+def _lone_cpg(form: str, gain: float, contacts: float, angle: float) -> float:
+    cfg = LabConfig().with_overrides({"cpg.feedback": form, "cpg.feedback_gain": gain})
+    net = CPGBatch(np.zeros((1, 2, 2)), np.array([[[0.5, 0, -0.2, 0.1], [0.1, 0.2, 0.3, -0.4]]]),
+                   cfg.cpg, DT)
+    feedback = Feedback(cfg.cpg, DT, 1, 2) if form != "none" else None
+    c, a = np.full((1, 2), contacts), np.full((1, 2), angle)
+    out = np.empty(60 * 40)
+    for k in range(len(out)):
+        signal = feedback(c, a) if feedback is not None else None
+        out[k] = net.step(signal)[0][0, 0]
+    return _period(out[600:])
+
+
+@pytest.mark.parametrize("form", ("contact_events", "joint_angle"))
+@pytest.mark.parametrize("gain", (0.5, 2.0, -2.0))
+def test_new_feedback_forms_leave_a_resting_cpg_oscillating(form, gain):
+    free = _lone_cpg("none", 0.0, 1.0, 0.0)
+    assert 1.7 < free < 1.95
+    # steady contact, and a joint held at a steady angle: the period stays within 10 %
+    assert abs(_lone_cpg(form, gain, 1.0, 0.4) / free - 1) < 0.10
+
+
+def test_the_contact_level_biases_a_resting_cpg_until_it_stops():
+    assert np.isnan(_lone_cpg("contact", 1.0, 1.0, 0.0))  # no more oscillation
+
+
+def test_feedback_forms_change_a_gait_and_zero_gain_changes_nothing():
+    pool = genomes(3, segments=2, seed=4)
+    cfg = LabConfig().with_value("body.segments", 2)
+    plain = [r.fitness for r in simulate(pool, cfg)]
+    for form in ("contact_events", "joint_angle"):
+        zero = simulate(pool, cfg.with_overrides({"cpg.feedback": form,
+                                                  "cpg.feedback_gain": 0.0}))
+        fed = simulate(pool, cfg.with_overrides({"cpg.feedback": form,
+                                                 "cpg.feedback_gain": 1.0}))
+        assert [r.fitness for r in zero] == plain
+        assert [r.fitness for r in fed] != plain and all(r.valid for r in fed)
+
+
+def _history(path):
+    with open(path / "history.csv") as f:
+        return [{k: v for k, v in row.items() if k != "wall_seconds"} for row in csv.DictReader(f)]
+
+
+def test_random_window_is_the_same_for_1_and_2_workers_and_after_a_resume(tmp_path):
+    config = tmp_path / "random.yaml"
+    config.write_text("fitness: {window: random, min_seconds: 5.0, seconds: 15.0}\n")
+    args = ("evolve", "--config", config, "--segments", 2, "--population", 16, "--elites", 4,
+            "--seed", 9)
+    for name, workers, generations in (("one", 1, 5), ("two", 2, 5), ("cut", 2, 3)):
+        proc = run_cli(*args, "--generations", generations, "--workers", workers,
+                       "--out", tmp_path / name)
+        assert proc.returncode == 0, proc.stderr
+    proc = run_cli("evolve", "--resume", tmp_path / "cut", "--generations", 5, "--workers", 1)
+    assert proc.returncode == 0, proc.stderr
+    one = _history(tmp_path / "one")
+    assert one == _history(tmp_path / "two") == _history(tmp_path / "cut")
+    # every member is evaluated every generation: the window changes
+    assert [int(r["evaluations"]) for r in one] == [16, 32, 48, 64, 80]
+    best, cut = (SavedGenome.from_yaml((tmp_path / name / "best.yaml").read_text())
+                 for name in ("one", "cut"))
+    assert best.genome == cut.genome and best.result == cut.result
+    assert best.config.fitness == cut.config.fitness  # the same drawn window
+    saved = LabConfig.from_yaml((tmp_path / "one" / "config.yaml").read_text())
+    assert saved.fitness.window == "random"
+    replay = run_cli("replay", tmp_path / "one" / "best.yaml")
+    assert "(identical)" in replay.stdout  # the best's own window is in its file
+
+
+def test_random_windows_differ_between_generations():
+    from creepture_lab.ga import GeneticAlgorithm
+
+    cfg = LabConfig().with_overrides({"fitness.window": "random", "fitness.min_seconds": 10.0,
+                                      "fitness.seconds": 60.0, "ga.population": 10,
+                                      "ga.elites": 2})
+    ga = GeneticAlgorithm(cfg)
+    seconds = []
+    for _ in range(6):
+        asked = ga.ask()
+        ev = ga.evaluation_config
+        seconds.append(ev.fitness.seconds)
+        assert ev.fitness.window == "fixed" and len(asked) == 10
+        assert ev.fitness.scale == pytest.approx(60.0 / ev.fitness.seconds)
+        assert ev.fitness_ticks * cfg.world.step == pytest.approx(ev.fitness.seconds)
+        ga.tell(list(range(10)))
+    assert len(set(seconds)) == 6 and all(10.0 <= s <= 60.0 for s in seconds)

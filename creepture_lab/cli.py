@@ -1,5 +1,7 @@
 """The ``creepture-lab`` command. Every error a user can cause prints one line
-``error: ...`` on stderr and exits 2; Ctrl-C exits 130 with the run directory intact."""
+``error: ...`` on stderr and exits 2. SIGINT (Ctrl-C), SIGTERM and SIGHUP stop it within a
+few seconds, leaving the run directory at its last complete generation and no process
+behind; it prints how to go on and exits 128 + the signal's number (130 for Ctrl-C)."""
 
 from __future__ import annotations
 
@@ -18,6 +20,7 @@ from . import config as config_module
 from .config import MAX_POPULATION, MAX_SEGMENTS, PRESETS, LabConfig
 from .errors import ConfigError, CreeptureError
 from .genome import SavedGenome
+from .lifecycle import Stopped, stop_on_signals
 from .physics import ENGINES, check_engine
 from .yamlio import read_text
 
@@ -87,6 +90,8 @@ def _evolve(args: argparse.Namespace) -> int:
                  "ga.elites": args.elites, "ga.generations": args.generations,
                  "ga.seed": args.seed, "body.engine": args.engine}
     config = None if args.resume else load_config(args.config, overrides)
+    out = Path(args.resume or args.out)
+    _RESUME_HINT[:] = [f"continue with: creepture-lab evolve --resume {out}"]
     with make_evaluator(args.workers, getattr(args, "scheduler", None)) as evaluator:
         if args.resume:
             run = Evolution.resume(args.resume, evaluator)
@@ -95,19 +100,22 @@ def _evolve(args: argparse.Namespace) -> int:
         else:
             assert config is not None
             run = Evolution(config, evaluator, args.out)
-        bar = ProgressBar(run.config.ga.generations)
-        print(f"evolving {run.config.body.segments} segments, population "
-              f"{run.config.ga.population}, {run.config.ga.generations} generations on "
-              f"{evaluator.describe()} -> {run.out}", file=sys.stderr)
-        while not run.finished:
-            bar.begin(run.generation + 1)
-            before = run.evaluations
-            stats = run.step(bar.update)
-            bar.end(stats, run.evaluations - before)
+        with run:
+            bar = ProgressBar(run.config.ga.generations)
+            print(f"evolving {run.config.body.segments} segments, population "
+                  f"{run.config.ga.population}, {run.config.ga.generations} generations on "
+                  f"{evaluator.describe()} -> {run.out}", file=sys.stderr)
+            while not run.finished:
+                _RESUME_HINT[:] = [f"{out} holds generation {run.generation}; continue with: "
+                                   f"creepture-lab evolve --resume {out}"]
+                bar.begin(run.generation + 1)
+                before = run.evaluations
+                stats = run.step(bar.update)
+                bar.end(stats, run.evaluations - before)
     best = run.best
     if best is not None:
         print(f"best fitness {best.fitness!r} (distance {best.extra.distance:.3f}) in "
-              f"generation {best.generation}; saved {Path(args.resume or args.out) / 'best.yaml'}")
+              f"generation {best.generation}; saved {out / 'best.yaml'}")
     return 0
 
 
@@ -121,6 +129,8 @@ def _experiment(args: argparse.Namespace) -> int:
                                        "body.engine": args.engine})
     for s in args.segments:
         config.with_value("body.segments", s)  # validate every segment count up front
+    _RESUME_HINT[:] = [f"run the same command again to resume {args.out} (finished runs are "
+                       "kept; the run in progress continues from its last generation)"]
     with make_evaluator(args.workers, args.scheduler) as evaluator:
         run_experiment(config, args.segments, args.runs, args.seed, evaluator, args.out,
                        times=args.seconds or ())
@@ -160,7 +170,8 @@ def _replay(args: argparse.Namespace) -> int:
     if not result.valid:
         print(f"invalid: {result.reason}")
     if stored is not None and config == saved.config:
-        same = "identical" if stored == result.fitness else f"DIFFERS by {result.fitness - stored!r}"
+        same = "identical" if stored == result.fitness else \
+            f"DIFFERS by {result.fitness - stored!r}"
         print(f"stored fitness: {stored!r} ({same})")
     elif stored is not None:
         print(f"stored fitness: {stored!r} (under the genome's own config)")
@@ -171,6 +182,7 @@ def _bench(args: argparse.Namespace) -> int:
     from .bench import run_bench
 
     check_engine(LabConfig().with_value("body.engine", args.engine).body)
+    _RESUME_HINT[:] = ["bench keeps no state: nothing to resume"]
     report = run_bench(segments=args.segments, population=args.population,
                        workers=args.workers or os.cpu_count() or 1, repeats=args.repeats,
                        seconds=args.seconds, log=None if args.json else sys.stderr,
@@ -192,6 +204,7 @@ def _serve(args: argparse.Namespace) -> int:
     from .lab.server import serve
 
     config = load_config(args.config, {"body.engine": args.engine})
+    _RESUME_HINT[:] = [f"start the lab again with --out {args.out} to continue its newest run"]
     return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
                  scheduler=args.scheduler)
 
@@ -269,11 +282,20 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+_RESUME_HINT: list[str] = []  # how to go on after a stop, as the command knows it
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     logging.basicConfig(level=logging.WARNING, format="warning: %(message)s")
     args = build_parser().parse_args(argv)
+    _RESUME_HINT[:] = []
     try:
-        return args.func(args)
+        with stop_on_signals():
+            return int(args.func(args))
+    except Stopped as stop:
+        hint = _RESUME_HINT[0] if _RESUME_HINT else "nothing had started"
+        print(f"\nstopped by {stop.name}; {hint}", file=sys.stderr)
+        return stop.exit_code
     except CreeptureError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -80,7 +80,8 @@ class CPGBatch:
 
 
 def trace(genome: Genome, cpg: CPGConfig, steps: int, dt: float) -> np.ndarray:
-    """Output_i (eq. 5) of one genome's CPG network for ``steps`` ticks, no physics: (steps, num)."""
+    """Output_i (eq. 5) of one genome's CPG network for ``steps`` ticks, no physics:
+    (steps, num)."""
     net = CPGBatch(genome.weights[None], genome.initial_state[None], cpg, dt)
     out = np.empty((steps, genome.num))
     for t in range(steps):

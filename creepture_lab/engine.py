@@ -7,6 +7,10 @@ mostly waits and the server stays responsive.
 
 Runs live in numbered directories under ``out`` (``run-001``, ``run-002``, ...): Reset
 starts the next one, so no earlier run's files are overwritten.
+
+What the page shows comes from snapshots the engine hands out (``snapshot``, and the
+``population`` event after every generation): copies, so no panel ever reads the GA's
+arrays while the engine thread changes them.
 """
 
 from __future__ import annotations
@@ -18,14 +22,16 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
 from .config import LabConfig, field_info
-from .errors import CreeptureError
+from .errors import ConfigError, CreeptureError, RunError
 from .evaluation import Evaluator
-from .run import Evolution
+from .genome import Genome
+from .run import Ancestor, Evolution, GenerationStats, Population
+from .rundir import RunLock
 
 log = logging.getLogger(__name__)
 
@@ -50,10 +56,22 @@ class Status:
 Listener = Callable[[str, Any], None]  # (event, payload)
 
 
+@dataclass(frozen=True)
+class Snapshot:
+    """The current run as the page may show it, at one moment."""
+
+    run: Path | None
+    config: LabConfig                       # the run's config now
+    history: tuple[GenerationStats, ...]
+    best: tuple[Genome, LabConfig] | None   # the best so far and the config it scored under
+    population: Population | None           # the last evaluated generation
+    favourites: tuple[int, ...]             # ranks marked for the next generation
+
+
 class LabEngine:
-    """Events: ``status`` (Status), ``generation`` (GenerationStats), ``best``
-    (Genome, LabConfig), ``config`` (LabConfig applied), ``reset`` (run directory),
-    ``error`` (message)."""
+    """Events: ``status`` (Status), ``generation`` (GenerationStats), ``population``
+    (Population), ``best`` (Genome, LabConfig), ``config`` (LabConfig applied), ``reset``
+    (run directory), ``favourites`` (ranks), ``error`` (message)."""
 
     def __init__(self, config: LabConfig, evaluator: Evaluator, out: str | Path) -> None:
         self.evaluator = evaluator
@@ -70,7 +88,9 @@ class LabEngine:
         self.resumed = False
         # (time, key, value) of the latest proposals: when the server saw each change.
         self.received: deque[tuple[float, str, Any]] = deque(maxlen=1000)
+        self._favourites: tuple[int, ...] = ()  # for the generation after the current one
         self.evolution = self._open_run(config, resume=True)
+        self._population = self.evolution.population() if self.evolution.generation else None
         self._thread = threading.Thread(target=self._loop, name="creepture-engine", daemon=True)
 
     # --- lifecycle ---------------------------------------------------------------------
@@ -79,11 +99,14 @@ class LabEngine:
         self._publish_status()
 
     def shutdown(self) -> None:
+        """Stop now: the generation in progress is dropped (its chunks are not waited for),
+        the run directory keeps the last complete one and is released."""
         self._stop.set()
         self._commands.put(("stop", None))
+        self.evaluator.close(now=True)  # unblocks the engine thread at once
         if self._thread.is_alive():
-            self._thread.join(timeout=60)
-        self.evaluator.close()
+            self._thread.join(timeout=10)
+        self.evolution.close()
 
     def subscribe(self, listener: Listener) -> None:
         self._listeners.append(listener)
@@ -104,6 +127,23 @@ class LabEngine:
     def reset(self, seed: int | None = None) -> None:
         self._commands.put(("reset", seed))
 
+    def favour(self, generation: int, ranks: list[int]) -> None:
+        """Carry these members of generation ``generation`` (ranks) into the next one as
+        elites (steering by hand). Refused if the run has moved past that generation or the
+        ranks do not fit; applied when the next generation is bred, and recorded."""
+        with self._lock:
+            ev = self.evolution
+            if generation != ev.generation:
+                raise ConfigError(f"generation {generation} is over (the run is at "
+                                  f"{ev.generation}): pause, then choose again")
+            chosen = sorted({int(r) for r in ranks})
+            if chosen and not (chosen[0] >= 0 and chosen[-1] < len(ev.ga.fitness)):
+                raise ConfigError(f"favourites must be ranks in [1, {len(ev.ga.fitness)}]")
+            if len(chosen) > ev.config.ga.elites:
+                raise ConfigError(f"at most {ev.config.ga.elites} favourites (ga.elites)")
+            self._favourites = tuple(chosen)
+        self._emit("favourites", self._favourites)
+
     def propose(self, key: str, value: Any) -> LabConfig:
         """Validate one setting now; the engine applies it from the next generation (or at
         Reset, for settings that change the genome). Raises ConfigError if invalid."""
@@ -120,17 +160,21 @@ class LabEngine:
         return candidate
 
     def load_config(self, config: LabConfig) -> None:
-        """Take a whole config (an upload): GA and evaluation settings from the next
-        generation; segments and seed at the next Reset."""
+        """Take a whole config (an upload, a preset, another run's): the settings that can
+        change mid-run from the next generation; the others (segments, engine, terrain,
+        seed) at the next Reset."""
         with self._lock:
             current = self.evolution.config
-            for key in ("body.segments", "ga.seed"):
+            keep = {}
+            for key in reset_keys():
                 section, name = key.split(".")
-                if getattr(getattr(config, section), name) != \
-                        getattr(getattr(current, section), name):
-                    self._reset_pending[key] = getattr(getattr(config, section), name)
-            self._config = config.with_overrides({"body.segments": current.body.segments,
-                                                  "ga.seed": current.ga.seed})
+                new, old = (getattr(getattr(c, section), name) for c in (config, current))
+                self._reset_pending.pop(key, None)
+                if new != old:
+                    self._reset_pending[key] = new
+                keep[key] = old
+            self._config = config.with_overrides(keep)
+            self._publish_status()
         self._commands.put(("config", None))
 
     # --- queries (any thread) ----------------------------------------------------------
@@ -148,12 +192,22 @@ class LabEngine:
             return self._config.with_overrides(self._reset_pending) if self._reset_pending \
                 else self._config
 
-    def snapshot(self) -> dict[str, Any]:
-        """History, best genome and the config of the current run, consistently."""
+    def snapshot(self) -> Snapshot:
+        """History, best genome, population and config of the current run, consistently."""
         with self._lock:
             ev = self.evolution
-            return {"history": list(ev.history), "config": ev.config, "run": ev.out,
-                    "best": None if ev.best is None else (ev.best.genome, ev.best_config)}
+            return Snapshot(ev.out, ev.config, tuple(ev.history),
+                            None if ev.best is None else (ev.best.genome, ev.best_config),
+                            self._population, self._favourites)
+
+    def ancestry(self, rank: int = 0) -> list[Ancestor]:
+        """The line of a member of the current generation (0: the best), from the record."""
+        with self._lock:
+            return self.evolution.ancestry(rank)
+
+    def generation_best(self, generation: int) -> Genome | None:
+        with self._lock:
+            return self.evolution.generation_best(generation)
 
     def best_yaml(self) -> str | None:
         """The best genome file of the current run (serialised only when asked for)."""
@@ -175,10 +229,14 @@ class LabEngine:
                 if (self._running or self._steps) and self._commands.empty():
                     self._generation()
             except CreeptureError as exc:
+                if self._stop.is_set():
+                    break  # shutting down: the evaluator was closed under the generation
                 self._running, self._steps = False, 0
                 self._emit("error", str(exc))
                 self._publish_status()
             except Exception as exc:  # keep the lab alive; the run directory is intact
+                if self._stop.is_set():
+                    break
                 log.exception("engine error")
                 self._running, self._steps = False, 0
                 self._emit("error", f"internal error: {exc}")
@@ -215,8 +273,10 @@ class LabEngine:
             config = self._config.with_overrides(overrides) if overrides else self._config
             self._reset_pending.clear()
             self._config = config
+            self.evolution.close()
             self.evolution = self._open_run(config)
             self._running, self._steps = False, 0
+            self._population, self._favourites = None, ()
         self._emit("reset", self.evolution.out)
         self._emit("config", config)
 
@@ -227,22 +287,33 @@ class LabEngine:
             self._running, self._steps = False, 0
             return
         started = time.perf_counter()
-        asked = len(ev.ga.ask())
+        with self._lock:
+            favourites, self._favourites = self._favourites, ()
+        if favourites:
+            ev.favour(favourites)
 
         def progress(done: int, total: int) -> None:
             rate = done / max(time.perf_counter() - started, 1e-6)
             self._status = replace(self._status, done=done, asked=total, evals_per_s=rate)
             self._emit("status", self._status)
 
-        self._status = replace(self._status, done=0, asked=asked)
+        self._status = replace(self._status, done=0, asked=0)
         previous_best = ev.best
+        before = ev.evaluations
         stats = ev.step(progress)  # unlocked: queries stay instant while it runs
+        asked = ev.evaluations - before
         elapsed = time.perf_counter() - started
+        population = ev.population()
+        with self._lock:
+            self._population = population
         if self._steps:
             self._steps -= 1
         if ev.finished:
             self._running = False
         self._emit("generation", stats)
+        self._emit("population", population)
+        if favourites:
+            self._emit("favourites", ())
         if ev.best is not None and ev.best is not previous_best:
             self._emit("best", (ev.best.genome, ev.best_config))
         self._publish_status(rate=asked / max(elapsed, 1e-6), seconds=elapsed)
@@ -263,11 +334,20 @@ class LabEngine:
                     self._config = ev.config
                     self.resumed = True
                     return ev
+                ev.close()
                 log.warning("%s was made under another config: starting a new run", latest)
-            except CreeptureError as exc:
+            except CreeptureError as exc:  # e.g. another process is writing it
                 log.warning("not resuming %s: %s", latest, exc)
-        path = self.root / f"run-{(max(numbers) + 1 if numbers else 1):03d}"
-        return Evolution(config, self.evaluator, path)
+        number = max(numbers) + 1 if numbers else 1
+        while True:  # the next number no other process has taken
+            path = self.root / f"run-{number:03d}"
+            if not RunLock.held_by_other(path):
+                try:
+                    return Evolution(config, self.evaluator, path)
+                except RunError as exc:
+                    if "is being written by" not in str(exc):
+                        raise
+            number += 1
 
     def _publish_status(self, rate: float | None = None, seconds: float | None = None) -> None:
         ev = self.evolution
@@ -287,9 +367,16 @@ class LabEngine:
         self._emit("status", self._status)
 
     def _emit(self, event: str, payload: Any) -> None:
+        """Tell every listener (on the engine thread: listeners must be quick)."""
         for listener in list(self._listeners):
             try:
                 listener(event, payload)
             except Exception:  # a broken observer must not stop the run
                 log.exception("listener failed on %s", event)
 
+
+
+def reset_keys() -> tuple[str, ...]:
+    """The settings that change the genome or the world: they wait for a Reset."""
+    return tuple(f"{section}.{f.name}" for section, cls in LabConfig.SECTIONS.items()
+                 for f in fields(cls) if f.metadata.get("reset"))

@@ -8,12 +8,15 @@ together. A chunk is simulated as one batch (``simulation.simulate``).
 
 from __future__ import annotations
 
+import contextlib
+import itertools
 import logging
 import math
 import multiprocessing
 import os
+import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from concurrent.futures import CancelledError, Future, ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
@@ -22,6 +25,7 @@ from .config import LabConfig
 from .errors import RunError
 from .fitness import INVALID_FITNESS
 from .genome import Genome
+from .lifecycle import parent_token, watch_parent
 from .simulation import Evaluation, simulate
 
 log = logging.getLogger(__name__)
@@ -40,7 +44,7 @@ def chunk_slices(n: int, workers: int) -> list[slice]:
     if workers == 1:
         count = math.ceil(n / MAX_CHUNK)
         bounds = [round(k * n / count) for k in range(count + 1)]
-        return [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:])]
+        return [slice(a, b) for a, b in itertools.pairwise(bounds)]
     out, start = [], 0
     while start < n:
         left = n - start
@@ -76,6 +80,34 @@ def worker_context() -> multiprocessing.context.BaseContext:
     return ctx
 
 
+def worker_pool(workers: int) -> ProcessPoolExecutor:
+    """A process pool whose workers leave the terminal's signals to this process and exit
+    by themselves if it dies (``lifecycle.watch_parent``)."""
+    return ProcessPoolExecutor(workers, mp_context=worker_context(),
+                               initializer=watch_parent, initargs=parent_token())
+
+
+def stop_pool(pool: ProcessPoolExecutor, grace: float = 1.0) -> None:
+    """Stop a pool now: cancel what is queued, end its workers (SIGTERM, then SIGKILL after
+    ``grace`` seconds) without waiting for the chunks they run."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in processes:
+        with contextlib.suppress(Exception):
+            p.terminate()
+    end = time.monotonic() + grace
+    for p in processes:
+        with contextlib.suppress(Exception):
+            p.join(max(0.0, end - time.monotonic()))
+            if p.is_alive():
+                p.kill()
+                p.join(1.0)
+
+
+class EvaluatorClosed(RunError):
+    """Evaluations were asked of an evaluator that has been closed (the run is stopping)."""
+
+
 class Evaluator:
     """Evaluates genomes under a config; subclasses decide where."""
 
@@ -85,14 +117,15 @@ class Evaluator:
                  progress: Progress | None = None) -> list[Evaluation]:
         raise NotImplementedError
 
-    def close(self) -> None:
-        """Release workers; the evaluator cannot be used afterwards."""
+    def close(self, now: bool = False) -> None:
+        """Release workers; the evaluator cannot be used afterwards. ``now``: do not wait
+        for the chunks being evaluated (a stop)."""
 
     def __enter__(self) -> Evaluator:
         return self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
+    def __exit__(self, kind: type[BaseException] | None, *exc: object) -> None:
+        self.close(now=kind is not None)
 
     def describe(self) -> str:
         return f"{self.workers} worker{'s' if self.workers != 1 else ''}"
@@ -120,10 +153,13 @@ class ProcessEvaluator(Evaluator):
     def __init__(self, workers: int | None = None) -> None:
         self.workers = max(1, workers or os.cpu_count() or 1)
         self._pool: ProcessPoolExecutor | None = None
+        self._closed = False
 
     def _executor(self) -> ProcessPoolExecutor:
+        if self._closed:
+            raise EvaluatorClosed("the evaluator was closed: the run is stopping")
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(self.workers, mp_context=worker_context())
+            self._pool = worker_pool(self.workers)
         return self._pool
 
     def worker_pids(self) -> list[int]:
@@ -155,11 +191,19 @@ class ProcessEvaluator(Evaluator):
                 except BrokenProcessPool:
                     retry, broke = batch[k:], True
                     break
+                except RuntimeError:  # shut down under us
+                    if self._closed:
+                        raise EvaluatorClosed("the evaluator was closed: the run is "
+                                              "stopping") from None
+                    raise
             for fut in as_completed(futures):
                 part = futures[fut]
                 try:
                     out = fut.result()
-                except BrokenProcessPool:
+                except (BrokenProcessPool, CancelledError):
+                    if self._closed:
+                        raise EvaluatorClosed("the evaluator was closed: the run is "
+                                              "stopping") from None
                     broke = True
                     key = (part.start, part.stop)
                     failures[key] = failures.get(key, 0) + 1
@@ -192,13 +236,18 @@ class ProcessEvaluator(Evaluator):
 
     def _replace_pool(self) -> None:
         if self._pool is not None:
-            self._pool.shutdown(wait=False, cancel_futures=True)
+            stop_pool(self._pool)
             self._pool = None
 
-    def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown(wait=True, cancel_futures=True)
-            self._pool = None
+    def close(self, now: bool = False) -> None:
+        self._closed = True
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        if now:
+            stop_pool(pool)
+        else:
+            pool.shutdown(wait=True, cancel_futures=True)
 
 
 def make_evaluator(workers: int | None = None, scheduler: str | None = None) -> Evaluator:

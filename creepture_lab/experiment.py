@@ -88,13 +88,14 @@ def _one_run(config: LabConfig, segments: int, run: int, seed: int, evaluator: E
     else:
         ev = Evolution(cfg, evaluator, path)
         print(f"{label}: starting", file=log)
-    bar = ProgressBar(ev.config.ga.generations, log)
-    while not ev.finished:
-        bar.begin(ev.generation + 1)
-        before = ev.evaluations
-        stats = ev.step(bar.update)
-        if log.isatty() or stats.generation % 10 == 0 or ev.finished:
-            bar.end(stats, ev.evaluations - before)
+    with ev:
+        bar = ProgressBar(ev.config.ga.generations, log)
+        while not ev.finished:
+            bar.begin(ev.generation + 1)
+            before = ev.evaluations
+            stats = ev.step(bar.update)
+            if log.isatty() or stats.generation % 10 == 0 or ev.finished:
+                bar.end(stats, ev.evaluations - before)
     row = {"segments": segments, "run": run, "seed": seed,
            **replay_distances((path / "best.yaml").read_text(), times)}
     write_atomic(done, json.dumps(row, indent=2))

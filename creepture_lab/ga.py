@@ -19,13 +19,16 @@ probability ``mutation_rate`` (a weight is redrawn from {-1, 0, 1}; a state move
   x + s * mutation_range * x with a random sign s (0 counts as 0.01).
 
 All randomness comes from one seeded numpy Generator, drawn in a fixed order, so a seed
-fixes the run.
+fixes the run. Members chosen by hand (``favour``) pass to the next generation as elites,
+in place of the weakest elites, whatever their fitness. Each member carries its ``Lineage``:
+the member of the previous generation it started from, its elite partner and how much of
+it came from where.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -33,6 +36,46 @@ import numpy as np
 from .config import LabConfig
 from .errors import ConfigError
 from .genome import Genome
+
+
+@dataclass
+class Lineage:
+    """Where each member of a population came from, aligned with its rows. Ranks refer to
+    the previous generation's population sorted by fitness (0 = its best)."""
+
+    parent: np.ndarray        # int32: the member it started from, or -1 (fresh random genes)
+    partner: np.ndarray       # int32: the elite it was crossed with, or -1
+    from_partner: np.ndarray  # float32: fraction of its genes taken from the partner
+    mutations: np.ndarray     # int32: genes mutated
+    carried: np.ndarray       # bool: passed unchanged as an elite
+    favourite: np.ndarray     # bool: carried because it was chosen by hand
+
+    @classmethod
+    def fresh(cls, size: int) -> Lineage:
+        return cls(np.full(size, -1, np.int32), np.full(size, -1, np.int32),
+                   np.zeros(size, np.float32), np.zeros(size, np.int32),
+                   np.zeros(size, bool), np.zeros(size, bool))
+
+    def take(self, order: np.ndarray) -> Lineage:
+        return Lineage(*(getattr(self, f.name)[order] for f in fields(Lineage)))
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {f.name: getattr(self, f.name) for f in fields(Lineage)}
+
+
+def diversity(weights: np.ndarray, states: np.ndarray) -> tuple[float, float]:
+    """Genotype diversity of a population: the mean pairwise Hamming distance of the weights
+    (as a fraction of the off-diagonal weights), and the mean standard deviation of each
+    initial-state gene across the population."""
+    size, num = weights.shape[0], weights.shape[1]
+    if size < 2:
+        return 0.0, 0.0
+    flat = weights.reshape(size, -1)[:, ~np.eye(num, dtype=bool).ravel()]
+    # per gene: pairs that differ = (n^2 - sum over values of count^2) / 2
+    counts = np.stack([(flat == v).sum(axis=0) for v in (-1, 0, 1)])
+    differing = (size * size - (counts.astype(np.int64) ** 2).sum(axis=0)) / 2
+    hamming = float(differing.mean() / (size * (size - 1) / 2))
+    return hamming, float(states.reshape(size, -1).std(axis=0).mean())
 
 
 @dataclass
@@ -69,6 +112,8 @@ class GeneticAlgorithm:
         self.best: Best | None = None
         self._asked: np.ndarray | None = None
         self.evaluation_config = config  # what the asked generation is evaluated under
+        self.lineage = Lineage.fresh(0)
+        self.favourites: list[int] = []  # ranks to carry as elites at the next breeding
 
     # --- settings ------------------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:
@@ -82,6 +127,18 @@ class GeneticAlgorithm:
             self.cached[:] = False
             self.best = None  # its fitness was measured differently: not comparable
         self.config = config
+
+    def favour(self, ranks: Iterable[int]) -> None:
+        """Carry these members (ranks in the current population, 0 = best) to the next
+        generation as elites and breed from them, whatever their fitness."""
+        chosen = sorted({int(r) for r in ranks})
+        if self._asked is not None:
+            raise RuntimeError("favour() between ask() and tell()")
+        if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.fitness)):
+            raise ConfigError(f"favourites must be ranks in [0, {len(self.fitness) - 1}]")
+        if len(chosen) > self.config.ga.elites:
+            raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
+        self.favourites = chosen
 
     # --- ask / tell ----------------------------------------------------------------------
     def ask(self) -> list[Genome]:
@@ -115,6 +172,7 @@ class GeneticAlgorithm:
         self.weights, self.states = self.weights[order], self.states[order]
         self.fitness = self.fitness[order]
         self.extras = [self.extras[i] for i in order.tolist()]
+        self.lineage = self.lineage.take(order)
         self.generation += 1
         if self.best is None or self.fitness[0] > self.best.fitness:
             self.best = Best(Genome(self.weights[0].copy(), self.states[0].copy()),
@@ -149,9 +207,28 @@ class GeneticAlgorithm:
         self.fitness = np.full(size, -np.inf)
         self.extras = [None] * size
         self.cached = np.zeros(size, dtype=bool)
+        self.lineage = Lineage.fresh(size)
+
+    def _carry_favourites(self) -> np.ndarray:
+        """Reorder the population so the elites to carry come first: the favourites, then
+        the best of the rest. Returns each row's rank before the reordering."""
+        old, elites = len(self.fitness), self.config.ga.elites
+        ranks = np.arange(old)
+        favourites = [r for r in self.favourites if r < old]
+        if favourites:
+            others = [r for r in range(old) if r not in set(favourites)]
+            top = others[:max(0, elites - len(favourites))]
+            ranks = np.array(favourites + top + others[len(top):])
+            self.weights, self.states = self.weights[ranks], self.states[ranks]
+            self.fitness, self.cached = self.fitness[ranks], self.cached[ranks]
+            self.extras = [self.extras[i] for i in ranks.tolist()]
+        self.favourites = []
+        return ranks
 
     def _breed(self) -> None:
         ga, rng, num = self.config.ga, self.rng, self.config.num
+        was_favourite = set(self.favourites)
+        ranks = self._carry_favourites()
         size, elites, old = ga.population, ga.elites, len(self.fitness)
         children = size - elites
         nw = num * num
@@ -195,6 +272,18 @@ class GeneticAlgorithm:
         self.fitness = np.concatenate([self.fitness[:elites], np.full(children, -np.inf)])
         self.extras = self.extras[:elites] + [None] * children
         self.cached = np.concatenate([self.cached[:elites], np.zeros(children, dtype=bool)])
+        carried = min(elites, old)
+        parent = np.full(size, -1, np.int32)
+        parent[:carried] = ranks[:carried]
+        parent[elites:elites + keep] = ranks[elites:elites + keep]
+        lineage = Lineage.fresh(size)
+        lineage.parent[:] = parent
+        lineage.carried[:carried] = True
+        lineage.favourite[:carried] = [int(r) in was_favourite for r in ranks[:carried]]
+        lineage.partner[elites:] = ranks[partners]
+        lineage.from_partner[elites:] = from_elite.mean(axis=1)
+        lineage.mutations[elites:] = mutate.sum(axis=1)
+        self.lineage = lineage
 
     def _crossover_mask(self, rows: int, genes: int) -> np.ndarray:
         """True where a child takes the elite's gene."""

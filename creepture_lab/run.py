@@ -1,24 +1,25 @@
-"""A GA run: the loop that asks the GA, evaluates, tells, and keeps the run directory current.
+"""A GA run: the loop that asks the GA, evaluates, tells, and keeps its run directory
+(``rundir``) current after every generation.
 
-Run directory, every file rewritten atomically after every generation:
-
-    config.yaml      the config in force
-    history.csv      one row per generation (HISTORY_COLUMNS)
-    best.yaml        the best genome so far, in the genome file format
-    checkpoint.npz   everything needed to continue: population, cached fitness, RNG state,
-                     generation, best, history, each generation's best genome. Written
-                     last, so it is the source of truth.
+``Evolution`` is the one writer of its directory (it holds the directory's lock until
+``close``). It keeps in memory only the current population and the history rows; each
+generation's best genome and every member's lineage go to ``generations.bin`` and are read
+back from there when asked for, so a long run does not grow in memory.
 """
 
 from __future__ import annotations
 
+import csv
 import io
 import json
 import math
 import time
-from collections.abc import Callable
+from collections import deque
+from collections.abc import Callable, Iterable
 from dataclasses import astuple, dataclass, fields
 from pathlib import Path
+from types import TracebackType
+from typing import Any
 
 import numpy as np
 
@@ -26,18 +27,25 @@ from . import __version__
 from .config import LabConfig
 from .errors import ConfigError, RunError
 from .evaluation import Evaluator, Progress
-from .ga import Best, GeneticAlgorithm
+from .ga import Best, GeneticAlgorithm, Lineage, diversity
 from .genome import Genome, SavedGenome
+from .rundir import AppendFile, RunLock, pack_record, read_records, read_steering, write_group
 from .simulation import Evaluation
 from .yamlio import read_text, write_atomic
 
-CHECKPOINT_FORMAT = "creepture-checkpoint/1"
+CHECKPOINT_FORMAT = "creepture-checkpoint/2"
+ANCESTRY_DEPTH = 500  # generations of lineage kept in memory for ancestry (all are on disk)
+_LINEAGE_KEYS = ("fitness", "parent", "partner", "from_partner", "mutations", "carried",
+                 "favourite")
 
 
 @dataclass(frozen=True)
 class GenerationStats:
     """One row of history.csv. ``evaluations`` and ``wall_seconds`` are cumulative over the
-    run (time spent evaluating, pauses excluded)."""
+    run (time spent evaluating, pauses excluded); ``weight_diversity`` is the population's
+    mean pairwise Hamming distance of the weights (a fraction), ``state_spread`` the mean
+    standard deviation of its initial-state genes; ``window_seconds`` the fitness window the
+    generation was evaluated over."""
 
     generation: int
     best_fitness: float
@@ -46,17 +54,46 @@ class GenerationStats:
     best_distance: float
     evaluations: int
     wall_seconds: float
+    weight_diversity: float = math.nan
+    state_spread: float = math.nan
+    window_seconds: float = math.nan
 
 
 HISTORY_COLUMNS = tuple(f.name for f in fields(GenerationStats))
+_INT_COLUMNS = {"generation", "evaluations"}
 
 
-def history_csv(rows: list[GenerationStats]) -> str:
-    out = io.StringIO()
-    out.write(",".join(HISTORY_COLUMNS) + "\n")
-    for row in rows:
-        out.write(",".join(repr(v) for v in astuple(row)) + "\n")
-    return out.getvalue()
+def history_csv(rows: Iterable[GenerationStats]) -> str:
+    return history_header() + "".join(history_line(r) for r in rows)
+
+
+def history_header() -> str:
+    return ",".join(HISTORY_COLUMNS) + "\n"
+
+
+def history_line(row: GenerationStats) -> str:
+    return ",".join(repr(v) for v in astuple(row)) + "\n"
+
+
+def read_history(path: Path, limit: int | None = None) -> list[GenerationStats]:
+    """The rows of a history.csv (up to byte ``limit``); rows of older runs without the
+    newer columns get NaN there, and a torn last line is ignored."""
+    try:
+        data = path.read_bytes()[:limit]
+    except FileNotFoundError:
+        return []
+    text = data.decode("utf-8", "replace")
+    if not text.endswith("\n"):
+        text = text[:text.rfind("\n") + 1]
+    rows = []
+    for item in csv.DictReader(io.StringIO(text)):
+        try:
+            values = {k: (int(v) if k in _INT_COLUMNS else float(v))
+                      for k, v in item.items() if k in HISTORY_COLUMNS and v not in (None, "")}
+            rows.append(GenerationStats(**values))
+        except (TypeError, ValueError):
+            break
+    return rows
 
 
 def population_stats(fitness: np.ndarray, extras: list[Evaluation | None]) -> tuple[float, ...]:
@@ -69,28 +106,89 @@ def population_stats(fitness: np.ndarray, extras: list[Evaluation | None]) -> tu
             best_extra.distance if best_extra is not None else math.nan)
 
 
+@dataclass(frozen=True)
+class Population:
+    """The current generation, sorted by fitness (rank 0 = best): a copy, safe to keep."""
+
+    generation: int
+    weights: np.ndarray
+    states: np.ndarray
+    fitness: np.ndarray
+    distance: np.ndarray
+    elites: int
+    lineage: Lineage
+
+    def genome(self, rank: int) -> Genome:
+        return Genome(self.weights[rank], self.states[rank])
+
+
+@dataclass(frozen=True)
+class Ancestor:
+    """One step of a member's ancestry: the member itself at ``generation`` and ``rank``."""
+
+    generation: int
+    rank: int
+    fitness: float
+    parent: int          # its rank in the generation before, -1: fresh random genes
+    partner: int         # the elite it was crossed with, -1: none
+    from_partner: float  # fraction of its genes from the partner
+    mutations: int
+    carried: bool        # passed unchanged as an elite
+    favourite: bool      # ... because it was chosen by hand
+
+
 class Evolution:
-    """One GA run under a config, evaluated by an evaluator, optionally kept in a directory."""
+    """One GA run under a config, evaluated by an evaluator, optionally kept in a directory
+    (which it locks: use it as a context manager, or call ``close``)."""
 
     def __init__(self, config: LabConfig, evaluator: Evaluator,
-                 out: str | Path | None = None) -> None:
+                 out: str | Path | None = None, *, _resuming: bool = False) -> None:
         self.config = config
         self.evaluator = evaluator
         self.ga = GeneticAlgorithm(config)
         self.history: list[GenerationStats] = []
-        self.generation_bests: list[Genome] = []  # each generation's best, for playback
         self.evaluations = 0
         self.wall_seconds = 0.0
         self.best_config = config
         self.out = Path(out) if out is not None else None
-        if self.out is not None:
+        self._lock: RunLock | None = None
+        self._unsaved: list[tuple[bytes, bytes]] = []  # (history line, record) not on disk
+        self._pending_favourites: list[int] | None = None
+        self._lineage: deque[tuple[int, dict[str, np.ndarray]]] = deque(maxlen=ANCESTRY_DEPTH)
+        if self.out is not None and not _resuming:
             try:
                 self.out.mkdir(parents=True, exist_ok=True)
             except OSError as exc:
                 raise RunError(f"cannot create run directory {self.out}: {exc.strerror}") \
                     from None
-            write_atomic(self.out / "config.yaml", config.to_yaml())
+            self._lock_directory()
+            for name in ("history.csv", "generations.bin", "steering.jsonl", "checkpoint.npz",
+                         "best.yaml"):
+                (self.out / name).unlink(missing_ok=True)  # a fresh run in an old directory
+            write_group([(self.out / "config.yaml", config.to_yaml().encode()),
+                         (self.out / "history.csv", history_header().encode())])
 
+    def _lock_directory(self) -> None:
+        assert self.out is not None
+        lock = RunLock(self.out)
+        lock.acquire()
+        self._lock = lock
+
+    # --- lifecycle ----------------------------------------------------------------------
+    def close(self) -> None:
+        """Release the directory (its files stay as the last complete generation)."""
+        if self._lock is not None:
+            self._lock.release()
+            self._lock = None
+
+    def __enter__(self) -> Evolution:
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+    # --- state --------------------------------------------------------------------------
     @property
     def generation(self) -> int:
         return self.ga.generation
@@ -103,6 +201,11 @@ class Evolution:
     def best(self) -> Best | None:
         return self.ga.best
 
+    @property
+    def saved(self) -> bool:
+        """Whether every finished generation is on disk (False after a failed write)."""
+        return not self._unsaved
+
     def set_config(self, config: LabConfig) -> None:
         """New settings from the next generation (see GeneticAlgorithm.set_config)."""
         self.ga.set_config(config)
@@ -110,9 +213,23 @@ class Evolution:
         if self.out is not None:
             write_atomic(self.out / "config.yaml", config.to_yaml())
 
+    def favour(self, ranks: Iterable[int]) -> None:
+        """Carry these members of the current generation (ranks, 0 = best) into the next one
+        as elites, whatever their fitness; recorded in steering.jsonl when applied."""
+        chosen = sorted({int(r) for r in ranks})
+        if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.ga.fitness)):
+            raise ConfigError(f"favourites must be ranks in [0, {len(self.ga.fitness) - 1}]")
+        if len(chosen) > self.config.ga.elites:
+            raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
+        self._pending_favourites = chosen or None
+
+    # --- the loop -----------------------------------------------------------------------
     def step(self, progress: Progress | None = None) -> GenerationStats:
         """Run one generation and record it."""
+        if self._unsaved:
+            self.save()  # a generation that could not be written yet: try again first
         start = time.perf_counter()
+        self._apply_favourites()
         genomes = self.ga.ask()
         config = self.ga.evaluation_config
         results = self.evaluator.evaluate(genomes, config, progress)
@@ -121,13 +238,17 @@ class Evolution:
         if self.ga.best is not previous_best:
             self.best_config = config
         self.evaluations += len(genomes)
-        self.generation_bests.append(Genome(self.ga.weights[0].copy(), self.ga.states[0].copy()))
         self.wall_seconds += time.perf_counter() - start
         best, mean, worst, distance = population_stats(self.ga.fitness, self.ga.extras)
+        hamming, spread = diversity(self.ga.weights, self.ga.states)
         stats = GenerationStats(self.ga.generation, best, mean, worst, distance,
-                                self.evaluations, round(self.wall_seconds, 3))
+                                self.evaluations, round(self.wall_seconds, 3), hamming, spread,
+                                config.fitness.seconds)
         self.history.append(stats)
+        self._lineage.append((self.ga.generation, {"fitness": self.ga.fitness.copy(),
+                                                   **self.ga.lineage.arrays()}))
         if self.out is not None:
+            self._unsaved.append((history_line(stats).encode(), self._record()))
             self.save()
         return stats
 
@@ -137,6 +258,60 @@ class Evolution:
             stats = self.step(progress)
             if on_generation:
                 on_generation(stats)
+
+    def _apply_favourites(self) -> None:
+        coming = self.ga.generation + 1
+        favourites = self._pending_favourites
+        if favourites is not None and self.out is not None:
+            line = json.dumps({"generation": coming, "favourites": favourites}) + "\n"
+            AppendFile(self.out / "steering.jsonl").append(line.encode())
+        elif favourites is None and self.out is not None:
+            favourites = read_steering(self.out / "steering.jsonl").get(coming)
+        self._pending_favourites = None
+        if favourites:
+            self.ga.favour(favourites)
+
+    # --- reading the record ---------------------------------------------------------------
+    def population(self) -> Population:
+        ga = self.ga
+        distance = np.array([math.nan if e is None else e.distance for e in ga.extras])
+        return Population(ga.generation, ga.weights.copy(), ga.states.copy(),
+                          ga.fitness.copy(), distance, min(self.config.ga.elites,
+                                                           len(ga.fitness)),
+                          ga.lineage.take(np.arange(len(ga.fitness))))
+
+    def records(self) -> list[dict[str, np.ndarray]]:
+        """Every generation's record (generations.bin), oldest first."""
+        if self.out is None:
+            return []
+        return list(read_records(self.out / "generations.bin"))
+
+    def generation_best(self, generation: int) -> Genome | None:
+        """The best genome of a past generation (1 = the first), from generations.bin."""
+        if self.out is None or not 1 <= generation <= self.generation:
+            return None
+        for record in read_records(self.out / "generations.bin"):
+            if int(record["generation"]) == generation:
+                return Genome(record["best_weights"], record["best_states"])
+        return None
+
+    def ancestry(self, rank: int = 0) -> list[Ancestor]:
+        """The line of ``rank`` (0: the current best) back through the generations (the last
+        ANCESTRY_DEPTH of them): each step the member it started from."""
+        records = dict(self._lineage)
+        line: list[Ancestor] = []
+        generation = self.generation
+        while generation in records and rank >= 0:
+            r = records[generation]
+            if rank >= len(r["fitness"]):
+                break
+            line.append(Ancestor(generation, rank, float(r["fitness"][rank]),
+                                 int(r["parent"][rank]), int(r["partner"][rank]),
+                                 float(r["from_partner"][rank]), int(r["mutations"][rank]),
+                                 bool(r["carried"][rank]), bool(r["favourite"][rank])))
+            rank = int(r["parent"][rank])
+            generation -= 1
+        return line
 
     # --- files ---------------------------------------------------------------------------
     def best_yaml(self) -> str | None:
@@ -148,15 +323,39 @@ class Evolution:
                   "generation": best.generation, "seed": self.best_config.ga.seed}
         return SavedGenome(best.genome, self.best_config, result).to_yaml()
 
-    def save(self) -> None:
-        assert self.out is not None
-        write_atomic(self.out / "history.csv", history_csv(self.history))
-        text = self.best_yaml()
-        if text is not None:
-            write_atomic(self.out / "best.yaml", text)
-        write_atomic(self.out / "checkpoint.npz", self._checkpoint())
+    def _record(self) -> bytes:
+        ga = self.ga
+        return pack_record({"generation": np.array(ga.generation),
+                            "best_weights": ga.weights[0], "best_states": ga.states[0],
+                            "fitness": ga.fitness, **ga.lineage.arrays()})
 
-    def _checkpoint(self) -> bytes:
+    def save(self) -> None:
+        """Commit the finished generations not yet on disk, as one group (``rundir``). On a
+        failed write the directory keeps the last committed generation and this raises a
+        one-line RunError; the run can go on and ``save`` again."""
+        assert self.out is not None
+        history, journal = AppendFile(self.out / "history.csv"), \
+            AppendFile(self.out / "generations.bin")
+        sizes = history.size(), journal.size()
+        try:
+            for line, record in self._unsaved:
+                history.append(line)
+                journal.append(record)
+            files = [(self.out / "checkpoint.npz", self._checkpoint(history.size(),
+                                                                     journal.size()))]
+            text = self.best_yaml()
+            if text is not None:
+                files.insert(0, (self.out / "best.yaml", text.encode()))
+            write_group(files)
+        except RunError as exc:
+            history.cut(sizes[0])
+            journal.cut(sizes[1])
+            committed = self.generation - len(self._unsaved)
+            raise RunError(f"{exc}; {self.out} still holds generation {committed}, whole "
+                           "(free some space, then go on or resume)") from None
+        self._unsaved.clear()
+
+    def _checkpoint(self, history_bytes: int, journal_bytes: int) -> bytes:
         ga = self.ga
         extras = [e if e is not None else Evaluation(-math.inf, math.nan, math.nan, False)
                   for e in ga.extras]
@@ -166,36 +365,45 @@ class Evolution:
             "config": self.config.to_yaml(), "best_config": self.best_config.to_yaml(),
             "rng": ga.rng.bit_generator.state, "generation": ga.generation,
             "evaluations": self.evaluations, "wall_seconds": self.wall_seconds,
+            "history_bytes": history_bytes, "journal_bytes": journal_bytes,
             "best": None if best is None else {
                 "fitness": best.fitness, "generation": best.generation,
                 "distance": best.extra.distance, "energy": best.extra.energy},
         }
-        arrays = dict(
+        arrays: dict[str, Any] = dict(
             meta=np.array(json.dumps(meta)),
             weights=ga.weights, states=ga.states, fitness=ga.fitness, cached=ga.cached,
             distance=np.array([e.distance for e in extras]),
             energy=np.array([e.energy for e in extras]),
             valid=np.array([e.valid for e in extras]),
-            history=np.array([astuple(r) for r in self.history], dtype=np.float64).reshape(
-                -1, len(HISTORY_COLUMNS)),
+            **{f"lineage_{k}": v for k, v in ga.lineage.arrays().items()},
         )
         if best is not None:
             arrays.update(best_weights=best.genome.weights, best_states=best.genome.initial_state)
-        if self.generation_bests:
-            arrays.update(
-                generation_best_weights=np.stack([g.weights for g in self.generation_bests]),
-                generation_best_states=np.stack([g.initial_state for g in self.generation_bests]))
         buf = io.BytesIO()
-        np.savez(buf, **arrays)  # type: ignore[arg-type]
+        np.savez(buf, **arrays)
         return buf.getvalue()
 
     @classmethod
     def resume(cls, out: str | Path, evaluator: Evaluator) -> Evolution:
-        """Continue the run in ``out`` from its last complete generation."""
+        """Continue the run in ``out`` from its last complete generation (refused if
+        another process is writing it)."""
         out = Path(out)
         path = out / "checkpoint.npz"
         if not path.exists():
             raise RunError(f"{out} has no checkpoint.npz: nothing to resume")
+        lock = RunLock(out)
+        lock.acquire()
+        try:
+            run = cls._load(out, path, evaluator)
+        except BaseException:
+            lock.release()
+            raise
+        run._lock = lock
+        return run
+
+    @classmethod
+    def _load(cls, out: Path, path: Path, evaluator: Evaluator) -> Evolution:
         try:
             with np.load(io.BytesIO(read_text(path, "checkpoint", RunError)),
                          allow_pickle=False) as data:
@@ -204,7 +412,8 @@ class Evolution:
         except (OSError, ValueError, KeyError) as exc:
             raise RunError(f"{path} is not a readable checkpoint ({exc})") from None
         if meta.get("format") != CHECKPOINT_FORMAT:
-            raise RunError(f"{path} is not a {CHECKPOINT_FORMAT} checkpoint")
+            raise RunError(f"{path} is not a {CHECKPOINT_FORMAT} checkpoint (written by "
+                           "another version: start a new run)")
         if meta.get("version") != __version__:
             raise RunError(f"{out} was written by creepture-lab {meta.get('version')}; this is "
                            f"{__version__}: start a new run")
@@ -213,16 +422,17 @@ class Evolution:
         if on_disk != config:
             raise RunError(f"{out}/config.yaml differs from the config its checkpoint was "
                            "written under: refusing to mix runs")
-        run = cls.__new__(cls)
-        run.config, run.evaluator, run.out = config, evaluator, out
+        run = cls(config, evaluator, out, _resuming=True)
         run.best_config = LabConfig.from_yaml(meta["best_config"])
         run.evaluations, run.wall_seconds = meta["evaluations"], meta["wall_seconds"]
-        run.history = [GenerationStats(int(r[0]), float(r[1]), float(r[2]), float(r[3]),
-                                       float(r[4]), int(r[5]), float(r[6]))
-                       for r in arrays["history"]]
-        run.generation_bests = [Genome(w, s) for w, s in zip(
-            arrays.get("generation_best_weights", ()), arrays.get("generation_best_states", ()))]
-        ga = GeneticAlgorithm(config)
+        # What was appended after the checkpoint (a crash in between) is not part of the run.
+        AppendFile(out / "history.csv").cut(meta["history_bytes"])
+        AppendFile(out / "generations.bin").cut(meta["journal_bytes"])
+        run.history = read_history(out / "history.csv")
+        for record in read_records(out / "generations.bin"):
+            run._lineage.append((int(record["generation"]),
+                                 {k: record[k] for k in _LINEAGE_KEYS}))
+        ga = run.ga
         ga.rng.bit_generator.state = meta["rng"]
         ga.generation = meta["generation"]
         ga.weights, ga.states = arrays["weights"], arrays["states"]
@@ -230,12 +440,14 @@ class Evolution:
         ga.extras = [Evaluation(f, d, e, bool(v)) for f, d, e, v in zip(
             ga.fitness.tolist(), arrays["distance"].tolist(), arrays["energy"].tolist(),
             arrays["valid"].tolist())]
+        ga.lineage = Lineage(**{f.name: arrays[f"lineage_{f.name}"] for f in fields(Lineage)})
         if meta["best"] is not None:
             b = meta["best"]
             ga.best = Best(Genome(arrays["best_weights"], arrays["best_states"]), b["fitness"],
                            Evaluation(b["fitness"], b["distance"], b["energy"]), b["generation"])
-        run.ga = ga
         for stale in out.glob(".*.tmp"):  # a write that a crash interrupted
             stale.unlink(missing_ok=True)
-        run.save()  # history.csv and best.yaml as of the checkpoint
+        text = run.best_yaml()
+        if text is not None:  # best.yaml as of the checkpoint
+            write_group([(out / "best.yaml", text.encode())])
         return run

@@ -6,6 +6,7 @@ cap and no aliases (the "billion laughs" expansion needs them, and no file of ou
 
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
 from pathlib import Path
@@ -97,8 +98,6 @@ def write_atomic(path: str | os.PathLike[str], text: str | bytes) -> None:
             os.fsync(f.fileno())
         os.replace(tmp, p)
     except BaseException:
-        try:
+        with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
-        except FileNotFoundError:
-            pass
         raise

@@ -92,7 +92,7 @@ def dismiss_webgl_notice(page):
 
 
 def tab(page, name):
-    page.get_by_role("tab", name=name).click()
+    page.get_by_role("tab", name=name, exact=True).click()
     page.wait_for_timeout(300)
 
 
@@ -220,11 +220,11 @@ def _shown_generation(page) -> int:
 def test_playback_shows_the_creature_at_speed(page, lab):
     tab(page, "Playback")
     page.wait_for_timeout(2000)
-    start, frames0 = time.monotonic(), lab.lab.playback.frames_shown
+    start, frames0 = time.monotonic(), lab.lab.playback.playback.frames_shown
     canvas = page.locator("div[data-camera-controls-version] canvas")
     first = canvas.screenshot()
     time.sleep(4)
-    rate = (lab.lab.playback.frames_shown - frames0) / (time.monotonic() - start)
+    rate = (lab.lab.playback.playback.frames_shown - frames0) / (time.monotonic() - start)
     _record("playback_frames_per_s", rate)
     assert rate >= 30
     png = wait_until(lambda: (lambda p: p if beam_pixels(p) > 50 else None)(canvas.screenshot()),

@@ -108,13 +108,17 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
             assert lab.lab.settings.handles[key].value == getattr(getattr(before, section), name)
         assert client.texts().count("Setting refused") >= 8  # one notification per refusal
         # playback controls: a length of a billion seconds, a NaN scrub, an unknown speed
-        for handle, value in ((lab.lab.length, "1000000000 s"), (lab.lab.scrubber, float("nan")),
-                              (lab.lab.speed, "99x"), (lab.lab.show_k, 10**6)):
+        pb = lab.lab.playback
+        for handle, value in ((pb.length, "1000000000 s"), (pb.scrubber, float("nan")),
+                              (pb.speed, "99x"), (pb.show_k, 10**6), (pb.show_mode, "nope"),
+                              (lab.lab.population.member, "#1000"),
+                              (lab.lab.settings.preset, "mine")):
             client.send_value(handle._impl.uuid, value)
         time.sleep(1.5)
-        assert lab.lab.length.value == "20 s" and lab.lab.speed.value == "1x"
-        assert lab.lab.playback.speed == 1.0 and lab.lab.show_k.value == 4
-        assert client.texts().count("Value refused") >= 3
+        assert pb.length.value == "20 s" and pb.speed.value == "1x"
+        assert pb.playback.speed == 1.0 and pb.show_k.value == 4
+        assert pb.show_mode.value == "best so far"
+        assert client.texts().count("Value refused") >= 4
     finally:
         client.close()
 

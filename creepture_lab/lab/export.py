@@ -32,7 +32,9 @@ def playback_html(rec: Recording) -> str:
         server.scene.set_up_direction("+z")
         server.initial_camera.position = CAMERA_POSITION
         server.initial_camera.look_at = CAMERA_LOOK_AT
-        scene = CreatureScene(server.scene, rec.config.body, lanes=rec.frames.shape[0])
+        scene = CreatureScene(server.scene, rec.config)
+        scene.set_creatures(rec.config, rec.frames.shape[0], grid=rec.grid, labels=rec.labels,
+                            elites=rec.elites)
         scene.pose(rec.frame(0.0))
         serializer = server.get_scene_serializer()
         frames = int(rec.seconds * EXPORT_FPS)

@@ -1,8 +1,8 @@
 """Playback: re-simulated recordings of the shown creatures, looped on a clock.
 
-A ``Recording`` is computed off the playback thread (a new best can arrive at any time) and
+A ``Recording`` is computed in the simulator process (a new best can arrive at any time) and
 swapped in whole; the clock thread only indexes frames and hands them to the scene, at
-``FPS`` frames a second of wall time, whatever the playback speed.
+``frame_rate`` frames a second of wall time, whatever the playback speed.
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ from .scene import CreatureScene
 FPS = 40            # playback frames per wall-clock second with a few viewers
 FRAME_BUDGET = 160  # frames x connections per second: viser encodes every frame per client
 MIN_FPS = 10        # however crowded, playback keeps moving
+TIMES = (20.0, 40.0, 60.0)
 
 
 def frame_rate(connections: int) -> float:
@@ -32,37 +33,63 @@ def frame_rate(connections: int) -> float:
 
 @dataclass(frozen=True)
 class Recording:
-    """Frames (lanes, ticks + 1, bodies, 3) and the first lane's CPG outputs (ticks, num)."""
+    """Frames (lanes, ticks + 1, bodies, 3), and for the first lane its CPG outputs
+    (ticks, num), feet contacts and joint angles (ticks + 1, num)."""
 
     frames: np.ndarray
     outputs: np.ndarray
+    contacts: np.ndarray
+    joint_angles: np.ndarray
     dt: float
     config: LabConfig
     labels: tuple[str, ...]
     fitness: tuple[float, ...]
     distances: tuple[dict[float, float], ...]
+    genome: Genome               # the first lane's genome (for its network graph)
+    grid: bool = False           # a whole population, in a grid
+    elites: int = 0
 
     @property
     def seconds(self) -> float:
         return (self.frames.shape[1] - 1) * self.dt
 
+    def index(self, t: float) -> int:
+        return min(round(t / self.dt), self.frames.shape[1] - 1)
+
     def frame(self, t: float) -> np.ndarray:
-        index = min(int(round(t / self.dt)), self.frames.shape[1] - 1)
-        return self.frames[:, index]
+        return self.frames[:, self.index(t)]
+
+    def trail(self, t: float, head: int, every: int = 6) -> np.ndarray:
+        """The first lane's head path (x, y) up to time t, every ``every`` ticks."""
+        return self.frames[0, :self.index(t) + 1:every, head, :2]
 
 
-def record(genomes: Sequence[Genome], config: LabConfig, seconds: float,
-           labels: Sequence[str]) -> Recording:
-    """Re-simulate ``genomes`` for ``seconds`` with every pose recorded (same physics, same
-    fitness as the engine's evaluation)."""
-    times = [t for t in (20.0, 40.0, 60.0) if t <= seconds] or [seconds]
-    results = simulate(list(genomes), config, times=times, record=True)
+def record(items: Sequence[tuple[Genome, LabConfig, str]], seconds: float,
+           grid: bool = False, elites: int = 0) -> Recording:
+    """Re-simulate each (genome, config, label) for ``seconds`` with every pose recorded
+    (same physics, same fitness as the engine's evaluation); items sharing a config are
+    simulated as one batch. All configs must share the body's segments and time step."""
+    times = [t for t in TIMES if t <= seconds] or [seconds]
+    results: list = [None] * len(items)
+    by_config: dict[LabConfig, list[int]] = {}
+    for k, (_, config, _) in enumerate(items):
+        by_config.setdefault(config, []).append(k)
+    for config, ks in by_config.items():
+        batch = [items[k][0] for k in ks]
+        for k, r in zip(ks, simulate(batch, config, times=times, record=True)):
+            results[k] = r
+    config = items[0][1]
     ticks = round(seconds / config.world.step) + 1
-    frames = np.stack([np.concatenate([r.frames, np.repeat(r.frames[-1:], max(
-        0, ticks - len(r.frames)), 0)])[:ticks] for r in results])
-    return Recording(frames, results[0].outputs[:ticks - 1], config.world.step, config,
-                     tuple(labels), tuple(r.fitness for r in results),
-                     tuple(r.distances for r in results))
+
+    def padded(a: np.ndarray) -> np.ndarray:  # a creature that blew up holds its last pose
+        return np.concatenate([a, np.repeat(a[-1:], max(0, ticks - len(a)), 0)])[:ticks]
+
+    frames = np.stack([padded(r.frames) for r in results]).astype(np.float32)
+    first = results[0]
+    return Recording(frames, first.outputs[:ticks - 1], padded(first.contacts),
+                     padded(first.joint_angles), config.world.step, config,
+                     tuple(label for _, _, label in items), tuple(r.fitness for r in results),
+                     tuple(r.distances for r in results), items[0][0], grid, elites)
 
 
 class Playback:
@@ -79,6 +106,7 @@ class Playback:
         self.follow = True
         self.t = 0.0
         self.frames_shown = 0
+        self._caption_at = 0.0
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._loop, name="creepture-playback",
@@ -92,7 +120,9 @@ class Playback:
 
     def show(self, recording: Recording) -> None:
         with self._lock:
-            self.scene.set_creatures(recording.config.body, recording.frames.shape[0])
+            self.scene.set_creatures(recording.config, recording.frames.shape[0],
+                                     grid=recording.grid, labels=recording.labels,
+                                     elites=recording.elites)
             self.recording = recording
             self.t = min(self.t, recording.seconds)
         self._draw()
@@ -108,7 +138,16 @@ class Playback:
             rec, t = self.recording, self.t
             if rec is None:
                 return
-            self.scene.pose(rec.frame(t), follow=self.follow)
+            now = time.monotonic()
+            extras = {}
+            if now - self._caption_at > 0.25:  # text and trail: a few times a second
+                self._caption_at = now
+                head = self.scene.layout.head
+                x0 = float(rec.frames[0, 0, head, 0])
+                d = float(rec.frames[0, rec.index(t), head, 0]) - x0
+                extras = {"caption": f"t = {t:.1f} s  ·  distance {d:.1f}",
+                          "trail": rec.trail(t, head)}
+            self.scene.pose(rec.frame(t), follow=self.follow, **extras)
             self.frames_shown += 1
         self.on_tick(t, rec)
 

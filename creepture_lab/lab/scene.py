@@ -1,35 +1,42 @@
-"""The 2D world extruded into 3D: circles as cylinders, beams as boxes, the ground as a slab
-with a mark every 10 units and a start line.
+"""The 2D world extruded into 3D: circles as cylinders (a marker shows each one's rotation),
+beams as boxes, the ground (any terrain) as a slab with a mark every 10 units, the head's
+trail and a label with time and distance; under a light that casts shadows.
 
 2D (x, y) maps to 3D (x, lane, y) with +z up; a body's 2D angle theta becomes a rotation of
--theta about the 3D y axis. All beams of all shown creatures are one batched mesh, all circles
-another, so a frame of playback is a few node updates whatever the number of creatures.
-Everything hangs under ``/world``, which slides along x to keep the camera on the creature.
-Works on any viser scene: the live server's, or a private one used to export HTML.
+-theta about the 3D y axis. Creatures sit in lanes (a few, side by side) or in a grid (a
+whole population). All beams of all shown creatures are one batched mesh, all circles
+another, all markers a third: a frame of playback is a handful of node updates whatever the
+number of creatures. Everything hangs under ``/world``, which slides along x to keep the
+camera on the first creature (lanes only). Works on any viser scene: the live server's, or a
+private one used to export HTML.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from contextlib import nullcontext
-from typing import ContextManager
+from collections.abc import Callable, Sequence
+from contextlib import AbstractContextManager, nullcontext
+from dataclasses import dataclass
 
 import numpy as np
 import viser
 
-from ..config import BodyConfig
-from ..physics import Layout
+from ..config import LabConfig
+from ..physics import Layout, Terrain
 
 LANE_WIDTH = 8.0
 BEAM_DEPTH = 2.0
 CIRCLE_DEPTH = 3.2
+GRID_PITCH = 90.0      # x between the columns of a population grid
 BEAM_COLOURS = [(240, 140, 40), (70, 160, 230), (120, 200, 90), (200, 90, 190), (230, 200, 60),
                 (90, 210, 200), (230, 90, 90), (150, 150, 150)]
 CIRCLE_COLOUR = (60, 60, 70)
+ELITE_COLOUR = (235, 185, 30)
+MARKER_COLOUR = (245, 245, 245)
 CAMERA_POSITION = (2.0, -30.0, 9.0)  # the world slides under a camera that stays put
 CAMERA_LOOK_AT = (2.0, 0.0, 2.0)
 MARK_EVERY = 10
 MARKS_TO = 600
+GROUND_FROM, GROUND_TO = -150.0, 850.0
 
 
 def box_mesh(sx: float, sy: float, sz: float) -> tuple[np.ndarray, np.ndarray]:
@@ -40,17 +47,19 @@ def box_mesh(sx: float, sy: float, sz: float) -> tuple[np.ndarray, np.ndarray]:
     return v.astype(np.float32), f.astype(np.uint32)
 
 
-def cylinder_mesh(radius: float, depth: float, sides: int = 24) -> tuple[np.ndarray, np.ndarray]:
-    """A cylinder whose axis is the 3D y axis (the extrusion direction)."""
+def cylinder_mesh(radius: float, depth: float, sides: int = 40) -> tuple[np.ndarray, np.ndarray]:
+    """A smooth cylinder whose axis is the 3D y axis (the extrusion direction): the side
+    and each cap have their own vertices, so the side shades round and the caps flat."""
     a = np.linspace(0, 2 * np.pi, sides, endpoint=False)
     ring = np.stack([radius * np.cos(a), np.zeros(sides), radius * np.sin(a)], 1)
     front, back = ring + (0, -depth / 2, 0), ring + (0, depth / 2, 0)
-    v = np.concatenate([front, back, [[0, -depth / 2, 0], [0, depth / 2, 0]]])
+    v = np.concatenate([front, back, front, back, [[0, -depth / 2, 0], [0, depth / 2, 0]]])
     faces = []
     for i in range(sides):
         j = (i + 1) % sides
-        faces += [[i, j, sides + i], [j, sides + j, sides + i],
-                  [2 * sides, j, i], [2 * sides + 1, sides + i, sides + j]]
+        faces += [[i, j, sides + i], [j, sides + j, sides + i]]           # side
+        faces += [[4 * sides, 2 * sides + j, 2 * sides + i],                # front cap
+                  [4 * sides + 1, 3 * sides + i, 3 * sides + j]]            # back cap
     return v.astype(np.float32), np.array(faces, dtype=np.uint32)
 
 
@@ -62,76 +71,194 @@ def y_rotations(theta: np.ndarray) -> np.ndarray:
     return q
 
 
+def rank_colours(count: int) -> np.ndarray:
+    """A colour per fitness rank: warm (the best) to cool (the worst)."""
+    t = np.linspace(0.0, 1.0, max(count, 1))[:, None]
+    warm, mid, cool = np.array([230, 90, 40]), np.array([240, 200, 60]), np.array([70, 120, 200])
+    out = np.where(t < 0.5, warm + (mid - warm) * t * 2, mid + (cool - mid) * (t - 0.5) * 2)
+    return out.astype(np.uint8)
+
+
+@dataclass(frozen=True)
+class Placement:
+    """Where each shown creature sits: an x offset and a lane (y)."""
+
+    dx: np.ndarray
+    lane_y: np.ndarray
+
+    @classmethod
+    def lanes(cls, count: int) -> Placement:
+        return cls(np.zeros(count), np.arange(count) * LANE_WIDTH)
+
+    @classmethod
+    def grid(cls, count: int) -> Placement:
+        rows = int(np.ceil(np.sqrt(count)))
+        k = np.arange(count)
+        return cls((k // rows) * GRID_PITCH, (k % rows) * LANE_WIDTH)
+
+
 class CreatureScene:
     """The ground, the marks and the creatures of one scene."""
 
-    def __init__(self, scene: viser.SceneApi, body: BodyConfig, lanes: int = 1,
-                 atomic: Callable[[], ContextManager[None]] = nullcontext) -> None:
+    def __init__(self, scene: viser.SceneApi, config: LabConfig, lanes: int = 1,
+                 atomic: Callable[[], AbstractContextManager[None]] = nullcontext) -> None:
         self.scene = scene
         self._atomic = atomic  # one frame, one message window per client
+        scene.configure_default_lights(enabled=True, cast_shadow=False)
+        scene.add_light_directional("/sun", color=(255, 250, 240), intensity=1.6,
+                                    cast_shadow=True, wxyz=_sun(), position=(0.0, 0.0, 40.0))
         self.world = scene.add_frame("/world", show_axes=False)
-        self._ground(lanes)
-        self.body, self.lanes = body, 0
+        self._ground_key: tuple[object, ...] | None = None
+        self.config, self.count, self.grid = config, 0, False
         self.beams: viser.BatchedMeshHandle | None = None
         self.circles: viser.BatchedMeshHandle | None = None
-        self.set_creatures(body, lanes)
+        self.markers: viser.BatchedMeshHandle | None = None
+        self.trail: viser.LineSegmentsHandle | None = None
+        self.head_label: viser.LabelHandle | None = None
+        self._lane_labels: list[viser.LabelHandle] = []
+        self.set_creatures(config, lanes)
 
-    def _ground(self, lanes: int) -> None:
+    # --- the ground ------------------------------------------------------------------------
+    def _ground(self, config: LabConfig, width: float, y0: float) -> None:
+        key = (config.world, config.body.segments, width, y0)
+        if key == self._ground_key:
+            return
+        self._ground_key = key
         s = self.scene
-        width = LANE_WIDTH * max(lanes, 8)
-        length = MARKS_TO + 200
-        s.add_box("/world/ground", dimensions=(length, width, 1.0), color=(205, 195, 170),
-                  position=(length / 2 - 150, width / 2 - LANE_WIDTH / 2, -0.5))
+        terrain = Terrain.of(config.world, Layout.of(config.body))
+        self._terrain = terrain
+        x = np.concatenate([[GROUND_FROM], terrain.xs[(terrain.xs > GROUND_FROM)
+                                                      & (terrain.xs < GROUND_TO)], [GROUND_TO]])
+        z = terrain.height(x)
+        if not terrain.flat:  # keep the risers of steps vertical
+            x, z = terrain.xs.clip(GROUND_FROM, GROUND_TO), terrain.ys.copy()
+        n = len(x)
+        top = np.stack([np.repeat(x, 2), np.tile([y0, y0 + width], n), np.repeat(z, 2)], 1)
+        bottom = top.copy()
+        bottom[:, 2] = min(float(z.min()), 0.0) - 1.0
+        vertices = np.concatenate([top, bottom]).astype(np.float32)
+        faces = []
+        for i in range(n - 1):
+            a, b, c, d = 2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 3
+            faces += [[a, c, b], [b, c, d]]                               # the surface
+            faces += [[a, 2 * n + a, c], [c, 2 * n + a, 2 * n + c]]       # the front face
+        s.add_mesh_simple("/world/ground", vertices, np.array(faces, dtype=np.uint32),
+                          color=(205, 195, 170), side="double", cast_shadow=False,
+                          receive_shadow=True)
         s.add_box("/world/start", dimensions=(0.4, width, 0.06), color=(220, 40, 40),
-                  position=(0.0, width / 2 - LANE_WIDTH / 2, 0.03))
-        for x in range(MARK_EVERY, MARKS_TO + 1, MARK_EVERY):
-            s.add_box(f"/world/marks/{x}", dimensions=(0.15, width, 0.04),
-                      color=(120, 110, 90) if x % 50 else (60, 55, 45),
-                      position=(float(x), width / 2 - LANE_WIDTH / 2, 0.02))
-            s.add_label(f"/world/marks/{x}/label", f"{x}", position=(0.0, -width / 2, 0.1))
+                  position=(0.0, y0 + width / 2, 0.03))
+        for mark in range(MARK_EVERY, MARKS_TO + 1, MARK_EVERY):
+            h = float(terrain.height(np.array([float(mark)]))[0])
+            s.add_box(f"/world/marks/{mark}", dimensions=(0.15, width, 0.04),
+                      color=(120, 110, 90) if mark % 50 else (60, 55, 45),
+                      position=(float(mark), y0 + width / 2, h + 0.02))
+            s.add_label(f"/world/marks/{mark}/label", f"{mark}", position=(0.0, -width / 2, 0.1))
         s.add_label("/world/start/label", "start", position=(0.0, -width / 2, 0.1))
 
-    def set_creatures(self, body: BodyConfig, lanes: int) -> None:
-        """(Re)create the batched meshes for ``lanes`` creatures of this body."""
-        if self.beams is not None and (body, lanes) == (self.body, self.lanes):
-            return
-        self.body, self.lanes = body, lanes
+    # --- the creatures ----------------------------------------------------------------------
+    def set_creatures(self, config: LabConfig, count: int, grid: bool = False,
+                      labels: Sequence[str] = (), elites: int = 0) -> None:
+        """(Re)create the batched meshes for ``count`` creatures of this config, in lanes or
+        a grid, coloured by lane (lanes) or by rank with the elites' circles gold (grid)."""
+        self.config, self.count, self.grid = config, count, grid
+        body = config.body
         self.layout = Layout.of(body)
-        n_beams, n_circles = body.segments * lanes, len(self.layout.circles) * lanes
-        colours = np.array([BEAM_COLOURS[k % len(BEAM_COLOURS)] for k in range(lanes)
-                            for _ in range(body.segments)], dtype=np.uint8)
+        self.placement = Placement.grid(count) if grid else Placement.lanes(count)
+        rows = max(1, int(np.ceil(np.sqrt(count)))) if grid else max(count, 8)
+        self._ground(config, LANE_WIDTH * rows, -LANE_WIDTH / 2)
+        n_beams, n_circles = body.segments * count, len(self.layout.circles) * count
+        if grid:
+            per = rank_colours(count)
+        else:
+            per = np.array([BEAM_COLOURS[k % len(BEAM_COLOURS)] for k in range(count)])
+        beam_colours = np.repeat(per, body.segments, axis=0).astype(np.uint8)
+        circle_colours = np.tile(np.array(CIRCLE_COLOUR, np.uint8), (n_circles, 1))
+        if grid and elites:
+            circle_colours[:elites * len(self.layout.circles)] = ELITE_COLOUR
         bv, bf = box_mesh(body.beam_width, BEAM_DEPTH, body.beam_height)
-        # A flat-shaded 9-sided prism: its facets make each circle's rotation visible
-        # without a second mesh (one node update less per frame, for every client).
-        cv, cf = cylinder_mesh(body.radius, CIRCLE_DEPTH, sides=9)
+        cv, cf = cylinder_mesh(body.radius, CIRCLE_DEPTH)
+        mv, mf = box_mesh(0.5 * body.radius, 0.12, 0.22 * body.radius)
+        identity = np.tile([1.0, 0, 0, 0], (n_circles, 1))
         self.beams = self.scene.add_batched_meshes_simple(
             "/world/creatures/beams", bv, bf, batched_wxyzs=np.tile([1.0, 0, 0, 0], (n_beams, 1)),
-            batched_positions=np.zeros((n_beams, 3)), batched_colors=colours, flat_shading=True,
-            side="double")
+            batched_positions=np.zeros((n_beams, 3)), batched_colors=beam_colours,
+            flat_shading=True)
         self.circles = self.scene.add_batched_meshes_simple(
-            "/world/creatures/circles", cv, cf,
-            batched_wxyzs=np.tile([1.0, 0, 0, 0], (n_circles, 1)),
-            batched_positions=np.zeros((n_circles, 3)), batched_colors=CIRCLE_COLOUR,
-            flat_shading=True, side="double")
+            "/world/creatures/circles", cv, cf, batched_wxyzs=identity,
+            batched_positions=np.zeros((n_circles, 3)), batched_colors=circle_colours)
+        self.markers = self.scene.add_batched_meshes_simple(
+            "/world/creatures/markers", mv, mf, batched_wxyzs=identity,
+            batched_positions=np.zeros((n_circles, 3)), batched_colors=MARKER_COLOUR,
+            cast_shadow=False)
+        for old in self._lane_labels:
+            old.remove()
+        self._lane_labels = [
+            self.scene.add_label(f"/world/lanes/{k}", text,
+                                 position=(float(self.placement.dx[k]) - 8.0,
+                                           float(self.placement.lane_y[k]), 6.0))
+            for k, text in enumerate(labels[:count])]
+        if self.trail is not None:
+            self.trail.remove()
+            self.trail = None
+        if self.head_label is None:
+            self.head_label = self.scene.add_label("/world/head", "", position=(0, 0, 8.0))
+        self.head_label.visible = not grid
 
-    def pose(self, frames: np.ndarray, follow: bool = True) -> float:
-        """Show one frame per lane: ``frames`` (lanes, bodies, 3) of x, y, angle. Returns
-        the x the view follows (the first creature's mean x)."""
-        lay = self.layout
-        lanes = frames.shape[0]
-        lane_y = np.arange(lanes)[:, None] * LANE_WIDTH
+    def pose(self, frames: np.ndarray, follow: bool = True, trail: np.ndarray | None = None,
+             caption: str | None = None) -> float:
+        """Show one frame per creature: ``frames`` (count, bodies, 3) of x, y, angle; the
+        first creature's head ``trail`` ((k, 2) points so far) and ``caption``. Returns the
+        x the view follows (the first creature's mean x)."""
+        lay, place = self.layout, self.placement
+        dx, lane = place.dx[:, None], place.lane_y[:, None]
         beams = frames[:, lay.beams]
-        bpos = np.stack([beams[..., 0], np.broadcast_to(lane_y, beams.shape[:2]),
+        bpos = np.stack([beams[..., 0] + dx, np.broadcast_to(lane, beams.shape[:2]),
                          beams[..., 1]], -1).reshape(-1, 3)
-        circles = frames[:, lay.circles]  # (lanes, circles, 3)
-        cpos = np.stack([circles[..., 0], np.broadcast_to(lane_y, circles.shape[:2]),
-                         circles[..., 1]], -1).reshape(-1, 3)
+        circles = frames[:, lay.circles]
+        cpos = np.stack([circles[..., 0] + dx, np.broadcast_to(lane, circles.shape[:2]),
+                         circles[..., 1]], -1)
+        angle = circles[..., 2]
+        reach = 0.6 * self.config.body.radius
+        mpos = cpos + np.stack([reach * np.cos(angle), np.full(angle.shape, -CIRCLE_DEPTH / 2),
+                                reach * np.sin(angle)], -1)
         bq = y_rotations(beams[..., 2]).reshape(-1, 4)
-        cq = y_rotations(circles[..., 2]).reshape(-1, 4)
+        cq = y_rotations(angle).reshape(-1, 4)
+        head = frames[0, lay.head]
         x = float(frames[0, :, 0].mean())
+        assert self.beams is not None and self.circles is not None and self.markers is not None
         with self._atomic():
             self.beams.batched_positions, self.beams.batched_wxyzs = bpos, bq
-            self.circles.batched_positions, self.circles.batched_wxyzs = cpos, cq
-            self.world.position = (-x if follow else 0.0, 0.0, 0.0)
+            self.circles.batched_positions, self.circles.batched_wxyzs = cpos.reshape(-1, 3), cq
+            self.markers.batched_positions, self.markers.batched_wxyzs = \
+                mpos.reshape(-1, 3), cq
+            self.world.position = (-x if follow and not self.grid else 0.0, 0.0, 0.0)
+            if self.head_label is not None and caption is not None and not self.grid:
+                self.head_label.position = (float(head[0]), 0.0, float(head[1]) + 6.0)
+                self.head_label.text = caption
+            if trail is not None and len(trail) > 1 and not self.grid:
+                self._trail(trail)
         return x
 
+    def _trail(self, points: np.ndarray) -> None:
+        seg = np.stack([points[:-1], points[1:]], 1)          # (k - 1, 2, 2)
+        xyz = np.zeros(seg.shape[:2] + (3,), dtype=np.float32)
+        xyz[..., 0] = seg[..., 0]
+        xyz[..., 1] = -CIRCLE_DEPTH / 2 - 0.3
+        xyz[..., 2] = self._terrain.height(seg[..., 0]) + 0.05
+        if self.trail is None:
+            self.trail = self.scene.add_line_segments("/world/trail", xyz, (220, 60, 40),
+                                                      thickness=0.25)
+        else:
+            self.trail.points = xyz
+            self.trail.colors = np.tile(np.array([220, 60, 40], np.uint8), (len(xyz), 2, 1))
+
+    def grid_position(self, index: int) -> tuple[float, float]:
+        """Where creature ``index`` starts in the scene (x, lane)."""
+        return float(self.placement.dx[index]) + 16.0, float(self.placement.lane_y[index])
+
+
+def _sun() -> tuple[float, float, float, float]:
+    """A light from above, in front and to the left, tilted about 40 degrees."""
+    q = np.array([0.93, 0.25, -0.2, 0.15])
+    q = q / np.linalg.norm(q)
+    return float(q[0]), float(q[1]), float(q[2]), float(q[3])

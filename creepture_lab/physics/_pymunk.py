@@ -18,6 +18,7 @@ order, so the contact solver sees the same thing in any process or batch.
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from collections.abc import Callable
@@ -58,7 +59,7 @@ class _Creature:
         shapes: list[pymunk.Shape] = []
         ground = Terrain.of(world, layout)
         points = list(zip(ground.xs.tolist(), ground.ys.tolist()))
-        for k, (a, b) in enumerate(zip(points[:-1], points[1:])):
+        for k, (a, b) in enumerate(itertools.pairwise(points)):
             edge = pymunk.Segment(space.static_body, a, b, SKIN)
             edge.friction = math.sqrt(world.ground_friction)
             if len(points) > 2:  # no bumps where two edges meet

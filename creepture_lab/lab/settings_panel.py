@@ -1,4 +1,5 @@
-"""The settings panel: one control per config key, built from the config's own metadata.
+"""The Settings tab: a preset chooser, and one control per config key, built from the
+config's own metadata.
 
 A change is sent to the engine as a proposal (validated there against the config's ranges,
 and here against the control's own), applied from the next generation, or at Reset for the
@@ -8,14 +9,16 @@ settings that change the genome. A refused value is reverted and the sender is t
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import viser
 
-from ..config import LabConfig, field_info
+from ..config import PRESETS, LabConfig, field_info, load_config
+from ..engine import LabEngine
 from ..errors import ConfigError
+from ..physics import ENGINES, check_engine
+from .common import Notify
 
 
 @dataclass(frozen=True)
@@ -47,24 +50,41 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("ga.mutation_range", "mutation range", "slider", 0.0, 0.5, 0.005),
         Control("ga.crossover", "crossover", "dropdown"),
         Control("ga.points", "crossover points", "number", 1, 64, 1),
+        Control("ga.mutation", "state mutation", "dropdown"),
+        Control("ga.state_grid", "initial-state grid", "number", 0.0, 0.5, 0.001),
         Control("ga.seed", "seed", "number", 0, 2**31 - 1, 1),
     )),
     ("Fitness", (
-        Control("fitness.seconds", "window (s)", "slider", 1.0, 120.0, 1.0),
+        Control("fitness.seconds", "window (s)", "slider", 1.0, 300.0, 1.0),
         Control("fitness.gamma", "gamma", "number", 0.0, 10.0, 0.001),
         Control("fitness.distance", "distance", "dropdown"),
         Control("fitness.energy", "energy", "dropdown"),
     )),
     ("Beyond the paper", (
-        Control("cpg.feedback", "contact feedback", "dropdown"),
-        Control("cpg.feedback_gain", "feedback gain", "slider", 0.0, 5.0, 0.05),
+        Control("cpg.feedback", "feedback", "dropdown"),
+        Control("cpg.feedback_gain", "feedback gain", "slider", -5.0, 5.0, 0.05),
+        Control("cpg.feedback_tau", "feedback tau (s)", "slider", 0.01, 5.0, 0.01),
         Control("fitness.windows", "fitness windows", "number", 1, 12, 1),
+        Control("fitness.window", "window kind", "dropdown"),
+        Control("fitness.min_seconds", "shortest random window (s)", "slider", 1.0, 300.0,
+                1.0),
     )),
-    ("Body and world", (
+    ("Body", (
+        Control("body.engine", "physics engine", "dropdown"),
         Control("body.segments", "segments", "slider", 1, 12, 1),
         Control("body.motor_torque", "motor torque", "slider", 0.0, 5000.0, 10.0),
         Control("body.friction", "friction", "slider", 0.0, 3.0, 0.05),
-        Control("body.gravity", "gravity", "slider", -30.0, 0.0, 0.1),
+        Control("body.first_beam_friction", "first beam friction", "slider", 0.0, 3.0, 0.05),
+    )),
+    ("World and terrain", (
+        Control("world.gravity", "gravity", "slider", -30.0, 0.0, 0.1),
+        Control("world.terrain", "terrain", "dropdown"),
+        Control("world.slope_angle", "slope angle (deg)", "slider", -30.0, 30.0, 0.5),
+        Control("world.stair_height", "step height", "slider", -3.0, 3.0, 0.05),
+        Control("world.stair_spacing", "step spacing", "slider", 1.0, 50.0, 0.5),
+        Control("world.rough_amplitude", "roughness", "slider", 0.0, 4.0, 0.05),
+        Control("world.rough_wavelength", "bump length", "slider", 1.0, 40.0, 0.5),
+        Control("world.terrain_seed", "terrain seed", "number", 0, 2**31 - 1, 1),
     )),
 )
 
@@ -75,25 +95,43 @@ def value_of(config: LabConfig, key: str) -> Any:
 
 
 class SettingsPanel:
-    """Builds the controls under the current GUI container and keeps them in sync."""
+    """Builds the Settings tab and keeps its controls in sync with the engine."""
 
-    def __init__(self, gui: viser.GuiApi, config: LabConfig,
-                 propose: Callable[[str, Any], Any], current: Callable[[], LabConfig],
-                 notify: Callable[[viser.ClientHandle | None, str, str], None]) -> None:
-        self._propose, self._current, self._notify = propose, current, notify
+    def __init__(self, gui: viser.GuiApi, engine: LabEngine, notify: Notify) -> None:
+        self.engine, self._notify = engine, notify
         self.handles: dict[str, Any] = {}
         self.controls = {c.key: c for _, group in SECTIONS for c in group}
+        self.preset = gui.add_dropdown("Preset", PRESETS, initial_value=PRESETS[0],
+                                       hint="paper: Tables 1 and 2 on the original body; "
+                                       "original: the original program as it ran (gain 720, "
+                                       "first-beam friction 0.2, its GA operators); "
+                                       "original-main: with its 70 elites and 1900-tick window")
+        gui.add_button("Load preset", hint="Its settings from the next generation; the ones "
+                       "that need a Reset wait for it").on_click(self._load_preset)
+        config = engine.pending_config()
         for title, group in SECTIONS:
-            with gui.add_folder(title):
+            with gui.add_folder(title, expand_by_default=title.startswith("Table")):
                 for control in group:
                     self.handles[control.key] = self._add(gui, control,
                                                           value_of(config, control.key))
+
+    def _load_preset(self, event: viser.GuiEvent) -> None:
+        name = self.preset.value
+        if name not in PRESETS:  # a modified client
+            self._notify(event.client, "Value refused", f"Preset: {name!r}")
+            return
+        config = load_config(name)
+        self.engine.load_config(config)
+        self.show(self.engine.pending_config())
+        self._notify(event.client, f"Preset {name}", "From the next generation; segments, "
+                     "engine, terrain and seed at the next Reset.", ok=True)
 
     def _add(self, gui: viser.GuiApi, c: Control, value: Any) -> Any:
         info = field_info(c.key)
         when = "Needs a Reset (new population)." if info["reset"] else \
             "Applies from the next generation."
         hint = f"{info['doc'][0].upper()}{info['doc'][1:]}; paper: {info['default']!r}. {when}"
+        handle: Any
         if c.kind == "dropdown":
             handle = gui.add_dropdown(c.label, info["choices"], initial_value=value, hint=hint)
         elif c.kind == "slider":
@@ -109,7 +147,7 @@ class SettingsPanel:
 
         return handle
 
-    def _changed(self, c: Control, handle: Any, client: viser.ClientHandle) -> None:
+    def _changed(self, c: Control, handle: Any, client: viser.ClientHandle | None) -> None:
         value = handle.value
         try:
             if c.kind != "dropdown":
@@ -120,18 +158,24 @@ class SettingsPanel:
                     if float(value) != int(value):
                         raise ConfigError(f"{c.label} must be a whole number; got {value!r}")
                     value = int(value)
-            self._propose(c.key, value)
+            elif c.key == "body.engine" and value in ENGINES:
+                check_engine(self.engine.pending_config().with_value(c.key, value).body)
+            self.engine.propose(c.key, value)
         except ConfigError as exc:
             self._notify(client, "Setting refused", str(exc))
             self.revert(c.key)
 
     def revert(self, key: str) -> None:
         """Show the value the engine will use (after a refusal)."""
-        self.handles[key].value = value_of(self._current(), key)
+        self.handles[key].value = value_of(self.engine.pending_config(), key)
 
     def show(self, config: LabConfig) -> None:
-        """Set every control to ``config`` (paper defaults, an uploaded config)."""
+        """Set every control to ``config`` (a preset, an uploaded config, a run's)."""
         for key, handle in self.handles.items():
             value = value_of(config, key)
             if handle.value != value:
                 handle.value = value
+
+    def on_event(self, event: str, payload: Any) -> None:
+        if event == "reset":
+            self.show(self.engine.pending_config())

@@ -1,0 +1,96 @@
+"""The Files tab: the best genome, the history, the config and the playback as a page that
+plays from disk, to download; a genome to replay or a config to load, to upload. Uploads are
+parsed in memory and never written anywhere."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import viser
+
+from ..config import LabConfig
+from ..engine import LabEngine
+from ..errors import CreeptureError
+from ..genome import SavedGenome
+from ..run import history_csv
+from .common import Notify
+from .export import playback_html
+from .playback_panel import PlaybackPanel
+from .settings_panel import SettingsPanel
+
+
+class FilesPanel:
+    def __init__(self, gui: viser.GuiApi, engine: LabEngine, playback: PlaybackPanel,
+                 settings: SettingsPanel, notify: Notify) -> None:
+        self.engine, self.playback, self.settings, self._notify = \
+            engine, playback, settings, notify
+        gui.add_markdown("Everything here is also in the run directory.")
+        gui.add_button("Download best genome", icon=viser.Icon.DNA).on_click(self._genome)
+        gui.add_button("Download history CSV", icon=viser.Icon.CHART_LINE).on_click(
+            self._history)
+        gui.add_button("Download config YAML", icon=viser.Icon.SETTINGS).on_click(
+            self._config)
+        gui.add_button("Export playback HTML", icon=viser.Icon.MOVIE).on_click(self._html)
+        up_genome = gui.add_upload_button("Upload genome", icon=viser.Icon.UPLOAD,
+                                          hint="A genome YAML to replay (under its own config)")
+        up_config = gui.add_upload_button("Upload config", icon=viser.Icon.UPLOAD,
+                                          hint="A config YAML to load into the settings")
+        up_genome.on_upload(lambda e: self._upload_genome(e.client, up_genome.value))
+        up_config.on_upload(lambda e: self._upload_config(e.client, up_config.value))
+
+    @staticmethod
+    def _send(client: viser.ClientHandle | None, name: str, content: bytes) -> None:
+        if client is not None:
+            client.send_file_download(name, content, save_immediately=True)
+
+    def _genome(self, event: viser.GuiEvent) -> None:
+        text = self.engine.best_yaml()
+        if text is None:
+            self._notify(event.client, "No genome yet", "Run at least one generation first.")
+            return
+        self._send(event.client, "best.yaml", text.encode())
+
+    def _history(self, event: viser.GuiEvent) -> None:
+        self._send(event.client, "history.csv",
+                   history_csv(self.engine.snapshot().history).encode())
+
+    def _config(self, event: viser.GuiEvent) -> None:
+        self._send(event.client, "config.yaml", self.engine.pending_config().to_yaml().encode())
+
+    def _html(self, event: viser.GuiEvent) -> None:
+        rec = self.playback.playback.recording
+        if rec is None:
+            self._notify(event.client, "Nothing to export", "Start the run first.")
+            return
+        note = self._notify(event.client, "Exporting", "Rendering the playback...",
+                            loading=True)
+        try:
+            html = playback_html(rec)
+        finally:
+            if note is not None:
+                note.remove()
+        self._send(event.client, "creepture-playback.html", html.encode())
+
+    def _upload_genome(self, client: viser.ClientHandle | None, file: Any) -> None:
+        try:
+            saved = SavedGenome.from_yaml(file.content)
+        except CreeptureError as exc:
+            self._notify(client, f"Upload refused: {file.name}", str(exc))
+            return
+        self.playback.show_genome(saved.genome, saved.config, "uploaded genome")
+        self._notify(client, "Genome loaded", f"Replaying {file.name} "
+                     f"({saved.genome.segments} segments) under its own config.", ok=True)
+
+    def _upload_config(self, client: viser.ClientHandle | None, file: Any) -> None:
+        try:
+            config = LabConfig.from_yaml(file.content)
+        except CreeptureError as exc:
+            self._notify(client, f"Upload refused: {file.name}", str(exc))
+            return
+        self.engine.load_config(config)
+        self.settings.show(self.engine.pending_config())
+        self._notify(client, "Config loaded", f"{file.name}: from the next generation; "
+                     "segments, engine, terrain and seed at the next Reset.", ok=True)
+
+    def on_event(self, event: str, payload: Any) -> None:
+        pass

@@ -1,0 +1,315 @@
+"""The Playback tab: what the 3D view shows (the best so far, a generation's best, the top K in
+lanes, the whole population in a grid, one genome in both engines side by side, a chosen
+genome), the clock's controls, and the shown creature's gait: CPG outputs (eq. 5), a
+footfall diagram, joint angles and its CPG network. Cursors follow playback.
+
+Re-simulations run in a process of their own, so physics never holds this process's GIL:
+the page and the playback clock do not stutter.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any
+
+import numpy as np
+import viser
+import viser.uplot as up
+
+from ..config import LabConfig
+from ..engine import LabEngine
+from ..errors import CreeptureError
+from ..evaluation import stop_pool, worker_pool
+from ..genome import Genome
+from ..physics import ENGINES, check_engine
+from . import gait
+from .common import (
+    CURSOR_SCALE,
+    PADDING,
+    Notify,
+    axis,
+    colour,
+    cursor_band,
+    cursor_series,
+    guarded,
+    number_in,
+    scale,
+    whole_in,
+)
+from .playback import Playback, Recording, record
+from .scene import CAMERA_LOOK_AT, CAMERA_POSITION, CreatureScene
+
+log = logging.getLogger(__name__)
+
+SHOW_MODES = ("best so far", "best of a generation", "top K of the current generation",
+              "the whole population", "both engines side by side", "chosen genome")
+SPEEDS = ("0.25x", "0.5x", "1x", "2x", "4x", "8x")
+LENGTHS = ("20 s", "40 s", "60 s", "120 s")
+CURSOR_EVERY = 0.25   # s of wall time between cursor updates with one viewer
+CURSOR_PER_VIEWER = 0.05  # ... and this much more per open connection
+POPULATION_SECONDS = 15.0  # length of a whole-population recording
+POPULATION_EVERY = 15.0    # s of wall time between re-recordings of the population: each
+                           # simulates every member, which the GA's cores would feel
+
+
+class PlaybackPanel:
+    def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabEngine,
+                 notify: Notify, connections: Any, clients: Any) -> None:
+        self.engine, self._notify, self._connections = engine, notify, connections
+        self._server_clients = clients
+        self._chosen: tuple[Genome, LabConfig, str] | None = None
+        self._recorder = ThreadPoolExecutor(1, thread_name_prefix="creepture-record")
+        self._simulator = worker_pool(1)
+        self._ticket = 0
+        self._ticket_lock = threading.Lock()
+        self._last_cursor = 0.0
+        self._charts_for: int | None = None
+        self._population_at = -1e9
+        self._grid_view = False
+        self._closing = False
+        self._population_timer: threading.Timer | None = None
+        self.on_recording: list[Any] = []  # callbacks(recording) for other panels
+
+        self.show_mode = gui.add_dropdown("Show", SHOW_MODES, initial_value=SHOW_MODES[0])
+        self.show_generation = gui.add_number("Generation", 1, min=1, step=1,
+                                              hint="For 'best of a generation'")
+        self.show_k = gui.add_number("Top K", 4, min=2, max=8, step=1,
+                                     hint="Lanes for 'top K of the current generation'")
+        self.playing = gui.add_checkbox("Play", True)
+        self.speed = gui.add_dropdown("Speed", SPEEDS, initial_value="1x")
+        self.length = gui.add_dropdown("Replay length", LENGTHS, initial_value="20 s")
+        self.scrubber = gui.add_slider("Time (s)", 0.0, 20.0, 0.05, 0.0)
+        self.follow = gui.add_checkbox("Camera follows", True)
+        self.info = gui.add_markdown("")
+        self.cpg_plot = gui.add_uplot(
+            (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="Output")),
+            title="CPG outputs (eq. 5) of the shown creature", height=200, padding=PADDING,
+            axes=(axis("t (s)", size=36), axis("rad/s", size=70)))
+        self.footfall_plot = gui.add_uplot(
+            (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="circle")),
+            title="Footfall: where each circle touches the ground", height=200, padding=PADDING,
+            axes=(axis("t (s)", size=36), axis("circle (tail first)", size=50)))
+        self.angle_plot = gui.add_uplot(
+            (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="angle")),
+            title="Joint angles (circle - beam)", height=200, padding=PADDING,
+            axes=(axis("t (s)", size=36), axis("degrees", size=56)))
+        self.network = gui.add_html("")
+
+        checks = [(self.show_mode, lambda v: v in SHOW_MODES),
+                  (self.show_generation, lambda v: whole_in(v, 1, 10**6)),
+                  (self.show_k, lambda v: whole_in(v, 2, 8)),
+                  (self.length, lambda v: v in LENGTHS), (self.speed, lambda v: v in SPEEDS),
+                  (self.scrubber, lambda v: number_in(v, 0.0, 300.0)),
+                  (self.playing, lambda v: isinstance(v, bool)),
+                  (self.follow, lambda v: isinstance(v, bool))]
+        for handle, ok in checks:
+            guarded(handle, ok, notify, self._control(handle))
+        self.playback = Playback(scene, self._on_tick, connections)
+        self.playback.start()
+        self.refresh()
+
+    # --- controls ----------------------------------------------------------------------
+    def _control(self, handle: Any) -> Any:
+        def apply(event: viser.GuiEvent) -> None:
+            if handle is self.speed:
+                self.playback.speed = float(handle.value.rstrip("x"))
+            elif handle is self.playing:
+                self.playback.playing = handle.value
+            elif handle is self.follow:
+                self.playback.follow = handle.value
+            elif handle is self.scrubber:
+                self.playback.seek(handle.value)
+            else:  # what to show, or for how long: re-simulate
+                if handle is self.show_mode and handle.value == SHOW_MODES[4]:
+                    try:
+                        check_engine(LabConfig().with_value("body.engine", "box2d").body)
+                    except CreeptureError as exc:
+                        self._notify(event.client, "Box2D is not installed", str(exc))
+                self.refresh()
+        return apply
+
+    def seconds(self) -> float:
+        return float(self.length.value.split()[0])
+
+    def show_genome(self, genome: Genome, config: LabConfig, label: str) -> None:
+        """Show one genome (an upload, a run's best, a member) under its own config."""
+        self._chosen = (genome, config, label)
+        if self.show_mode.value != SHOW_MODES[5]:
+            self.show_mode.value = SHOW_MODES[5]
+        self.refresh()
+
+    def show_population(self) -> None:
+        if self.show_mode.value != SHOW_MODES[3]:
+            self.show_mode.value = SHOW_MODES[3]
+        self.follow.value = False
+        self.playback.follow = False
+        self.refresh()
+
+    # --- recordings ----------------------------------------------------------------------
+    def refresh(self) -> None:
+        """Re-simulate what the Show controls ask for, off the UI threads; latest wins."""
+        with self._ticket_lock:
+            self._ticket += 1
+            ticket = self._ticket
+        self._recorder.submit(self._record, ticket)
+
+    def _items(self) -> tuple[list[tuple[Genome, LabConfig, str]], bool, int] | None:
+        snap, mode = self.engine.snapshot(), self.show_mode.value
+        pop = snap.population
+        if mode == SHOW_MODES[0] and snap.best is not None:
+            genome, config = snap.best
+            return [(genome, config, "best so far")], False, 0
+        if mode == SHOW_MODES[1] and snap.history:
+            g = int(np.clip(self.show_generation.value, 1, len(snap.history)))
+            best = self.engine.generation_best(g)
+            if best is not None:
+                return [(best, snap.config, f"best of generation {g}")], False, 0
+        if mode == SHOW_MODES[2] and pop is not None:
+            k = int(np.clip(self.show_k.value, 2, 8))
+            return [(pop.genome(r), snap.config, f"#{r + 1}  {pop.fitness[r]:.1f}")
+                    for r in range(min(k, len(pop.fitness)))], False, 0
+        if mode == SHOW_MODES[3] and pop is not None:
+            return [(pop.genome(r), snap.config,
+                     f"{'★ ' if r < pop.elites else ''}#{r + 1}  {pop.fitness[r]:.1f}")
+                    for r in range(len(pop.fitness))], True, pop.elites
+        if mode == SHOW_MODES[4] and snap.best is not None:
+            genome, config = snap.best
+            try:
+                check_engine(config.with_value("body.engine", "box2d").body)
+            except CreeptureError:
+                return None
+            return [(genome, config.with_value("body.engine", e), e) for e in ENGINES], \
+                False, 0
+        if mode == SHOW_MODES[5] and self._chosen is not None:
+            return [self._chosen], False, 0
+        return None
+
+    def _record(self, ticket: int) -> None:
+        try:
+            chosen = self._items()
+            if chosen is None:
+                self.info.content = "_Nothing to show yet: start the run._"
+                return
+            items, grid, elites = chosen
+            seconds = self.seconds() if not grid else min(self.seconds(), POPULATION_SECONDS)
+            if grid:
+                self._population_at = time.monotonic()
+            rec = self._simulator.submit(record, items, seconds, grid, elites).result()
+            if ticket != self._ticket:
+                return  # a newer request is on its way
+            self.scrubber.max = rec.seconds
+            self.playback.show(rec)
+            self._place_cameras(rec)
+            self._charts_for = None
+            self._show_info(rec)
+            self.network.content = gait.network_svg(rec.genome)
+            for callback in self.on_recording:
+                callback(rec)
+        except Exception:  # never let playback take the page down
+            if not self._closing:
+                log.exception("playback recording failed")
+
+    def _place_cameras(self, rec: Recording) -> None:
+        """Over the grid for a population, back to the lanes' camera otherwise."""
+        if rec.grid == self._grid_view:
+            return
+        self._grid_view = rec.grid
+        if rec.grid:
+            place = self.playback.scene.placement
+            cx = float(place.dx.max()) / 2 + 20.0
+            cy = float(place.lane_y.max()) / 2
+            look, where = (cx, cy, 0.0), (cx - 10.0, cy - 0.9 * cx - 40.0, 0.55 * cx + 30.0)
+        else:
+            look, where = CAMERA_LOOK_AT, CAMERA_POSITION
+        for client in list(self._server_clients().values()):
+            client.camera.look_at = look
+            client.camera.position = where
+
+    def _show_info(self, rec: Recording) -> None:
+        if rec.grid:
+            self.info.content = (f"**The whole population**: {len(rec.labels)} creatures, "
+                                 f"coloured by fitness rank (warm = best), the {rec.elites} "
+                                 "elites with gold circles. Choose one in the Population tab.")
+            return
+        lines = [f"**{label}**: fitness {f:.3f}, distance " + ", ".join(
+            f"{d:.1f} @ {t:g} s" for t, d in sorted(dist.items()))
+            for label, f, dist in zip(rec.labels, rec.fitness, rec.distances)]
+        share = gait.contact_fractions(rec.contacts)
+        lines.append("ground contact of each circle (tail first): " +
+                     ", ".join(f"{100 * s:.0f} %" for s in share))
+        self.info.content = "  \n".join(lines)
+
+    # --- charts --------------------------------------------------------------------------
+    def _on_tick(self, t: float, rec: Recording) -> None:
+        """Called by the playback clock after each frame."""
+        now = time.monotonic()
+        every = CURSOR_EVERY + CURSOR_PER_VIEWER * max(0, self._connections() - 1)
+        if now - self._last_cursor < every:
+            return
+        self._last_cursor = now
+        if abs(self.scrubber.value - t) > 1e-9:
+            self.scrubber.value = round(t, 2)
+        if rec.grid:
+            return
+        if self._charts_for != id(rec):
+            self._set_up_charts(rec)
+            self._charts_for = id(rec)
+        for plot, (x, ys) in zip((self.cpg_plot, self.footfall_plot, self.angle_plot),
+                                 self._series):
+            plot.data = (x, *ys, cursor_band(x, t).astype(np.float32))
+
+    def _set_up_charts(self, rec: Recording) -> None:
+        every = max(1, len(rec.outputs) // gait.POINTS)
+        x = (np.arange(0, len(rec.outputs), every) * rec.dt).astype(np.float32)
+        outputs = [rec.outputs[::every, j].astype(np.float32) for j in range(rec.outputs.shape[1])]
+        fx, feet = gait.footfall(rec.contacts, rec.dt)
+        ax, angles = gait.angles(rec.joint_angles, rec.dt)
+        self._series = [(x, outputs), (fx.astype(np.float32), [f.astype(np.float32) for f in feet]),
+                        (ax.astype(np.float32), [a.astype(np.float32) for a in angles])]
+        joints = [up.Series(label=f"joint {j}", stroke=colour(j), width=1.2)
+                  for j in range(len(outputs))]
+        self.cpg_plot.series = (up.Series(label="t (s)"), *joints, cursor_series())
+        self.cpg_plot.scales = {"x": scale(x, pad=0.0), "y": scale(*outputs),
+                                "c": CURSOR_SCALE}
+        self.footfall_plot.series = (up.Series(label="t (s)"), *(
+            up.Series(label=f"circle {j + 1}", stroke=colour(j), width=9)
+            for j in range(len(feet))), cursor_series())
+        self.footfall_plot.scales = {"x": scale(fx, pad=0.0),
+                                     "y": up.Scale(auto=False, range=(0.3, len(feet) + 0.7)),
+                                     "c": CURSOR_SCALE}
+        self.angle_plot.series = (up.Series(label="t (s)"), *(
+            up.Series(label=f"joint {j}", stroke=colour(j), width=1.2)
+            for j in range(len(angles))), cursor_series())
+        self.angle_plot.scales = {"x": scale(ax, pad=0.0), "y": scale(*angles),
+                                  "c": CURSOR_SCALE}
+
+    # --- engine events -------------------------------------------------------------------
+    def on_event(self, event: str, payload: Any) -> None:
+        mode = self.show_mode.value
+        if event == "population" and mode == SHOW_MODES[2]:
+            self.refresh()
+        elif event == "population" and mode == SHOW_MODES[3]:
+            wait = self._population_at + POPULATION_EVERY - time.monotonic()
+            if wait <= 0:
+                self.refresh()
+            elif self._population_timer is None or not self._population_timer.is_alive():
+                self._population_timer = threading.Timer(wait, self._refresh_population)
+                self._population_timer.daemon = True
+                self._population_timer.start()
+        elif (event == "best" and mode in (SHOW_MODES[0], SHOW_MODES[4])) or event == "reset":
+            self.refresh()
+
+    def _refresh_population(self) -> None:
+        if self.show_mode.value == SHOW_MODES[3]:
+            self.refresh()
+
+    def close(self) -> None:
+        self._closing = True
+        if self._population_timer is not None:
+            self._population_timer.cancel()
+        self.playback.stop()
+        self._recorder.shutdown(wait=False, cancel_futures=True)
+        stop_pool(self._simulator)

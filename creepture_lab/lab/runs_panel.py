@@ -1,0 +1,253 @@
+"""The Runs tab: every run directory under the lab's ``--out`` (its own ``run-NNN`` and any
+that ``evolve`` or ``experiment`` wrote there), with status, generations, best fitness and
+distance and how its settings differ from the current ones; ticked runs overlay their curves
+in one chart; a chosen run's settings load into Settings, its best into the playback.
+It rescans every few seconds, so it follows runs as they grow."""
+
+from __future__ import annotations
+
+import logging
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import viser
+import viser.uplot as up
+
+from ..config import LabConfig
+from ..engine import LabEngine
+from ..errors import CreeptureError
+from ..genome import SavedGenome
+from ..run import GenerationStats, read_history
+from ..rundir import RunLock
+from ..yamlio import read_text
+from .common import PADDING, Notify, axis, colour, scale
+from .playback_panel import PlaybackPanel
+from .settings_panel import SettingsPanel
+
+log = logging.getLogger(__name__)
+
+RESCAN_EVERY = 2.0   # s
+MAX_RUNS = 200
+MAX_DEPTH = 4        # directories below --out searched for runs
+NONE = "-"
+
+
+@dataclass
+class RunInfo:
+    path: Path
+    name: str
+    size: int                      # of its history.csv when read
+    history: list[GenerationStats]
+    config: LabConfig | None
+
+
+def find_runs(root: Path) -> list[Path]:
+    """Directories under ``root`` holding a run (a history.csv), sorted by name."""
+    found: list[Path] = []
+
+    def walk(path: Path, depth: int) -> None:
+        if len(found) >= MAX_RUNS or depth > MAX_DEPTH:
+            return
+        try:
+            entries = sorted(p for p in path.iterdir() if p.is_dir())
+        except OSError:
+            return
+        if (path / "history.csv").is_file():
+            found.append(path)
+        for p in entries:
+            if not p.name.startswith("."):
+                walk(p, depth + 1)
+
+    walk(root, 0)
+    return found
+
+
+def differences(config: LabConfig | None, current: LabConfig, most: int = 4) -> str:
+    if config is None:
+        return "?"
+    a, b = config.to_dict(), current.to_dict()
+    diff = [f"{s}.{k} {a[s][k]!r}" for s in a for k in a[s] if a[s][k] != b[s][k]]
+    if not diff:
+        return "same settings"
+    return ", ".join(diff[:most]) + (f" (+{len(diff) - most})" if len(diff) > most else "")
+
+
+class RunsPanel:
+    def __init__(self, gui: viser.GuiApi, engine: LabEngine, settings: SettingsPanel,
+                 playback: PlaybackPanel, notify: Notify) -> None:
+        self.gui, self.engine, self.settings, self.playback = gui, engine, settings, playback
+        self._notify = notify
+        self.root = engine.root
+        self._runs: dict[Path, RunInfo] = {}
+        self._ticks: dict[Path, viser.GuiCheckboxHandle] = {}
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        gui.add_markdown(f"Runs under `{self.root}`: tick them to compare their curves.")
+        self.table = gui.add_markdown("")
+        self.overlay_folder = gui.add_folder("Overlay")
+        self.chart = gui.add_uplot(
+            (np.zeros(0), np.zeros(0)), (up.Series(label="generation"),
+                                         up.Series(label="(tick runs)")),
+            title="Best fitness (solid) and best distance (dashed) per generation", height=260,
+            padding=PADDING,
+            axes=(axis("generation", size=40), axis("best fitness"),
+                  axis("best distance", "d", side=1)))
+        self.chosen = gui.add_dropdown("Run", (NONE,), initial_value=NONE)
+        gui.add_button("Load its settings", hint="Into Settings: from the next generation; "
+                       "segments, engine, terrain and seed at the next Reset"
+                       ).on_click(self._load_settings)
+        gui.add_button("Show its best", hint="Its best.yaml in the playback, under its own "
+                       "config").on_click(self._show_best)
+        self.refresh()
+        self._thread = threading.Thread(target=self._rescan, name="creepture-runs",
+                                        daemon=True)
+        self._thread.start()
+
+    # --- scanning ------------------------------------------------------------------------
+    def _rescan(self) -> None:
+        while not self._stop.wait(RESCAN_EVERY):
+            try:
+                self.refresh()
+            except Exception:  # a run directory half-written by someone else: next time
+                log.exception("rescanning runs failed")
+
+    def refresh(self) -> None:
+        """Re-read what changed on disk and redraw."""
+        with self._lock:
+            changed = False
+            paths = find_runs(self.root)
+            for path in paths:
+                size = (path / "history.csv").stat().st_size
+                old = self._runs.get(path)
+                if old is not None and old.size == size:
+                    continue
+                try:
+                    config: LabConfig | None = LabConfig.from_yaml(
+                        read_text(path / "config.yaml", "config", CreeptureError))
+                except CreeptureError:
+                    config = None
+                name = str(path.relative_to(self.root)) if path != self.root else path.name
+                self._runs[path] = RunInfo(path, name, size,
+                                           read_history(path / "history.csv"), config)
+                changed = True
+            for gone in set(self._runs) - set(paths):
+                del self._runs[gone]
+                changed = True
+            for path in paths:
+                if path not in self._ticks:
+                    with self.overlay_folder:
+                        box = self.gui.add_checkbox(self._runs[path].name, False)
+                    box.on_update(lambda e, box=box: self._ticked(e, box))
+                    self._ticks[path] = box
+            names = (NONE, *(self._runs[p].name for p in paths))
+            if tuple(self.chosen.options) != names:
+                self.chosen.options = names
+            self._table(paths)
+            if changed:
+                self._draw()
+
+    def _status(self, run: RunInfo) -> str:
+        if run.path == self.engine.snapshot().run:
+            return "this lab's run"
+        if RunLock.held_by_other(run.path):
+            return "being written"
+        generations = run.history[-1].generation if run.history else 0
+        if run.config is not None and generations >= run.config.ga.generations:
+            return "finished"
+        return "stopped" if generations else "empty"
+
+    def _table(self, paths: list[Path]) -> None:
+        current = self.engine.pending_config()
+        rows = ["| run | status | generations | best fitness | best distance | settings |",
+                "|---|---|---:|---:|---:|---|"]
+        for p in paths:
+            run = self._runs[p]
+            h = run.history
+            best = max((r.best_fitness for r in h), default=float("nan"))
+            dist = max((r.best_distance for r in h), default=float("nan"))
+            of = f" / {run.config.ga.generations}" if run.config is not None else ""
+            rows.append(f"| {run.name} | {self._status(run)} | "
+                        f"{h[-1].generation if h else 0}{of} | {best:.2f} | {dist:.2f} | "
+                        f"{differences(run.config, current)} |")
+        content = "\n".join(rows) if paths else "_No runs yet._"
+        if self.table.content != content:
+            self.table.content = content
+
+    # --- the overlay ---------------------------------------------------------------------
+    def _ticked(self, event: viser.GuiEvent, box: viser.GuiCheckboxHandle) -> None:
+        if event.client_id is not None and not isinstance(box.value, bool):
+            box.value = False
+            return
+        with self._lock:
+            self._draw()
+
+    def ticked(self) -> list[RunInfo]:
+        return [self._runs[p] for p, box in self._ticks.items()
+                if box.value is True and p in self._runs]
+
+    def _draw(self) -> None:
+        runs = self.ticked()
+        if not runs:
+            self.chart.series = (up.Series(label="generation"), up.Series(label="(tick runs)"))
+            self.chart.data = (np.zeros(0), np.zeros(0))
+            return
+        length = max((len(r.history) for r in runs), default=0)
+        x = np.arange(1, length + 1, dtype=float)
+        ys, series = [], [up.Series(label="generation")]
+        for k, run in enumerate(runs):
+            for name, dashed in (("best_fitness", False), ("best_distance", True)):
+                y = np.full(length, np.nan)
+                values = np.array([getattr(r, name) for r in run.history], dtype=float)
+                gens = np.array([r.generation for r in run.history], dtype=int)
+                ok = (gens >= 1) & (gens <= length)
+                y[gens[ok] - 1] = np.where(np.isfinite(values[ok]), values[ok], np.nan)
+                ys.append(y)
+                label = f"{run.name} {'distance' if dashed else 'fitness'}"
+                series.append(up.Series(label=label, stroke=colour(k), width=1.8,
+                                        scale="d" if dashed else "y",
+                                        **({"dash": (6.0, 4.0)} if dashed else {})))
+        self.chart.series = tuple(series)
+        self.chart.scales = {"x": scale(x, pad=0.0, least=2.0), "y": scale(*ys[0::2]),
+                             "d": scale(*ys[1::2])}
+        self.chart.data = (x, *ys)
+
+    # --- actions -------------------------------------------------------------------------
+    def _selected(self, event: viser.GuiEvent) -> RunInfo | None:
+        name = self.chosen.value
+        run = next((r for r in self._runs.values() if r.name == name), None)
+        if run is None:
+            self._notify(event.client, "No run chosen", "Choose a run first.")
+        return run
+
+    def _load_settings(self, event: viser.GuiEvent) -> None:
+        run = self._selected(event)
+        if run is None:
+            return
+        if run.config is None:
+            self._notify(event.client, "Cannot load", f"{run.name} has no readable config.yaml")
+            return
+        self.engine.load_config(run.config)
+        self.settings.show(self.engine.pending_config())
+        self._notify(event.client, f"Settings of {run.name}", "From the next generation; "
+                     "segments, engine, terrain and seed at the next Reset.", ok=True)
+
+    def _show_best(self, event: viser.GuiEvent) -> None:
+        run = self._selected(event)
+        if run is None:
+            return
+        try:
+            saved = SavedGenome.from_yaml(read_text(run.path / "best.yaml", "genome file",
+                                                    CreeptureError))
+        except CreeptureError as exc:
+            self._notify(event.client, "Cannot show", str(exc))
+            return
+        self.playback.show_genome(saved.genome, saved.config, f"best of {run.name}")
+
+    def on_event(self, event: str, payload: Any) -> None:
+        pass  # it reads the disk, where every run (the lab's own included) is
+
+    def close(self) -> None:
+        self._stop.set()

@@ -1,0 +1,131 @@
+"""Stopping cleanly: signals in the main process, and child processes that never outlive it.
+
+- ``stop_on_signals()``: SIGINT, SIGTERM and SIGHUP raise ``Stopped`` in the main thread, so
+  the command unwinds (dropping the generation in progress; the last complete one is on
+  disk) and exits 128 + the signal's number. A second signal while it unwinds kills every
+  descendant process at once and exits.
+- ``watch_parent(pid)``: run in every worker, simulator and local Dask process. It ignores
+  the terminal's SIGINT and SIGHUP (the main process decides when to stop) and starts a
+  thread that exits the process within ``WATCH_EVERY`` seconds of the main process dying,
+  however it died (SIGKILL, the OOM killer). With the forkserver start method a worker's
+  parent is the forkserver, not the main process, so the main process's pid is passed in
+  and watched together with its start time (a recycled pid is not the same process).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import threading
+import time
+from collections.abc import Iterator
+from types import FrameType
+
+WATCH_EVERY = 0.25  # s
+SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
+class Stopped(BaseException):
+    """A stop signal arrived; ``exit_code`` is 128 + its number."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+    @property
+    def name(self) -> str:
+        return signal.Signals(self.signum).name
+
+    @property
+    def exit_code(self) -> int:
+        return 128 + self.signum
+
+
+@contextlib.contextmanager
+def stop_on_signals() -> Iterator[None]:
+    """Within this block, the first stop signal raises ``Stopped`` in the main thread; any
+    later one kills every descendant and exits immediately."""
+    received: list[int] = []
+
+    def handler(signum: int, frame: FrameType | None) -> None:
+        if received:  # asked twice: stop now, still leaving no process behind
+            kill_descendants()
+            os._exit(128 + signum)
+        received.append(signum)
+        raise Stopped(signum)
+
+    previous = {s: signal.signal(s, handler) for s in SIGNALS}
+    try:
+        yield
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
+
+
+def _start_time(pid: int) -> str | None:
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as f:
+            stat = f.read().decode()
+    except OSError:
+        return None
+    return stat[stat.rindex(")") + 2:].split()[19]  # field 22: starttime
+
+
+def alive(pid: int, started: str | None) -> bool:
+    if started is not None:  # Linux: the same process, not a recycled pid
+        return _start_time(pid) == started
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def watch_parent(pid: int, started: str | None = None) -> None:
+    """Exit this process soon after process ``pid`` is gone (see the module docstring)."""
+    for s in (signal.SIGINT, signal.SIGHUP):
+        signal.signal(s, signal.SIG_IGN)
+    started = started if started is not None else _start_time(pid)
+
+    def watch() -> None:
+        while alive(pid, started):
+            time.sleep(WATCH_EVERY)
+        os._exit(0)
+
+    threading.Thread(target=watch, name="creepture-watch-parent", daemon=True).start()
+
+
+def parent_token() -> tuple[int, str | None]:
+    """What a child needs to watch this process: its pid and start time."""
+    return os.getpid(), _start_time(os.getpid())
+
+
+def descendants(pid: int | None = None) -> list[int]:
+    """Every process descended from ``pid`` (default: this one), read from /proc."""
+    root = os.getpid() if pid is None else pid
+    children: dict[int, list[int]] = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat", "rb") as f:
+                stat = f.read().decode()
+        except OSError:
+            continue
+        ppid = int(stat[stat.rindex(")") + 2:].split()[1])
+        children.setdefault(ppid, []).append(int(entry))
+    out, todo = [], [root]
+    while todo:
+        for child in children.get(todo.pop(), []):
+            out.append(child)
+            todo.append(child)
+    return out
+
+
+def kill_descendants() -> None:
+    for pid in descendants():
+        with contextlib.suppress(OSError):
+            os.kill(pid, signal.SIGKILL)

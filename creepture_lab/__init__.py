@@ -1,3 +1,122 @@
-"""Creepture Lab: evolve CPG-driven modular crawlers (Creepture, 2014) in a browser lab."""
+"""Creepture Lab: evolve CPG-driven modular crawlers (Creepture, 2014) from Python, the
+command line or a browser lab.
+
+The public API is what this package exports (``__all__``); the modules behind it are the
+implementation. In five lines::
+
+    import creepture_lab as cl
+
+    config = cl.load_config("paper").with_value("body.segments", 2)
+    with cl.Evolution(config, cl.make_evaluator(workers=2), "runs/mine") as run:
+        run.run(on_generation=lambda stats: print(stats.generation, stats.best_fitness))
+    print(cl.simulate([run.best.genome], config, times=(20.0, 60.0))[0].distances)
+
+The model (the paper's symbols): ``num = 2 * segments`` CPGs, one per joint; a genome holds
+the weights ``w_ij`` in {-1, 0, 1} and each CPG's initial state ``u1, v1, u2, v2``; the CPGs
+follow eqs. 1-5 with Table 1's ``tau, tau', beta, w0, ue, m1, m2``; fitness is eq. 6,
+``distance - gamma * energy / num``; the GA is Table 2's.
+"""
 
 __version__ = "0.2.0"
+
+from .bench import run_bench
+from .config import (
+                     MAX_POPULATION,
+                     MAX_SEGMENTS,
+                     PRESETS,
+                     BodyConfig,
+                     CPGConfig,
+                     FitnessConfig,
+                     GAConfig,
+                     LabConfig,
+                     WorldConfig,
+                     field_info,
+                     load_config,
+                     preset_text,
+)
+from .cpg import CPGBatch, trace
+from .engine import LabEngine, Snapshot, Status, reset_keys
+from .errors import ConfigError, CreeptureError, GenomeError, RunError
+from .evaluation import (
+                     Evaluator,
+                     LocalEvaluator,
+                     ProcessEvaluator,
+                     make_evaluator,
+                     stop_pool,
+                     worker_pool,
+)
+from .experiment import PAPER_TABLE3, replay_distances, run_experiment
+from .ga import GeneticAlgorithm, Lineage, diversity
+from .genome import Genome, SavedGenome, load_genome
+from .lifecycle import Stopped, stop_on_signals
+from .measures import Trial, fitness_measures, register_fitness
+from .measures import resolve as resolve_measure
+from .physics import ENGINES, Layout, Terrain, check_engine
+from .progress import ProgressBar
+from .run import Ancestor, Evolution, GenerationStats, Population, history_csv, read_history
+from .rundir import RunLock, read_records, read_steering
+from .simulation import Evaluation, simulate
+
+__all__ = [
+    "ENGINES",
+    "MAX_POPULATION",
+    "MAX_SEGMENTS",
+    "PAPER_TABLE3",
+    "PRESETS",
+    "Ancestor",
+    "BodyConfig",
+    "CPGBatch",
+    "CPGConfig",
+    "ConfigError",
+    "CreeptureError",
+    "Evaluation",
+    "Evaluator",
+    "Evolution",
+    "FitnessConfig",
+    "GAConfig",
+    "GenerationStats",
+    "GeneticAlgorithm",
+    "Genome",
+    "GenomeError",
+    "LabConfig",
+    "LabEngine",
+    "Layout",
+    "Lineage",
+    "LocalEvaluator",
+    "Population",
+    "ProcessEvaluator",
+    "ProgressBar",
+    "RunError",
+    "RunLock",
+    "SavedGenome",
+    "Snapshot",
+    "Status",
+    "Stopped",
+    "Terrain",
+    "Trial",
+    "WorldConfig",
+    "__version__",
+    "check_engine",
+    "diversity",
+    "field_info",
+    "fitness_measures",
+    "history_csv",
+    "load_config",
+    "load_genome",
+    "make_evaluator",
+    "preset_text",
+    "read_history",
+    "read_records",
+    "read_steering",
+    "register_fitness",
+    "replay_distances",
+    "reset_keys",
+    "resolve_measure",
+    "run_bench",
+    "run_experiment",
+    "simulate",
+    "stop_on_signals",
+    "stop_pool",
+    "trace",
+    "worker_pool",
+]

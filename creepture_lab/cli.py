@@ -15,14 +15,22 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
-from . import __version__
-from . import config as config_module
-from .config import MAX_POPULATION, MAX_SEGMENTS, PRESETS, LabConfig
-from .errors import ConfigError, CreeptureError
-from .genome import SavedGenome
-from .lifecycle import Stopped, stop_on_signals
-from .physics import ENGINES, check_engine
-from .yamlio import read_text
+from . import (
+    ENGINES,
+    MAX_POPULATION,
+    MAX_SEGMENTS,
+    PRESETS,
+    ConfigError,
+    CreeptureError,
+    LabConfig,
+    Stopped,
+    __version__,
+    check_engine,
+    load_config,
+    load_genome,
+    resolve_measure,
+    stop_on_signals,
+)
 
 CONFIG_HELP = f"a preset ({', '.join(PRESETS)}; default paper) or a config YAML file"
 
@@ -63,21 +71,20 @@ def _seconds(text: str) -> float:
     return t
 
 
-def load_config(name_or_path: str | None, overrides: dict[str, Any] | None = None
+def config_from(name_or_path: str | None, overrides: dict[str, Any] | None = None
                 ) -> LabConfig:
     """A preset or config file (or the defaults) with command-line overrides, validated
     together; the engine it names must be installed."""
-    config = config_module.load_config(name_or_path)
+    config = load_config(name_or_path)
     given = {k: v for k, v in (overrides or {}).items() if v is not None}
     config = config.with_overrides(given) if given else config
     check_engine(config.body)
+    resolve_measure(config)  # a measure no process could find: say so before starting
     return config
 
 
 def _evolve(args: argparse.Namespace) -> int:
-    from .evaluation import make_evaluator
-    from .progress import ProgressBar
-    from .run import Evolution
+    from . import Evolution, ProgressBar, make_evaluator
 
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
@@ -89,7 +96,7 @@ def _evolve(args: argparse.Namespace) -> int:
     overrides = {"body.segments": args.segments, "ga.population": args.population,
                  "ga.elites": args.elites, "ga.generations": args.generations,
                  "ga.seed": args.seed, "body.engine": args.engine}
-    config = None if args.resume else load_config(args.config, overrides)
+    config = None if args.resume else config_from(args.config, overrides)
     out = Path(args.resume or args.out)
     _RESUME_HINT[:] = [f"continue with: creepture-lab evolve --resume {out}"]
     with make_evaluator(args.workers, getattr(args, "scheduler", None)) as evaluator:
@@ -120,10 +127,9 @@ def _evolve(args: argparse.Namespace) -> int:
 
 
 def _experiment(args: argparse.Namespace) -> int:
-    from .evaluation import make_evaluator
-    from .experiment import run_experiment
+    from . import make_evaluator, run_experiment
 
-    config = load_config(args.config, {"ga.population": args.population,
+    config = config_from(args.config, {"ga.population": args.population,
                                        "ga.elites": args.elites,
                                        "ga.generations": args.generations,
                                        "body.engine": args.engine})
@@ -139,16 +145,16 @@ def _experiment(args: argparse.Namespace) -> int:
 
 
 def _replay(args: argparse.Namespace) -> int:
-    from .simulation import simulate
+    from . import simulate
 
-    saved = SavedGenome.from_yaml(read_text(args.genome, "genome file", ConfigError))
+    saved = load_genome(args.genome)
     config = saved.config
     if saved.legacy and not args.config:
         print(f"note: {args.genome} was written by creepture-lab 0.1 for its earlier body "
               "model; replaying it under the paper preset (choose another with --config)",
               file=sys.stderr)
     if args.config:  # what would this genome do under another preset or config?
-        config = load_config(args.config).with_value("body.segments", saved.genome.segments)
+        config = config_from(args.config).with_value("body.segments", saved.genome.segments)
     if args.engine:
         config = config.with_value("body.engine", args.engine)
     check_engine(config.body)
@@ -179,7 +185,7 @@ def _replay(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
-    from .bench import run_bench
+    from . import run_bench
 
     check_engine(LabConfig().with_value("body.engine", args.engine).body)
     _RESUME_HINT[:] = ["bench keeps no state: nothing to resume"]
@@ -203,7 +209,7 @@ def _bench(args: argparse.Namespace) -> int:
 def _serve(args: argparse.Namespace) -> int:
     from .lab.server import serve
 
-    config = load_config(args.config, {"body.engine": args.engine})
+    config = config_from(args.config, {"body.engine": args.engine})
     _RESUME_HINT[:] = [f"start the lab again with --out {args.out} to continue its newest run"]
     return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
                  scheduler=args.scheduler)

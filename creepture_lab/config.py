@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import re
 from dataclasses import dataclass, field, fields
 from importlib import resources
 from pathlib import Path
@@ -31,6 +32,14 @@ def _num(default: float, lo: float, hi: float, doc: str, *, lo_open: bool = Fals
 
 def _choice(default: str, choices: tuple[str, ...], doc: str, *, reset: bool = False) -> Any:
     return field(default=default, metadata=dict(choices=choices, doc=doc, reset=reset))
+
+
+def _name(default: str, doc: str) -> Any:
+    """A dotted Python name (or empty): a registered fitness measure, a module to import."""
+    return field(default=default, metadata=dict(name=True, doc=doc, reset=False))
+
+
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
 
 
 @dataclass(frozen=True)
@@ -150,6 +159,10 @@ class FitnessConfig:
     min_seconds: float = _num(20.0, 0.0, 3600.0, "shortest random window (s)", lo_open=True)
     scale: float = _num(1.0, 0.0, 1e6, "factor on the fitness (a random window's generation "
                         "sets it to seconds / its window)", lo_open=True)
+    measure: str = _name("eq6", "the fitness measure: eq6 (the paper's), or one registered "
+                         "with creepture_lab.register_fitness")
+    plugin: str = _name("", "module that registers the measure, imported wherever it is "
+                        "evaluated (workers and cluster included); empty: none")
 
 
 _SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,
@@ -161,6 +174,12 @@ def _check_value(key: str, meta: dict[str, Any], kind: type, value: Any) -> Any:
     if "choices" in meta:
         if not isinstance(value, str) or value not in meta["choices"]:
             raise ConfigError(f"{key} must be one of {', '.join(meta['choices'])}; got {value!r}")
+        return value
+    if meta.get("name"):
+        if not isinstance(value, str) or (value and not _NAME.fullmatch(value)) or \
+                len(value) > 200:
+            raise ConfigError(f"{key} must be a Python name (letters, digits, _ and dots); "
+                              f"got {value!r}")
         return value
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ConfigError(f"{key} must be a number; got {type(value).__name__} {value!r}")
@@ -229,6 +248,8 @@ class LabConfig:
                               f"{2 * world.step:g} for Euler integration to stay stable")
         if fit.seconds < world.step:
             raise ConfigError(f"fitness.seconds must be at least world.step = {world.step:g}")
+        if not fit.measure:
+            raise ConfigError("fitness.measure must name a measure (eq6: the paper's)")
         if fit.window == "random" and not world.step <= fit.min_seconds <= fit.seconds:
             raise ConfigError(f"fitness.min_seconds must be in [world.step, fitness.seconds = "
                               f"{fit.seconds:g}] for a random window; got {fit.min_seconds!r}")

@@ -8,6 +8,7 @@ written with full precision (repr): the model is chaotic, so rounding a state mo
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -15,7 +16,7 @@ import numpy as np
 
 from .config import MAX_SEGMENTS, LabConfig
 from .errors import ConfigError, GenomeError
-from .yamlio import dump_yaml, load_yaml
+from .yamlio import dump_yaml, load_yaml, read_text
 
 GENOME_FORMAT = "creepture-genome/2"
 LEGACY_FORMAT = "creepture-genome/1"  # creepture-lab 0.1: its config is for the old body
@@ -169,3 +170,8 @@ class SavedGenome:
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 raise GenomeError(f"result.{k} must be a number; got {v!r}")
         return cls(Genome(weights, states), config, {} if legacy else result, legacy)
+
+
+def load_genome(path: str | os.PathLike[str]) -> SavedGenome:
+    """A genome file (``creepture-genome/2``, or a 0.1 file): genome, config, result."""
+    return SavedGenome.from_yaml(read_text(path, "genome file", GenomeError))

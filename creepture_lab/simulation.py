@@ -23,6 +23,7 @@ from .errors import GenomeError
 from .feedback import Feedback
 from .fitness import INVALID_FITNESS, fitness_value, worst_window_fitness
 from .genome import Genome
+from .measures import Trial, resolve
 from .physics import ANGLE, SPIN, VX, VY, X, Y
 
 CHECK_EVERY = 30          # ticks between blow-up checks (0.5 s)
@@ -123,6 +124,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     stop_set = set(stops)
     checks = set(range(CHECK_EVERY, total + 1, CHECK_EVERY)) | stop_set
     mechanical = fit.energy == "mechanical"
+    custom = resolve(config)   # a registered measure needs the whole trajectory
+    keep = record or custom is not None
 
     n = len(genomes)
     world = physics.build(config, n)
@@ -140,18 +143,18 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     why = [""] * n
     broken_at = np.full(n, total + 1)
     alive = np.ones(n, dtype=bool)
-    frames = np.empty((total + 1, n, len(world.layout.bodies), 3)) if record else None
-    outputs = np.empty((total, n, config.num)) if record else None
-    contacts = np.empty((total + 1, n, config.num)) if record else None
-    angles = np.empty((total + 1, n, config.num)) if record else None
-    if record:
+    frames = np.empty((total + 1, n, len(world.layout.bodies), 3)) if keep else None
+    outputs = np.empty((total, n, config.num)) if keep else None
+    contacts = np.empty((total + 1, n, config.num)) if keep else None
+    angles = np.empty((total + 1, n, config.num)) if keep else None
+    if keep:
         assert frames is not None and contacts is not None and angles is not None
         frames[0] = state[..., :3]
         contacts[0] = measures.contacts(state)
         angles[0] = measures.joint_angles(state)
     feedback = Feedback(config.cpg, dt, n, config.num) if config.cpg.feedback != "none" \
         else None
-    every_tick = record or feedback is not None or mechanical
+    every_tick = keep or feedback is not None or mechanical
 
     for tick in range(1, total + 1):
         signal = None
@@ -168,7 +171,7 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         state = world.state()
         if mechanical and tick <= fit_ticks:
             mech_sum += np.abs(world.motor_impulses() * measures.spins(state)).sum(axis=1)
-        if record:
+        if keep:
             assert outputs is not None and frames is not None
             assert contacts is not None and angles is not None
             outputs[tick - 1] = output
@@ -198,6 +201,13 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
             fitness = worst_window_fitness([float(at_tick[b, k]) for k in window_ticks],
                                            [float(energy_at[b, k]) for k in window_ticks],
                                            fit.gamma, config.num)
+        if custom is not None and valid:
+            assert frames is not None and contacts is not None and angles is not None
+            lay = world.layout
+            fitness = float(custom(Trial(
+                config, dt, frames[:fit_ticks + 1, b].copy(), lay.masses, lay.beams,
+                lay.circles, lay.head, contacts[:fit_ticks + 1, b] > 0.5,
+                angles[:fit_ticks + 1, b].copy(), sum(drive_sum[b].tolist()), distance)))
         if fit.scale != 1.0 and valid:
             fitness *= fit.scale
         res = Evaluation(fitness=fitness, distance=distance, energy=energy, valid=valid,

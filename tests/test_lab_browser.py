@@ -117,6 +117,9 @@ def chart_png(page, title):
     end, reason = time.monotonic() + 45, "never tried"
     while time.monotonic() < end:
         try:
+            # the panel scrolls; a chart whose cursor moves is never "stable" for Playwright's
+            # own scrolling, so scroll it by script
+            chart.evaluate("e => e.scrollIntoView({block: 'center'})", timeout=5000)
             box = chart.bounding_box(timeout=5000)
             if box and box["width"] > 50 and box["height"] > 50:
                 return page.screenshot(clip=box, timeout=20_000)

@@ -175,10 +175,10 @@ def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab, tmp_path):
         swarm = Swarm(lab.url, 20, tmp_path / f"swarm-{cycle}.json")
         try:
             wait_until(lambda: min(swarm.read()["counts"] or [0]) > 5, 30, what="20 clients")
-            assert lab.lab._connections() == 20
-            frames, t0 = lab.lab.playback.frames_shown, time.monotonic()
+            assert lab.lab.connections() == 20
+            frames, t0 = lab.lab.playback.playback.frames_shown, time.monotonic()
             loaded += generation_rates(lab, window)
-            crowded_fps = (lab.lab.playback.frames_shown - frames) / (time.monotonic() - t0)
+            crowded_fps = (lab.lab.playback.playback.frames_shown - frames) / (time.monotonic() - t0)
             if cycle == 2:
                 # half of them vanish while a 3 MB download is being sent to everyone
                 lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
@@ -194,7 +194,7 @@ def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab, tmp_path):
             assert lab.engine.status.state == "running"
         finally:
             swarm.close()
-        wait_until(lambda: lab.lab._connections() == 0, 10, what="the clients to go")
+        wait_until(lambda: lab.lab.connections() == 0, 10, what="the clients to go")
         quiet += generation_rates(lab, window)
     lab.engine.pause()
     # medians over all generations of each condition: this machine's timings jitter

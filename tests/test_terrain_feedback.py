@@ -5,8 +5,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import run_cli
+
 from creepture_lab.config import LabConfig
 from creepture_lab.cpg import CPGBatch
 from creepture_lab.feedback import Feedback

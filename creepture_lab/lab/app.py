@@ -14,7 +14,7 @@ from typing import Any
 
 import viser
 
-from ..engine import LabEngine
+from .. import LabEngine
 from . import assets
 from .common import Notifier
 from .files_panel import FilesPanel

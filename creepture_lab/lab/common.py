@@ -87,6 +87,15 @@ def scale(*columns: np.ndarray, pad: float = 0.06, least: float = 1.0) -> up.Sca
     return up.Scale(time=False, auto=False, range=(float(lo), float(hi)))
 
 
+def generation_scale(generations: np.ndarray) -> up.Scale:
+    """An x scale for generations that grows in round steps, so a chart is not rebuilt
+    every generation (a rebuild costs a slow browser a frame or two)."""
+    last = float(np.nanmax(generations)) if len(generations) else 0.0
+    step = 10 if last <= 100 else 50 if last <= 500 else 250
+    return up.Scale(time=False, auto=False, range=(0.0, float(max(step, np.ceil(last / step)
+                                                                     * step))))
+
+
 def axis(label: str, scale_name: str | None = None, side: int | None = None,
          size: float = 64) -> up.Axis:
     """An axis wide enough for labels such as '-1,000' (uPlot's default clips them)."""

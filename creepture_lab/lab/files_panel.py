@@ -8,11 +8,7 @@ from typing import Any
 
 import viser
 
-from ..config import LabConfig
-from ..engine import LabEngine
-from ..errors import CreeptureError
-from ..genome import SavedGenome
-from ..run import history_csv
+from .. import CreeptureError, LabConfig, LabEngine, SavedGenome, history_csv
 from .common import Notify
 from .export import playback_html
 from .playback_panel import PlaybackPanel

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from ..genome import Genome
+from .. import Genome
 
 POINTS = 400  # samples per chart line: enough to read, cheap to send
 

@@ -14,9 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..config import LabConfig
-from ..genome import Genome
-from ..simulation import simulate
+from .. import Genome, LabConfig, simulate
 from .scene import CreatureScene
 
 FPS = 40            # playback frames per wall-clock second with a few viewers

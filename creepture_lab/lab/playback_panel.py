@@ -19,12 +19,16 @@ import numpy as np
 import viser
 import viser.uplot as up
 
-from ..config import LabConfig
-from ..engine import LabEngine
-from ..errors import CreeptureError
-from ..evaluation import stop_pool, worker_pool
-from ..genome import Genome
-from ..physics import ENGINES, check_engine
+from .. import (
+    ENGINES,
+    CreeptureError,
+    Genome,
+    LabConfig,
+    LabEngine,
+    check_engine,
+    stop_pool,
+    worker_pool,
+)
 from . import gait
 from .common import (
     CURSOR_SCALE,
@@ -219,14 +223,20 @@ class PlaybackPanel:
         self._grid_view = rec.grid
         if rec.grid:
             place = self.playback.scene.placement
-            cx = float(place.dx.max()) / 2 + 20.0
-            cy = float(place.lane_y.max()) / 2
-            look, where = (cx, cy, 0.0), (cx - 10.0, cy - 0.9 * cx - 40.0, 0.55 * cx + 30.0)
+            width = float(place.dx.max()) + 50.0
+            depth = float(place.lane_y.max()) + 8.0
+            cx, cy, reach = width / 2 - 5.0, depth / 2, max(width, depth)
+            look, where = (cx, cy, 0.0), (cx, cy - 0.75 * reach, 0.7 * reach)
         else:
             look, where = CAMERA_LOOK_AT, CAMERA_POSITION
+            self.follow.value = True
+            self.playback.follow = True
         for client in list(self._server_clients().values()):
-            client.camera.look_at = look
-            client.camera.position = where
+            try:
+                client.camera.position = where  # then look_at: keeps the new position
+                client.camera.look_at = look
+            except (AssertionError, ValueError):  # a client whose camera is not known yet
+                continue
 
     def _show_info(self, rec: Recording) -> None:
         if rec.grid:

@@ -12,10 +12,8 @@ import numpy as np
 import viser
 import viser.uplot as up
 
-from ..engine import LabEngine
-from ..errors import ConfigError
-from ..run import Ancestor, Population
-from .common import PADDING, Notify, axis, scale
+from .. import Ancestor, ConfigError, LabEngine, Population
+from .common import PADDING, Notify, axis, generation_scale, scale
 from .playback_panel import SHOW_MODES, PlaybackPanel
 from .scene import CreatureScene
 
@@ -83,7 +81,7 @@ class PopulationPanel:
              up.Series(label="ancestor's fitness", stroke="#d6761f", width=2)),
             title="Ancestry: the chosen member's line (the best if none)", height=200,
             padding=PADDING,
-            scales={"x": scale(np.zeros(0), pad=0.0, least=2.0), "y": scale()},
+            scales={"x": generation_scale(np.zeros(0)), "y": scale()},
             axes=(axis("generation", size=40), axis("fitness")))
         self.ancestry_md = gui.add_markdown("")
         self.member.on_update(self._chosen)
@@ -124,8 +122,8 @@ class PopulationPanel:
         if rank is not None and event.client is not None and \
                 self.playback.show_mode.value == SHOW_MODES[3] and rank < self.scene.count:
             x, lane = self.scene.grid_position(rank)  # this client's camera only
-            event.client.camera.look_at = (x, lane, 2.0)
             event.client.camera.position = (x - 6.0, lane - 26.0, 14.0)
+            event.client.camera.look_at = (x, lane, 2.0)
 
     def _show_details(self) -> None:
         pop, rank = self._pop, self._rank()
@@ -140,7 +138,9 @@ class PopulationPanel:
             x = np.array([a.generation for a in line][::-1], dtype=float)
             y = np.array([a.fitness for a in line][::-1], dtype=float)
             y = np.where(np.isfinite(y), y, np.nan)
-            self.ancestry_plot.scales = {"x": scale(x, pad=0.0, least=2.0), "y": scale(y)}
+            scales = {"x": generation_scale(x), "y": scale(y)}
+            if scales != self.ancestry_plot.scales:
+                self.ancestry_plot.scales = scales
             self.ancestry_plot.data = (x, y)
         self.ancestry_md.content = ancestry_table(line) if line else ""
 

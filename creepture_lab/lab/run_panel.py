@@ -11,10 +11,9 @@ import numpy as np
 import viser
 import viser.uplot as up
 
-from ..engine import LabEngine, Status
-from ..run import GenerationStats
+from .. import GenerationStats, LabEngine, Status
 from . import assets
-from .common import PADDING, axis, duration, scale
+from .common import PADDING, axis, duration, generation_scale, scale
 
 STATUS_EVERY = 0.25  # s between redraws of the status within one generation
 
@@ -48,7 +47,7 @@ class RunPanel:
              up.Series(label="worst", stroke="#9aa0a6", width=1),
              up.Series(label="best distance", stroke="#2f9e44", width=1.5, scale="d")),
             title="Fitness per generation", height=240, padding=PADDING,
-            scales={"x": scale(np.zeros(0), pad=0.0, least=2.0), "y": scale(), "d": scale()},
+            scales={"x": generation_scale(np.zeros(0)), "y": scale(), "d": scale()},
             axes=(axis("generation", size=40), axis("fitness"),
                   axis("distance", "d", side=1)))
         self.diversity_plot = gui.add_uplot(
@@ -57,7 +56,7 @@ class RunPanel:
              up.Series(label="weights (Hamming)", stroke="#ae3ec9", width=1.5),
              up.Series(label="initial states (sd)", stroke="#0ca678", width=1.5, scale="s")),
             title="Genotype diversity", height=190, padding=PADDING,
-            scales={"x": scale(np.zeros(0), pad=0.0, least=2.0),
+            scales={"x": generation_scale(np.zeros(0)),
                     "y": up.Scale(auto=False, range=(0.0, 1.0)),
                     "s": up.Scale(auto=False, range=(0.0, 0.6))},
             axes=(axis("generation", size=40), axis("Hamming"),
@@ -79,13 +78,13 @@ class RunPanel:
 
     def show_history(self, history: tuple[GenerationStats, ...]) -> None:
         data = self._fitness_data(history)
-        scales = {"x": scale(data[0], pad=0.0, least=2.0), "y": scale(*data[1:4]),
+        scales = {"x": generation_scale(data[0]), "y": scale(*data[1:4]),
                   "d": scale(data[4])}
         if scales != self.fitness_plot.scales:
             self.fitness_plot.scales = scales
         self.fitness_plot.data = data
         div = self._diversity_data(history)
-        x = {"x": scale(div[0], pad=0.0, least=2.0)}
+        x = {"x": generation_scale(div[0])}
         if x["x"] != self.diversity_plot.scales.get("x"):
             self.diversity_plot.scales = {**self.diversity_plot.scales, **x}
         self.diversity_plot.data = div

@@ -16,14 +16,17 @@ import numpy as np
 import viser
 import viser.uplot as up
 
-from ..config import LabConfig
-from ..engine import LabEngine
-from ..errors import CreeptureError
-from ..genome import SavedGenome
-from ..run import GenerationStats, read_history
-from ..rundir import RunLock
-from ..yamlio import read_text
-from .common import PADDING, Notify, axis, colour, scale
+from .. import (
+    CreeptureError,
+    GenerationStats,
+    LabConfig,
+    LabEngine,
+    RunLock,
+    load_config,
+    load_genome,
+    read_history,
+)
+from .common import PADDING, Notify, axis, colour, generation_scale, scale
 from .playback_panel import PlaybackPanel
 from .settings_panel import SettingsPanel
 
@@ -125,8 +128,7 @@ class RunsPanel:
                 if old is not None and old.size == size:
                     continue
                 try:
-                    config: LabConfig | None = LabConfig.from_yaml(
-                        read_text(path / "config.yaml", "config", CreeptureError))
+                    config: LabConfig | None = load_config(path / "config.yaml")
                 except CreeptureError:
                     config = None
                 name = str(path.relative_to(self.root)) if path != self.root else path.name
@@ -210,7 +212,7 @@ class RunsPanel:
                                         scale="d" if dashed else "y",
                                         **({"dash": (6.0, 4.0)} if dashed else {})))
         self.chart.series = tuple(series)
-        self.chart.scales = {"x": scale(x, pad=0.0, least=2.0), "y": scale(*ys[0::2]),
+        self.chart.scales = {"x": generation_scale(x), "y": scale(*ys[0::2]),
                              "d": scale(*ys[1::2])}
         self.chart.data = (x, *ys)
 
@@ -239,8 +241,7 @@ class RunsPanel:
         if run is None:
             return
         try:
-            saved = SavedGenome.from_yaml(read_text(run.path / "best.yaml", "genome file",
-                                                    CreeptureError))
+            saved = load_genome(run.path / "best.yaml")
         except CreeptureError as exc:
             self._notify(event.client, "Cannot show", str(exc))
             return

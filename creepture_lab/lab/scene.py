@@ -20,13 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 import viser
 
-from ..config import LabConfig
-from ..physics import Layout, Terrain
+from .. import LabConfig, Layout, Terrain
 
 LANE_WIDTH = 8.0
 BEAM_DEPTH = 2.0
 CIRCLE_DEPTH = 3.2
-GRID_PITCH = 90.0      # x between the columns of a population grid
+GRID_PITCH = 60.0      # x between the columns of a population grid
 BEAM_COLOURS = [(240, 140, 40), (70, 160, 230), (120, 200, 90), (200, 90, 190), (230, 200, 60),
                 (90, 210, 200), (230, 90, 90), (150, 150, 150)]
 CIRCLE_COLOUR = (60, 60, 70)
@@ -92,9 +91,14 @@ class Placement:
 
     @classmethod
     def grid(cls, count: int) -> Placement:
-        rows = int(np.ceil(np.sqrt(count)))
+        """Columns GRID_PITCH apart, lanes LANE_WIDTH apart: about as deep as wide."""
+        rows = grid_rows(count)
         k = np.arange(count)
         return cls((k // rows) * GRID_PITCH, (k % rows) * LANE_WIDTH)
+
+
+def grid_rows(count: int) -> int:
+    return max(1, int(np.ceil(np.sqrt(count * GRID_PITCH / LANE_WIDTH))))
 
 
 class CreatureScene:
@@ -110,6 +114,8 @@ class CreatureScene:
         self.world = scene.add_frame("/world", show_axes=False)
         self._ground_key: tuple[object, ...] | None = None
         self.config, self.count, self.grid = config, 0, False
+        self.layout = Layout.of(config.body)
+        self.placement = Placement.lanes(0)
         self.beams: viser.BatchedMeshHandle | None = None
         self.circles: viser.BatchedMeshHandle | None = None
         self.markers: viser.BatchedMeshHandle | None = None
@@ -160,13 +166,12 @@ class CreatureScene:
                       labels: Sequence[str] = (), elites: int = 0) -> None:
         """(Re)create the batched meshes for ``count`` creatures of this config, in lanes or
         a grid, coloured by lane (lanes) or by rank with the elites' circles gold (grid)."""
-        self.config, self.count, self.grid = config, count, grid
         body = config.body
-        self.layout = Layout.of(body)
-        self.placement = Placement.grid(count) if grid else Placement.lanes(count)
-        rows = max(1, int(np.ceil(np.sqrt(count)))) if grid else max(count, 8)
+        layout = Layout.of(body)
+        placement = Placement.grid(count) if grid else Placement.lanes(count)
+        rows = min(grid_rows(count), count) if grid else max(count, 8)
         self._ground(config, LANE_WIDTH * rows, -LANE_WIDTH / 2)
-        n_beams, n_circles = body.segments * count, len(self.layout.circles) * count
+        n_beams, n_circles = body.segments * count, len(layout.circles) * count
         if grid:
             per = rank_colours(count)
         else:
@@ -174,7 +179,7 @@ class CreatureScene:
         beam_colours = np.repeat(per, body.segments, axis=0).astype(np.uint8)
         circle_colours = np.tile(np.array(CIRCLE_COLOUR, np.uint8), (n_circles, 1))
         if grid and elites:
-            circle_colours[:elites * len(self.layout.circles)] = ELITE_COLOUR
+            circle_colours[:elites * len(layout.circles)] = ELITE_COLOUR
         bv, bf = box_mesh(body.beam_width, BEAM_DEPTH, body.beam_height)
         cv, cf = cylinder_mesh(body.radius, CIRCLE_DEPTH)
         mv, mf = box_mesh(0.5 * body.radius, 0.12, 0.22 * body.radius)
@@ -194,8 +199,9 @@ class CreatureScene:
             old.remove()
         self._lane_labels = [
             self.scene.add_label(f"/world/lanes/{k}", text,
-                                 position=(float(self.placement.dx[k]) - 8.0,
-                                           float(self.placement.lane_y[k]), 6.0))
+                                 position=(float(placement.dx[k]) - 9.0,
+                                           float(placement.lane_y[k]), 1.0),
+                                 font_screen_scale=0.7 if grid else 1.0)
             for k, text in enumerate(labels[:count])]
         if self.trail is not None:
             self.trail.remove()
@@ -203,6 +209,9 @@ class CreatureScene:
         if self.head_label is None:
             self.head_label = self.scene.add_label("/world/head", "", position=(0, 0, 8.0))
         self.head_label.visible = not grid
+        # last: what the rest of the page (and the tests) read
+        self.layout, self.placement = layout, placement
+        self.config, self.count, self.grid = config, count, grid
 
     def pose(self, frames: np.ndarray, follow: bool = True, trail: np.ndarray | None = None,
              caption: str | None = None) -> float:

@@ -9,10 +9,7 @@ from pathlib import Path
 
 import viser
 
-from ..config import LabConfig
-from ..engine import LabEngine
-from ..errors import CreeptureError
-from ..evaluation import make_evaluator
+from .. import CreeptureError, LabConfig, LabEngine, make_evaluator
 from .app import Lab
 
 log = logging.getLogger(__name__)

@@ -14,10 +14,16 @@ from typing import Any
 
 import viser
 
-from ..config import PRESETS, LabConfig, field_info, load_config
-from ..engine import LabEngine
-from ..errors import ConfigError
-from ..physics import ENGINES, check_engine
+from .. import (
+    ENGINES,
+    PRESETS,
+    ConfigError,
+    LabConfig,
+    LabEngine,
+    check_engine,
+    field_info,
+    load_config,
+)
 from .common import Notify
 
 

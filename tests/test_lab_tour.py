@@ -1,0 +1,220 @@
+"""The lab as a lab, in headless Chromium: runs compared, the whole population, diversity,
+ancestry, steering by hand, the gait, and the second physics engine. One small fast lab
+(2 segments, population 100) for the module; assertions go through the run directory or the
+engine where they can; screenshots to tests/artifacts/ (the README's tour uses them)."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import numpy as np
+import pytest
+from conftest import free_port, run_cli, wait_until
+from test_lab_browser import (
+    ARGS,
+    ARTIFACTS,
+    CHROMIUM,
+    chart_png,
+    dismiss_webgl_notice,
+    input_for,
+    tab,
+)
+
+from creepture_lab.config import LabConfig
+from creepture_lab.genome import SavedGenome
+from creepture_lab.run import read_history
+from creepture_lab.rundir import read_records, read_steering
+from creepture_lab.simulation import simulate
+
+pytestmark = pytest.mark.browser
+playwright_api = pytest.importorskip("playwright.sync_api")
+pytest.importorskip("Box2D")
+
+CONFIG = LabConfig().with_overrides({"body.segments": 2, "ga.generations": 2000})
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    from creepture_lab.lab.server import LabServer
+
+    out = tmp_path_factory.mktemp("tour")
+    # another run under the same --out, written by evolve: the Runs tab lists it
+    proc = run_cli("evolve", "--segments", 2, "--population", 30, "--elites", 8,
+                   "--generations", 6, "--seed", 4, "--workers", 1, "--out", out / "by-evolve")
+    assert proc.returncode == 0, proc.stderr
+    server = LabServer(CONFIG, host="127.0.0.1", port=free_port(), out=out, workers=2)
+    yield server
+    server.close()
+
+
+@pytest.fixture(scope="module")
+def page(lab, tmp_path_factory):
+    ARTIFACTS.mkdir(exist_ok=True)
+    with playwright_api.sync_playwright() as p:
+        ctx = p.chromium.launch_persistent_context(
+            str(tmp_path_factory.mktemp("profile")), executable_path=CHROMIUM, headless=True,
+            args=ARGS, viewport={"width": 1500, "height": 950})
+        page = ctx.new_page()
+        page.goto(lab.url)
+        page.get_by_text(re.compile(r"generation\s+0\s*/\s*2000")).wait_for(timeout=60_000)
+        dismiss_webgl_notice(page)
+        page.get_by_role("button", name="Start", exact=True).click()
+        wait_until(lambda: lab.engine.status.generation >= 8, 240, what="8 generations")
+        yield page
+        ctx.close()
+
+
+def run_dir(lab):
+    return lab.engine.snapshot().run
+
+
+def test_diversity_is_charted_and_written_and_falls_as_the_run_converges(page, lab):
+    wait_until(lambda: lab.engine.status.generation >= 16, 240, what="16 generations")
+    rows = read_history(run_dir(lab) / "history.csv")
+    header = (run_dir(lab) / "history.csv").read_text().splitlines()[0].split(",")
+    assert {"weight_diversity", "state_spread"} <= set(header)
+    first, last = rows[0], rows[-1]
+    assert 0.6 < first.weight_diversity < 0.72  # random weights in {-1, 0, 1}: 2/3 differ
+    assert last.weight_diversity < first.weight_diversity - 0.05
+    assert last.state_spread < first.state_spread
+    tab(page, "Run")
+    assert chart_png(page, "Genotype diversity")
+
+
+def test_two_runs_overlaid_in_one_chart_with_a_legend(page, lab):
+    tab(page, "Runs")
+    table = page.get_by_text("by-evolve", exact=True).first
+    table.wait_for(timeout=30_000)
+    for name in ("by-evolve", "run-001"):
+        # viser breaks long labels with <wbr>: match the label's text, not its markup
+        label = page.locator("label").filter(has_text=re.compile(rf"^{name}$")).first
+        page.locator(f'[id="{label.get_attribute("for")}"]').check()
+    chart = page.locator(".uplot").filter(has_text="Best fitness (solid)")
+    for name in ("by-evolve", "run-001"):
+        chart.get_by_text(f"{name} fitness").first.wait_for(timeout=30_000)
+        chart.get_by_text(f"{name} distance").first.wait_for(timeout=30_000)
+    assert {r.name for r in lab.lab.runs.ticked()} == {"by-evolve", "run-001"}
+    page.wait_for_timeout(1500)
+    page.screenshot(path=ARTIFACTS / "tour-runs.png")
+
+
+def test_the_whole_population_is_in_the_scene(page, lab):
+    tab(page, "Population")
+    page.get_by_role("button", name="Show the whole population", exact=True).click()
+    scene = lab.lab.scene
+    wait_until(lambda: scene.grid and scene.count == 100, 120, what="the population view")
+    # count creatures in the scene: one instance per beam, per circle, per marker
+    assert len(scene.beams.batched_positions) == 100 * 2
+    assert len(scene.circles.batched_positions) == 100 * 4
+    assert len(scene._lane_labels) == 100
+    pop = lab.engine.snapshot().population
+    assert pop is not None and len(pop.fitness) == 100
+    page.wait_for_timeout(4000)
+    page.screenshot(path=ARTIFACTS / "tour-population.png")
+
+
+def test_the_champions_ancestry_lists_earlier_generations(page, lab):
+    tab(page, "Population")
+    line = lab.engine.ancestry(0)
+    assert len(line) >= 10 and line[0].generation == lab.engine.snapshot().population.generation
+    table = page.locator("table").filter(has_text="came from")
+    table.wait_for(timeout=30_000)
+    generations = [int(x) for x in re.findall(r"^\s*(\d+)\s", table.inner_text(), re.M)]
+    assert len(generations) >= 5 and min(generations) < max(generations) - 3
+    x, y = lab.lab.population.ancestry_plot.data
+    assert len(x) == len(line) and y[-1] == line[0].fitness
+
+
+def test_a_favourite_of_low_fitness_passes_into_the_next_generations_elites(page, lab):
+    tab(page, "Run")
+    page.get_by_role("button", name="Pause", exact=True).click()
+    wait_until(lambda: lab.engine.status.state == "paused", 60, what="pause")
+    pop = lab.engine.snapshot().population
+    worst = len(pop.fitness) - 1
+    tab(page, "Population")
+    member = input_for(page, "Member")
+    member.click()
+    page.get_by_role("option", name=re.compile(rf"^#{worst + 1}\s")).click()
+    page.get_by_role("button", name="Mark as favourite", exact=True).click()
+    page.get_by_text(f"Favourites for the next generation: #{worst + 1}").wait_for(
+        timeout=30_000)
+    generation = pop.generation
+    tab(page, "Run")
+    page.get_by_role("button", name="Step", exact=True).click()
+    wait_until(lambda: lab.engine.status.generation == generation + 1, 120, what="a step")
+    steering = read_steering(run_dir(lab) / "steering.jsonl")
+    assert steering[generation + 1] == [worst]
+    record = [r for r in read_records(run_dir(lab) / "generations.bin")
+              if int(r["generation"]) == generation + 1][0]
+    carried = np.flatnonzero(record["favourite"])
+    assert len(carried) == 1 and record["parent"][carried[0]] == worst
+    assert record["carried"][carried[0]]
+    assert record["fitness"][carried[0]] == pop.fitness[worst]  # the very same member
+    assert pop.fitness[worst] < pop.fitness[pop.elites - 1]     # not an elite on fitness
+    page.get_by_role("button", name="Resume", exact=True).click()
+
+
+def test_the_footfall_diagram_shows_what_the_simulation_measured(page, lab):
+    tab(page, "Playback")
+    mode = input_for(page, "Show")
+    mode.click()
+    page.get_by_role("option", name="best so far", exact=True).click()
+    pb = lab.lab.playback
+    wait_until(lambda: pb.playback.recording is not None and not pb.playback.recording.grid
+               and pb.playback.recording.labels == ("best so far",), 120, what="the best")
+    rec = pb.playback.recording
+    genome, config = lab.engine.snapshot().best
+    truth = simulate([genome], config, times=(20.0,), record=True)[0]
+    shares = truth.contacts.mean(axis=0)
+    expected = "ground contact of each circle (tail first): " + ", ".join(
+        f"{100 * s:.0f} %" for s in shares)
+    page.get_by_text(expected).first.wait_for(timeout=30_000)  # what the page says
+    # and the chart's own bars: a circle's bar is drawn exactly where it touched
+    wait_until(lambda: pb._charts_for == id(rec), 30, what="the gait charts")
+    x, feet = pb._series[1]
+    idx = np.round(x / rec.dt).astype(int)
+    for j, lane in enumerate(feet):
+        assert np.array_equal(~np.isnan(lane), truth.contacts[idx, j])
+    for title in ("Footfall", "Joint angles", "CPG outputs"):
+        assert chart_png(page, title)
+    assert "<svg" in pb.network.content and pb.network.content.count("<circle") == 4
+    page.screenshot(path=ARTIFACTS / "tour-gait.png", full_page=True)
+
+
+def test_both_engines_side_by_side(page, lab):
+    tab(page, "Playback")
+    mode = input_for(page, "Show")
+    mode.click()
+    page.get_by_role("option", name="both engines side by side", exact=True).click()
+    pb = lab.lab.playback
+    wait_until(lambda: pb.playback.recording is not None
+               and pb.playback.recording.labels == ("pymunk", "box2d"), 120, what="two lanes")
+    assert lab.lab.scene.count == 2 and not lab.lab.scene.grid
+    rec = pb.playback.recording
+    assert rec.frames.shape[0] == 2 and not np.array_equal(rec.frames[0], rec.frames[1])
+    page.get_by_text(re.compile(r"box2d.*fitness")).first.wait_for(timeout=30_000)
+    page.wait_for_timeout(3000)
+    page.screenshot(path=ARTIFACTS / "tour-engines.png")
+
+
+def test_the_engine_dropdown_waits_for_a_reset_then_the_run_is_on_box2d(page, lab):
+    tab(page, "Settings")
+    page.get_by_text("Body", exact=True).first.click()  # open the folder
+    engine = input_for(page, "physics engine")
+    engine.click()
+    page.get_by_role("option", name="box2d", exact=True).click()
+    wait_until(lambda: lab.engine.status.pending.get("body.engine") == "box2d", 30,
+               what="the pending engine")
+    before = run_dir(lab)
+    tab(page, "Run")
+    page.get_by_text(re.compile(r"Pending until Reset: .*body\.engine = box2d")).first.wait_for(
+        timeout=30_000)
+    page.get_by_role("button", name="Reset (same seed)", exact=True).click()
+    wait_until(lambda: run_dir(lab) != before, 60, what="a new run")
+    page.get_by_role("button", name="Start", exact=True).click()
+    wait_until(lambda: (run_dir(lab) / "best.yaml").exists(), 120, what="a box2d generation")
+    saved = SavedGenome.from_yaml((run_dir(lab) / "best.yaml").read_text())
+    assert saved.config.body.engine == "box2d"
+    replay = json.loads(run_cli("replay", run_dir(lab) / "best.yaml", "--json").stdout)
+    assert replay["fitness"] == saved.result["fitness"]

@@ -212,7 +212,8 @@ def _serve(args: argparse.Namespace) -> int:
     config = config_from(args.config, {"body.engine": args.engine})
     _RESUME_HINT[:] = [f"start the lab again with --out {args.out} to continue its newest run"]
     return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
-                 scheduler=args.scheduler)
+                 scheduler=args.scheduler, start=args.start,
+                 on_stop=lambda hint: _RESUME_HINT.__setitem__(slice(None), [hint]))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -284,6 +285,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", default="runs/lab", help="run directory (default: runs/lab)")
     s.add_argument("--workers", type=_workers)
     s.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    s.add_argument("--start", action="store_true", help="start evolving at once")
     s.set_defaults(func=_serve)
     return p
 

@@ -9,14 +9,28 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from typing import Any
 
 from .config import LabConfig
 from .errors import ConfigError, RunError
 from .evaluation import Evaluator, Progress, chunk_slices, evaluate_packed, pack
 from .genome import Genome
+from .lifecycle import parent_token, watch_parent
 from .simulation import Evaluation
 
 RETRIES = 3
+
+
+def _watch_parent_plugin(pid: int, started: str | None) -> Any:
+    """A Dask worker plugin: the worker exits by itself soon after this process dies
+    (``lifecycle.watch_parent``), as the process pool's workers do."""
+    from distributed import WorkerPlugin
+
+    class WatchParent(WorkerPlugin):  # type: ignore[misc]
+        def setup(self, worker: object) -> None:
+            watch_parent(pid, started)
+
+    return WatchParent()
 
 
 class DaskEvaluator(Evaluator):
@@ -39,6 +53,9 @@ class DaskEvaluator(Evaluator):
             self.close()
             raise RunError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None
         self._scheduler = scheduler
+        if self._cluster is not None:  # our own processes: they must not outlive us
+            self._client.register_plugin(_watch_parent_plugin(*parent_token()),
+                                         name="watch-parent")
         self.workers = max(1, sum(self._client.nthreads().values()))
 
     def describe(self) -> str:
@@ -62,7 +79,7 @@ class DaskEvaluator(Evaluator):
                 progress(done, len(genomes))
         return results  # type: ignore[return-value]
 
-    def close(self) -> None:
+    def close(self, now: bool = False) -> None:
         client = getattr(self, "_client", None)
         if client is not None:
             client.close()

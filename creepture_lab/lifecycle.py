@@ -42,10 +42,13 @@ class Stopped(BaseException):
         return 128 + self.signum
 
 
+_held = {"depth": 0, "pending": 0}  # critical sections open, and a signal they held back
+
+
 @contextlib.contextmanager
 def stop_on_signals() -> Iterator[None]:
-    """Within this block, the first stop signal raises ``Stopped`` in the main thread; any
-    later one kills every descendant and exits immediately."""
+    """Within this block, the first stop signal raises ``Stopped`` in the main thread (after
+    any ``signals_held`` section ends); any later one kills every descendant and exits."""
     received: list[int] = []
 
     def handler(signum: int, frame: FrameType | None) -> None:
@@ -53,6 +56,9 @@ def stop_on_signals() -> Iterator[None]:
             kill_descendants()
             os._exit(128 + signum)
         received.append(signum)
+        if _held["depth"]:
+            _held["pending"] = signum
+            return
         raise Stopped(signum)
 
     previous = {s: signal.signal(s, handler) for s in SIGNALS}
@@ -61,6 +67,23 @@ def stop_on_signals() -> Iterator[None]:
     finally:
         for s, h in previous.items():
             signal.signal(s, h)
+
+
+@contextlib.contextmanager
+def signals_held() -> Iterator[None]:
+    """Hold a stop back for a short critical section of the main thread, such as committing
+    a generation: a signal that arrives meanwhile raises ``Stopped`` right after it."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    _held["depth"] += 1
+    try:
+        yield
+    finally:
+        _held["depth"] -= 1
+    if not _held["depth"] and _held["pending"]:
+        signum, _held["pending"] = _held["pending"], 0
+        raise Stopped(signum)
 
 
 def _start_time(pid: int) -> str | None:

@@ -29,6 +29,7 @@ from .errors import ConfigError, RunError
 from .evaluation import Evaluator, Progress
 from .ga import Best, GeneticAlgorithm, Lineage, diversity
 from .genome import Genome, SavedGenome
+from .lifecycle import signals_held
 from .rundir import AppendFile, RunLock, pack_record, read_records, read_steering, write_group
 from .simulation import Evaluation
 from .yamlio import read_text, write_atomic
@@ -333,6 +334,11 @@ class Evolution:
         """Commit the finished generations not yet on disk, as one group (``rundir``). On a
         failed write the directory keeps the last committed generation and this raises a
         one-line RunError; the run can go on and ``save`` again."""
+        assert self.out is not None
+        with signals_held():  # a stop signal waits for the commit to end: all or nothing
+            self._commit()
+
+    def _commit(self) -> None:
         assert self.out is not None
         history, journal = AppendFile(self.out / "history.csv"), \
             AppendFile(self.out / "generations.bin")

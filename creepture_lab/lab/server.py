@@ -5,11 +5,13 @@ from __future__ import annotations
 import logging
 import sys
 import threading
+from collections.abc import Callable
 from pathlib import Path
 
 import viser
 
 from .. import CreeptureError, LabConfig, LabEngine, make_evaluator
+from . import guard
 from .app import Lab
 
 log = logging.getLogger(__name__)
@@ -33,6 +35,8 @@ class LabServer:
         except OSError as exc:
             self.engine.shutdown()
             raise CreeptureError(f"cannot listen on {host}:{port}: {exc.strerror}") from None
+        self.hostile_log = guard.RateLimitedLog()
+        guard.install(self.server, self.hostile_log)
         self.lab = Lab(self.server, self.engine)
         self.engine.start_thread()
         self.url = f"http://{host}:{self.server.get_port()}"
@@ -53,7 +57,9 @@ def host_warning(host: str) -> str | None:
 
 def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
           out: str | Path = "runs/lab", workers: int | None = None,
-          scheduler: str | None = None) -> int:
+          scheduler: str | None = None, start: bool = False,
+          on_stop: Callable[[str], None] | None = None) -> int:
+    """Run the lab until stopped; ``on_stop`` gets one line saying how to continue."""
     warning = host_warning(host)
     if warning:
         print(warning, file=sys.stderr)
@@ -64,10 +70,16 @@ def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
     how = f"continuing {ev.out} at generation {ev.generation}" if lab.engine.resumed \
         else f"run directory {ev.out}"
     print(f"Creepture Lab at {lab.url} ({how}); Ctrl-C to stop", flush=True)
+    if start:
+        lab.engine.start()
     try:
         threading.Event().wait()
     except KeyboardInterrupt:
         pass
     finally:
         lab.close()
+        ev = lab.engine.evolution
+        if on_stop is not None:
+            on_stop(f"{ev.out} holds generation {ev.generation}; continue it with: "
+                    f"creepture-lab serve --out {out}")
     return 0

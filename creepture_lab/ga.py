@@ -295,4 +295,4 @@ class GeneticAlgorithm:
         cuts = np.sort(rng.random((rows, genes - 1)).argsort(axis=1)[:, :points] + 1, axis=1)
         position = np.arange(genes)
         switches = (position[None, None, :] >= cuts[:, :, None]).sum(axis=1)
-        return switches % 2 == 1
+        return np.asarray(switches % 2 == 1)

@@ -40,7 +40,7 @@ class Genome:
 
     @property
     def num(self) -> int:
-        return self.weights.shape[0]
+        return int(self.weights.shape[0])
 
     @property
     def segments(self) -> int:

@@ -91,7 +91,7 @@ def read_history(path: Path, limit: int | None = None) -> list[GenerationStats]:
         try:
             values = {k: (int(v) if k in _INT_COLUMNS else float(v))
                       for k, v in item.items() if k in HISTORY_COLUMNS and v not in (None, "")}
-            rows.append(GenerationStats(**values))
+            rows.append(GenerationStats(**values))  # type: ignore[arg-type]
         except (TypeError, ValueError):
             break
     return rows

@@ -102,19 +102,19 @@ def write_group(files: list[tuple[Path, bytes]]) -> None:
     temps: list[tuple[str, Path]] = []
     try:
         for path, data in files:
-            tmp = path.parent / f".{path.name}.{os.getpid()}.tmp"
-            temps.append((str(tmp), path))
-            with open(tmp, "wb") as f:
+            name = str(path.parent / f".{path.name}.{os.getpid()}.tmp")
+            temps.append((name, path))
+            with open(name, "wb") as f:
                 f.write(data)
                 f.flush()
                 os.fsync(f.fileno())
     except OSError as exc:
-        for tmp, _ in temps:
+        for name, _ in temps:
             with contextlib.suppress(OSError):
-                os.unlink(tmp)
+                os.unlink(name)
         raise _oserror("write", files[len(temps) - 1][0], exc) from None
-    for tmp, path in temps:
-        os.replace(tmp, path)
+    for name, path in temps:
+        os.replace(name, path)
     _fsync_directory(files[0][0].parent)
 
 

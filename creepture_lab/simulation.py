@@ -66,7 +66,7 @@ class _Measures:
 
     def x(self, state: np.ndarray) -> np.ndarray:
         if self.com:
-            return (state[:, :, X] * self.weights).sum(axis=1)
+            return np.asarray((state[:, :, X] * self.weights).sum(axis=1))
         return state[:, self.head, X]
 
     def contacts(self, state: np.ndarray) -> np.ndarray:
@@ -82,10 +82,10 @@ class _Measures:
         return broken(state, ground)
 
     def joint_angles(self, state: np.ndarray) -> np.ndarray:
-        return state[:, self.feet, ANGLE] - state[:, self.beams, ANGLE]
+        return np.asarray(state[:, self.feet, ANGLE] - state[:, self.beams, ANGLE])
 
     def spins(self, state: np.ndarray) -> np.ndarray:
-        return state[:, self.feet, SPIN] - state[:, self.beams, SPIN]
+        return np.asarray(state[:, self.feet, SPIN] - state[:, self.beams, SPIN])
 
 
 def broken(state: np.ndarray, ground: np.ndarray | float = 0.0) -> list[str]:

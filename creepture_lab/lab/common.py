@@ -41,6 +41,11 @@ class Notifier:
 Notify = Callable[..., Any]
 
 
+def put(handle: Any, value: Any) -> None:
+    """Set a GUI handle's value (viser's setter; mypy cannot see asymmetric properties)."""
+    handle.value = value
+
+
 def guarded(handle: Any, ok: Callable[[Any], bool], notify: Notify,
             apply: Callable[[viser.GuiEvent], None]) -> None:
     """Run ``apply`` when a client changes ``handle`` to a value ``ok`` accepts; refuse and
@@ -99,7 +104,7 @@ def generation_scale(generations: np.ndarray) -> up.Scale:
 def axis(label: str, scale_name: str | None = None, side: int | None = None,
          size: float = 64) -> up.Axis:
     """An axis wide enough for labels such as '-1,000' (uPlot's default clips them)."""
-    spec: dict[str, Any] = {"label": label, "size": size}
+    spec: Any = {"label": label, "size": size}
     if scale_name is not None:
         spec["scale"] = scale_name
     if side is not None:

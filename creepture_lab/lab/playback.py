@@ -11,6 +11,7 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -137,7 +138,7 @@ class Playback:
             if rec is None:
                 return
             now = time.monotonic()
-            extras = {}
+            extras: dict[str, Any] = {}
             if now - self._caption_at > 0.25:  # text and trail: a few times a second
                 self._caption_at = now
                 head = self.scene.layout.head

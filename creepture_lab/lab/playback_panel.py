@@ -40,6 +40,7 @@ from .common import (
     cursor_series,
     guarded,
     number_in,
+    put,
     scale,
     whole_in,
 )
@@ -142,13 +143,13 @@ class PlaybackPanel:
         """Show one genome (an upload, a run's best, a member) under its own config."""
         self._chosen = (genome, config, label)
         if self.show_mode.value != SHOW_MODES[5]:
-            self.show_mode.value = SHOW_MODES[5]
+            put(self.show_mode, SHOW_MODES[5])
         self.refresh()
 
     def show_population(self) -> None:
         if self.show_mode.value != SHOW_MODES[3]:
-            self.show_mode.value = SHOW_MODES[3]
-        self.follow.value = False
+            put(self.show_mode, SHOW_MODES[3])
+        put(self.follow, False)
         self.playback.follow = False
         self.refresh()
 
@@ -229,7 +230,7 @@ class PlaybackPanel:
             look, where = (cx, cy, 0.0), (cx, cy - 0.75 * reach, 0.7 * reach)
         else:
             look, where = CAMERA_LOOK_AT, CAMERA_POSITION
-            self.follow.value = True
+            put(self.follow, True)
             self.playback.follow = True
         for client in list(self._server_clients().values()):
             try:
@@ -261,7 +262,7 @@ class PlaybackPanel:
             return
         self._last_cursor = now
         if abs(self.scrubber.value - t) > 1e-9:
-            self.scrubber.value = round(t, 2)
+            put(self.scrubber, round(t, 2))
         if rec.grid:
             return
         if self._charts_for != id(rec):
@@ -269,7 +270,8 @@ class PlaybackPanel:
             self._charts_for = id(rec)
         for plot, (x, ys) in zip((self.cpg_plot, self.footfall_plot, self.angle_plot),
                                  self._series):
-            plot.data = (x, *ys, cursor_band(x, t).astype(np.float32))
+            data: Any = (x, *ys, cursor_band(x, t).astype(np.float32))  # float32: half the bytes
+            plot.data = data
 
     def _set_up_charts(self, rec: Recording) -> None:
         every = max(1, len(rec.outputs) // gait.POINTS)

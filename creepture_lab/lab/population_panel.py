@@ -13,7 +13,7 @@ import viser
 import viser.uplot as up
 
 from .. import Ancestor, ConfigError, LabEngine, Population
-from .common import PADDING, Notify, axis, generation_scale, scale
+from .common import PADDING, Notify, axis, generation_scale, put, scale
 from .playback_panel import SHOW_MODES, PlaybackPanel
 from .scene import CreatureScene
 
@@ -97,7 +97,7 @@ class PopulationPanel:
             keep = self.member.value if self.member.value in options else NONE
             self.member.options = options
             if self.member.value != keep:
-                self.member.value = keep
+                put(self.member, keep)
         self._show_favourites(self.engine.snapshot().favourites)
         self._show_details()
 
@@ -115,7 +115,7 @@ class PopulationPanel:
             return
         if self.member.value not in self.member.options:
             self._notify(event.client, "Value refused", f"Member: {self.member.value!r}")
-            self.member.value = NONE
+            put(self.member, NONE)
             return
         rank = self._rank()
         self._show_details()
@@ -186,6 +186,6 @@ class PopulationPanel:
             with self._lock:
                 self._pop = None
                 self.member.options = (NONE,)
-                self.member.value = NONE
+                put(self.member, NONE)
             self.details.content = "_No generation yet._"
             self.ancestry_md.content = ""

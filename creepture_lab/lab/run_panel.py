@@ -13,7 +13,7 @@ import viser.uplot as up
 
 from .. import GenerationStats, LabEngine, Status
 from . import assets
-from .common import PADDING, axis, duration, generation_scale, scale
+from .common import PADDING, axis, duration, generation_scale, put, scale
 
 STATUS_EVERY = 0.25  # s between redraws of the status within one generation
 
@@ -84,9 +84,10 @@ class RunPanel:
             self.fitness_plot.scales = scales
         self.fitness_plot.data = data
         div = self._diversity_data(history)
-        x = {"x": generation_scale(div[0])}
-        if x["x"] != self.diversity_plot.scales.get("x"):
-            self.diversity_plot.scales = {**self.diversity_plot.scales, **x}
+        old = self.diversity_plot.scales or {}
+        x = generation_scale(div[0])
+        if x != old.get("x"):
+            self.diversity_plot.scales = {**old, "x": x}
         self.diversity_plot.data = div
 
     # --- status ------------------------------------------------------------------------
@@ -107,7 +108,7 @@ class RunPanel:
             f"**{s.state}** · generation **{s.generation} / {s.generations}**  \n"
             f"best fitness **{best}** · distance **{dist}**  \n"
             f"{s.evals_per_s:.0f} evaluations/s{eta}  \nrun: `{s.run}`{pending}")
-        self.progress.value = 100.0 * s.done / s.asked if s.asked else 0.0
+        put(self.progress, 100.0 * s.done / s.asked if s.asked else 0.0)
 
     def on_event(self, event: str, payload: Any) -> None:
         if event == "status":

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import logging
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -142,7 +143,7 @@ class RunsPanel:
                 if path not in self._ticks:
                     with self.overlay_folder:
                         box = self.gui.add_checkbox(self._runs[path].name, False)
-                    box.on_update(lambda e, box=box: self._ticked(e, box))
+                    box.on_update(self._on_tick_for(box))
                     self._ticks[path] = box
             names = (NONE, *(self._runs[p].name for p in paths))
             if tuple(self.chosen.options) != names:
@@ -179,6 +180,9 @@ class RunsPanel:
             self.table.content = content
 
     # --- the overlay ---------------------------------------------------------------------
+    def _on_tick_for(self, box: viser.GuiCheckboxHandle) -> Callable[[viser.GuiEvent], None]:
+        return lambda event: self._ticked(event, box)
+
     def _ticked(self, event: viser.GuiEvent, box: viser.GuiCheckboxHandle) -> None:
         if event.client_id is not None and not isinstance(box.value, bool):
             box.value = False

@@ -69,7 +69,8 @@ def build(config: LabConfig, count: int) -> Creatures:
     """``count`` creatures of ``config.body`` in ``config.world``, at rest, on the engine
     that ``config.body.engine`` names."""
     module = _engine_module(config.body.engine)
-    return module.build(Layout.of(config.body), config.world, count)
+    creatures: Creatures = module.build(Layout.of(config.body), config.world, count)
+    return creatures
 
 
 def floor_seconds(config: LabConfig, count: int, ticks: int) -> float:

@@ -59,8 +59,8 @@ class _Creature:
         shapes: list[pymunk.Shape] = []
         ground = Terrain.of(world, layout)
         points = list(zip(ground.xs.tolist(), ground.ys.tolist()))
-        for k, (a, b) in enumerate(itertools.pairwise(points)):
-            edge = pymunk.Segment(space.static_body, a, b, SKIN)
+        for k, (start, end) in enumerate(itertools.pairwise(points)):
+            edge = pymunk.Segment(space.static_body, start, end, SKIN)
             edge.friction = math.sqrt(world.ground_friction)
             if len(points) > 2:  # no bumps where two edges meet
                 edge.set_neighbors(points[max(k - 1, 0)], points[min(k + 2, len(points) - 1)])

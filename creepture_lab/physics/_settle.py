@@ -99,4 +99,4 @@ class JointSolver:
         x[b] = xb + mb * px
         y[b] = yb + mb * py
         angle[b] = ab + turn_b
-        return ok
+        return np.asarray(ok)

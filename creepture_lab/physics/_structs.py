@@ -73,10 +73,10 @@ class StructFields:
         self._index = (cells - base) // item     # (structs, fields)
 
     def gather(self) -> np.ndarray:
-        return self._view[self._index]
+        return np.asarray(self._view[self._index])
 
     def gather_field(self, field: int) -> np.ndarray:
-        return self._view[self._index[:, field]]
+        return np.asarray(self._view[self._index[:, field]])
 
     def scatter(self, field: int, values: np.ndarray) -> None:
         self._view[self._index[:, field]] = values

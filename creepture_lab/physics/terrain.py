@@ -56,13 +56,14 @@ class Terrain:
             return cls(xs, ys, False)
         if kind == "steps":
             edges = np.arange(right, half, world.stair_spacing)
-            xs, ys = [-half], [0.0]
-            for k, x in enumerate(edges):
-                xs += [x, x]
-                ys += [k * world.stair_height, (k + 1) * world.stair_height]
-            xs.append(half)
-            ys.append(len(edges) * world.stair_height)
-            return cls(np.array(xs), np.array(ys), False)
+            px: list[float] = [-half]
+            py: list[float] = [0.0]
+            for k, x in enumerate(edges.tolist()):
+                px += [x, x]
+                py += [k * world.stair_height, (k + 1) * world.stair_height]
+            px.append(half)
+            py.append(len(edges) * world.stair_height)
+            return cls(np.array(px), np.array(py), False)
         return cls._rough(world, left, right)
 
     @classmethod
@@ -95,7 +96,7 @@ class Terrain:
         """h(x), the ground's height under each x (the upper side of a riser)."""
         if self.flat:
             return np.zeros_like(x)
-        return np.interp(x, self.xs, self.ys)
+        return np.asarray(np.interp(x, self.xs, self.ys))
 
     def clearance(self, x: np.ndarray, y: np.ndarray, reach: float) -> np.ndarray:
         """Distance from each point to the ground (negative below it), looking at the
@@ -115,4 +116,4 @@ class Terrain:
                               where=length2 > 0), 0.0, 1.0)
         distance = np.hypot(px - t * dx, py - t * dy).min(axis=-1)
         below = y < self.height(x)
-        return np.where(below, -distance, distance)
+        return np.asarray(np.where(below, -distance, distance))

@@ -1,0 +1,27 @@
+format: creepture-genome/2
+segments: 3
+weights:
+- [0, 0, -1, 0, 1, -1]
+- [0, 1, -1, 0, 1, -1]
+- [-1, 0, -1, 1, -1, 0]
+- [1, 0, 0, -1, 0, 1]
+- [-1, 0, -1, 1, 1, 0]
+- [0, 0, 1, 1, 1, -1]
+initial_state:
+- [0.8691897483182651, -0.5366436232132952, -0.9260299875529997, -0.7722823111394261]
+- [-0.8606893942124374, 0.4473828942835578, 0.9383578348032573, 0.7270935045480816]
+- [0.8539419145075494, -0.7610320184669876, 0.09870003939637478, 0.4468407899631939]
+- [0.23301648115512913, -0.910335573963102, 0.23989159947373062, 0.09886577129189988]
+- [-0.4333172797413254, 0.9298463454383652, 0.09635719940129306, 0.47108235732263926]
+- [0.5431527863528971, 0.8956088269867113, -0.19622284735874573, -0.6906120565159982]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 700.0, m2: 700.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.05, mutation_range: 0.01, crossover: npoint,
+    points: 2, mutation: paper, state_grid: 0.0, seed: 1146155497846456982}
+  body: {engine: box2d, segments: 3, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 1.0, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0}
+result: {fitness: 34.84548230569171, distance: 37.14982032775879, energy: 1382.6028132402485, generation: 38, seed: 1146155497846456982}

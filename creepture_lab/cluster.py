@@ -26,7 +26,7 @@ def _watch_parent_plugin(pid: int, started: str | None) -> Any:
     (``lifecycle.watch_parent``), as the process pool's workers do."""
     from distributed import WorkerPlugin
 
-    class WatchParent(WorkerPlugin):  # type: ignore[misc]  # Dask is untyped here
+    class WatchParent(WorkerPlugin):  # type: ignore[misc,unused-ignore]  # Dask is untyped
         def setup(self, worker: object) -> None:
             watch_parent(pid, started)
 

@@ -43,6 +43,9 @@ def _floor_parallel(config: LabConfig, count: int, pool: ProcessPoolExecutor, wo
 def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 5,
               seconds: float = 20.0, log: TextIO | None = None,
               scheduler: str | None = None, engine: str = "pymunk") -> dict[str, Any]:
+    """Evaluations per second of ``population`` random genomes on 1 and ``workers``
+    processes (and a Dask ``scheduler``), against the engine's physics floor; medians of
+    ``repeats`` samples. The keys are those ``creepture-lab bench --json`` prints."""
     config = LabConfig().with_overrides({"body.engine": engine, "body.segments": segments,
                                          "ga.population": max(population, 2),
                                          "ga.elites": 1, "fitness.seconds": seconds})

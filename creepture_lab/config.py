@@ -271,10 +271,13 @@ class LabConfig:
 
     # --- dict / YAML ----------------------------------------------------------------------
     def to_dict(self) -> dict[str, dict[str, Any]]:
+        """Every section and key, as plain values (what a config file holds)."""
         return {name: dataclasses.asdict(getattr(self, name)) for name in _SECTIONS}
 
     @classmethod
     def from_dict(cls, data: Any) -> LabConfig:
+        """Validate and build from nested mappings; missing keys keep their defaults, and
+        anything wrong raises a one-line ConfigError naming the key and its range."""
         if data is None:
             data = {}
         if not isinstance(data, dict):
@@ -288,9 +291,11 @@ class LabConfig:
 
     @classmethod
     def from_yaml(cls, text: str | bytes) -> LabConfig:
+        """Parse (safely: size and nesting capped, no aliases) and validate a YAML config."""
         return cls.from_dict(load_yaml(text, "config"))
 
     def to_yaml(self) -> str:
+        """The config as YAML, floats at full precision."""
         return dump_yaml(self.to_dict())
 
     def with_value(self, key: str, value: Any) -> LabConfig:

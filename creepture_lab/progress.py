@@ -11,6 +11,9 @@ from .run import GenerationStats
 
 
 class ProgressBar:
+    """Progress of a run on a stream: ``begin(generation)``, ``update(done, total)`` as
+    evaluations finish, ``end(stats, evaluated)`` with the generation's line."""
+
     def __init__(self, generations: int, stream: TextIO = sys.stderr, width: int = 24) -> None:
         self.generations = generations
         self.stream = stream

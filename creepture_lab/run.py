@@ -65,6 +65,7 @@ _INT_COLUMNS = {"generation", "evaluations"}
 
 
 def history_csv(rows: Iterable[GenerationStats]) -> str:
+    """history.csv's text for these rows (header included)."""
     return history_header() + "".join(history_line(r) for r in rows)
 
 

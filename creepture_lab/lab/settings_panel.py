@@ -22,7 +22,9 @@ from .. import (
     LabEngine,
     check_engine,
     field_info,
+    fitness_measures,
     load_config,
+    resolve_measure,
 )
 from .common import Notify
 
@@ -65,6 +67,7 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("fitness.gamma", "gamma", "number", 0.0, 10.0, 0.001),
         Control("fitness.distance", "distance", "dropdown"),
         Control("fitness.energy", "energy", "dropdown"),
+        Control("fitness.measure", "fitness measure", "dropdown"),
     )),
     ("Beyond the paper", (
         Control("cpg.feedback", "feedback", "dropdown"),
@@ -139,7 +142,9 @@ class SettingsPanel:
         hint = f"{info['doc'][0].upper()}{info['doc'][1:]}; paper: {info['default']!r}. {when}"
         handle: Any
         if c.kind == "dropdown":
-            handle = gui.add_dropdown(c.label, info["choices"], initial_value=value, hint=hint)
+            choices = info["choices"] if "choices" in info else \
+                tuple(dict.fromkeys((*fitness_measures(), value)))  # registered measures
+            handle = gui.add_dropdown(c.label, choices, initial_value=value, hint=hint)
         elif c.kind == "slider":
             handle = gui.add_slider(c.label, c.lo, c.hi, c.step, value, hint=hint)
         else:
@@ -166,6 +171,8 @@ class SettingsPanel:
                     value = int(value)
             elif c.key == "body.engine" and value in ENGINES:
                 check_engine(self.engine.pending_config().with_value(c.key, value).body)
+            elif c.key == "fitness.measure":
+                resolve_measure(self.engine.pending_config().with_value(c.key, value))
             self.engine.propose(c.key, value)
         except ConfigError as exc:
             self._notify(client, "Setting refused", str(exc))

@@ -1,0 +1,27 @@
+format: creepture-genome/2
+segments: 3
+weights:
+- [-1, 1, 0, -1, 1, 1]
+- [-1, -1, 1, -1, -1, -1]
+- [-1, 0, 1, 1, 0, 0]
+- [0, 0, -1, -1, -1, 1]
+- [1, 0, -1, -1, 0, -1]
+- [0, 1, 1, -1, 0, -1]
+initial_state:
+- [-0.28614545932844426, 0.4522149479362483, -0.9998474410436379, -0.6791680280677479]
+- [-0.958590547870185, -0.04049455254668666, 0.4278650292377622, 0.5082695653137348]
+- [0.19375984672237476, 0.9280485053153973, 0.49324117113497806, -0.11971823653874294]
+- [-0.5492726142895172, 0.831687318667867, 0.06087893576201808, 0.1394191442657528]
+- [0.7576368992332587, 0.26008566995055094, 0.3075571853384782, 0.035223491799897]
+- [0.5152202859205011, 0.8136691075040315, -0.9502438768046115, 0.27799480433989177]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 700.0, m2: 700.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.05, mutation_range: 0.01, crossover: npoint,
+    points: 2, mutation: paper, state_grid: 0.0, seed: 5940847508894668278}
+  body: {engine: box2d, segments: 3, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 1.0, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0}
+result: {fitness: 45.23175199746534, distance: 47.441965103149414, energy: 1326.1278634104465, generation: 60, seed: 5940847508894668278}

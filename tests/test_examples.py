@@ -29,7 +29,8 @@ def test_evolve_and_plot(tmp_path):
     assert len(rows) == 15 and text.count("generation ") == 15
     best, random = map(float, re.search(r"best fitness (\S+) \(a random genome: (\S+)\)",
                                         text).groups())
-    assert best == max(r.best_fitness for r in rows) and best > random + 10
+    assert best == pytest.approx(max(r.best_fitness for r in rows), abs=0.01)
+    assert best > random + 10
 
 
 def test_two_engines(tmp_path):

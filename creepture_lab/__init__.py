@@ -51,7 +51,7 @@ from .genome import Genome, SavedGenome, load_genome
 from .lifecycle import Stopped, stop_on_signals
 from .measures import Trial, fitness_measures, register_fitness
 from .measures import resolve as resolve_measure
-from .physics import ENGINES, Layout, Terrain, check_engine
+from .physics import ENGINES, TERRAINS, Layout, Terrain, check_engine
 from .progress import ProgressBar
 from .run import Ancestor, Evolution, GenerationStats, Population, history_csv, read_history
 from .rundir import RunLock, read_records, read_steering
@@ -63,6 +63,7 @@ __all__ = [
     "MAX_SEGMENTS",
     "PAPER_TABLE3",
     "PRESETS",
+    "TERRAINS",
     "Ancestor",
     "BodyConfig",
     "CPGBatch",

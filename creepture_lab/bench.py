@@ -20,7 +20,7 @@ import numpy as np
 
 from . import physics
 from .config import LabConfig
-from .evaluation import Evaluator, LocalEvaluator, ProcessEvaluator, make_evaluator, worker_context
+from .evaluation import Evaluator, LocalEvaluator, ProcessEvaluator, make_evaluator, worker_pool
 from .genome import Genome
 
 PASSES = 3
@@ -60,7 +60,7 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
                                      "dask": []}
     evaluators: list[tuple[str, Evaluator]] = []
     with LocalEvaluator() as one, ProcessEvaluator(workers) as many, \
-            ProcessPoolExecutor(workers, mp_context=worker_context()) as floor_pool, \
+            worker_pool(workers) as floor_pool, \
             (make_evaluator(workers, scheduler) if scheduler else LocalEvaluator()) as dask:
         evaluators = [("one", one), ("many", many)] + ([("dask", dask)] if scheduler else [])
         many.evaluate(genomes[: 2 * workers], config)  # start and warm the pools

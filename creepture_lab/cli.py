@@ -20,6 +20,7 @@ from . import (
     MAX_POPULATION,
     MAX_SEGMENTS,
     PRESETS,
+    TERRAINS,
     ConfigError,
     CreeptureError,
     LabConfig,
@@ -157,6 +158,8 @@ def _replay(args: argparse.Namespace) -> int:
         config = config_from(args.config).with_value("body.segments", saved.genome.segments)
     if args.engine:
         config = config.with_value("body.engine", args.engine)
+    if args.terrain:
+        config = config.with_value("world.terrain", args.terrain)
     check_engine(config.body)
     times = sorted(set(args.seconds))
     result = simulate([saved.genome], config, times)[0]
@@ -259,6 +262,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("genome", help="genome YAML (e.g. a run's best.yaml)")
     r.add_argument("--config", help=f"evaluate under this instead: {CONFIG_HELP}")
     r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
+    r.add_argument("--terrain", choices=TERRAINS, help="evaluate on this terrain (its other "
+                   "parameters from the config)")
     r.add_argument("--seconds", type=_seconds, nargs="+", default=[20.0, 40.0, 60.0])
     r.add_argument("--json", action="store_true", help="print one JSON object")
     r.set_defaults(func=_replay)

@@ -21,6 +21,7 @@ from .errors import ConfigError
 from .yamlio import dump_yaml, load_yaml, read_text
 
 MAX_SEGMENTS = 64
+TERRAINS = ("flat", "slope", "steps", "rough")
 MAX_POPULATION = 10_000
 
 
@@ -125,7 +126,7 @@ class WorldConfig:
                                     "pymunk, joint position passes while the start settles)")
     ground_friction: float = _num(1.0, 0.0, 100.0, "friction of the ground")
     ground_half_length: float = _num(1500.0, 1.0, 1e6, "the ground spans x in +-this")
-    terrain: str = _choice("flat", ("flat", "slope", "steps", "rough"),
+    terrain: str = _choice("flat", TERRAINS,
                            "the ground ahead of (and behind) the starting pad", reset=True)
     slope_angle: float = _num(5.0, -45.0, 45.0, "slope terrain: angle (degrees, + is uphill)",
                               reset=True)

@@ -15,9 +15,9 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-import creepture_lab as cl  # noqa: E402
+import creepture_lab as cl
 
 GAIT = Path(__file__).resolve().parents[1] / "tests" / "data" / "gait-2-segments.yaml"
 

@@ -50,10 +50,13 @@ def fitness_columns(out: Path) -> list[list[str]]:
         return [row[:6] for row in csv.reader(f)]
 
 
-def test_evolve_on_a_dask_cluster_matches_the_process_pool(scheduler, tmp_path):
+@pytest.mark.parametrize("engine", ("pymunk", "box2d"))
+def test_evolve_on_a_dask_cluster_matches_the_process_pool(scheduler, tmp_path, engine):
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
     pool, dask = tmp_path / "pool", tmp_path / "dask"
-    a = run_cli("evolve", *RUN, "--workers", "2", "--out", pool)
-    b = run_cli("evolve", *RUN, "--scheduler", scheduler, "--out", dask)
+    a = run_cli("evolve", *RUN, "--engine", engine, "--workers", "2", "--out", pool)
+    b = run_cli("evolve", *RUN, "--engine", engine, "--scheduler", scheduler, "--out", dask)
     assert a.returncode == 0, a.stderr
     assert b.returncode == 0, b.stderr
     assert "Dask at tcp://127.0.0.1" in b.stderr

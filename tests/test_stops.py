@@ -17,7 +17,14 @@ import numpy as np
 import pytest
 from conftest import ROOT, free_port, wait_until
 
-from creepture_lab import Evolution, LabConfig, LocalEvaluator, RunError, read_history
+from creepture_lab import (
+    Evolution,
+    LabConfig,
+    LocalEvaluator,
+    RunError,
+    read_history,
+    read_steering,
+)
 from creepture_lab import rundir as rundir_module
 
 SMALL = ["--segments", "2", "--population", "24", "--elites", "6", "--seed", "3"]
@@ -143,13 +150,27 @@ def test_serve_with_a_client_and_a_run_going_stops_on_a_signal(tmp_path, sig):
     assert resumable(run) >= 3
 
 
-@pytest.mark.parametrize("command", ("evolve", "serve"))
+@pytest.mark.parametrize("command", ("evolve", "experiment", "bench", "serve"))
 def test_sigkill_of_the_main_process_alone_leaves_no_process_within_5_s(tmp_path, command):
     out = tmp_path / "out"
     if command == "evolve":
         proc, err = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers",
                           "2", "--out", out)
         run = out
+    elif command == "experiment":
+        proc, err = start(tmp_path, "experiment", "--segments", "2", "--runs", "1",
+                          "--generations", "300", "--population", "24", "--elites", "6",
+                          "--workers", "2", "--out", out)
+        run = out / "segments-2" / "run-1"
+    elif command == "bench":
+        proc, err = start(tmp_path, "bench", "--segments", "2", "--population", "40",
+                          "--repeats", "20", "--workers", "2")
+        wait_until(lambda: len(processes_of(proc.pid)) >= 4, 60, what="the bench's pools")
+        time.sleep(2)
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=5)
+        wait_until(lambda: not processes_of(proc.pid), 5, what="every child gone by itself")
+        return
     else:
         config = tmp_path / "small.yaml"
         config.write_text("body: {segments: 2}\nga: {population: 24, elites: 6}\n")
@@ -162,7 +183,8 @@ def test_sigkill_of_the_main_process_alone_leaves_no_process_within_5_s(tmp_path
     os.kill(proc.pid, signal.SIGKILL)  # the main process only: no chance to clean up
     proc.wait(timeout=5)
     wait_until(lambda: not processes_of(proc.pid), 5, what="every child gone by itself")
-    assert resumable(run) >= 2
+    # what was checkpointed stays: a commit cut short by the kill is cut back on resume
+    assert resumable(run) >= 1
 
 
 def test_one_writer_per_run_directory(tmp_path):
@@ -382,3 +404,33 @@ def test_malformed_messages_drop_their_connection_with_one_line_each(tmp_path, c
     text = capfd.readouterr().err
     assert "Traceback" not in text, text
     assert text.count("malformed message") + text.count("could not be handled") <= 6
+
+
+def test_favourites_are_recorded_and_a_resume_replays_them_exactly(tmp_path, monkeypatch):
+    config = small_config().with_value("ga.generations", 6)
+    with Evolution(config, LocalEvaluator(), tmp_path / "a") as a:
+        for _ in range(3):
+            a.step()
+        a.favour([len(a.ga.fitness) - 1, 5])  # the worst, and another, whatever their fitness
+        a.run()
+    b = Evolution(config, LocalEvaluator(), tmp_path / "b")
+    for _ in range(3):
+        b.step()
+    b.favour([len(b.ga.fitness) - 1, 5])
+    real = rundir_module.write_group
+
+    def crash(files):  # the steering line is written, generation 4 never reaches the disk
+        raise rundir_module._oserror("write", files[0][0], OSError(errno.EIO, "I/O error"))
+
+    monkeypatch.setattr("creepture_lab.run.write_group", crash)
+    with pytest.raises(RunError):
+        b.step()
+    b.close()
+    monkeypatch.setattr("creepture_lab.run.write_group", real)
+    assert read_steering(tmp_path / "b" / "steering.jsonl") == {4: [5, 15]}
+    proc = subprocess.run([sys.executable, "-m", "creepture_lab", "evolve", "--resume",
+                           str(tmp_path / "b"), "--workers", "1"], capture_output=True,
+                          text=True, cwd=ROOT, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert same_fitness(read_history(tmp_path / "b" / "history.csv"), a.history)
+    assert (tmp_path / "b" / "best.yaml").read_text() == (tmp_path / "a" / "best.yaml").read_text()

@@ -15,7 +15,7 @@ from typing import Protocol
 
 import numpy as np
 
-from ..config import BodyConfig, LabConfig, WorldConfig
+from ..config import TERRAINS, BodyConfig, LabConfig, WorldConfig
 from ..errors import ConfigError
 from .layout import Layout
 from .terrain import Terrain
@@ -89,6 +89,7 @@ __all__ = [
     "ANGLE",
     "ENGINES",
     "SPIN",
+    "TERRAINS",
     "VX",
     "VY",
     "Creatures",

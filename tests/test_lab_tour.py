@@ -69,6 +69,20 @@ def run_dir(lab):
     return lab.engine.snapshot().run
 
 
+def choose(page, label, option, exact=True):
+    """Pick ``option`` in the dropdown labelled ``label``."""
+    input_for(page, label).click()
+    page.get_by_role("option", name=option, exact=exact).click()
+
+
+def shown(lab, labels, timeout=120):
+    """Wait until the playback shows a recording of these lanes; return it."""
+    pb = lab.lab.playback
+    wait_until(lambda: pb.playback.recording is not None and not pb.playback.recording.grid
+               and pb.playback.recording.labels == labels, timeout, what=f"{labels}")
+    return pb.playback.recording
+
+
 def test_diversity_is_charted_and_written_and_falls_as_the_run_converges(page, lab):
     wait_until(lambda: lab.engine.status.generation >= 16, 240, what="16 generations")
     rows = read_history(run_dir(lab) / "history.csv")
@@ -133,9 +147,7 @@ def test_a_favourite_of_low_fitness_passes_into_the_next_generations_elites(page
     pop = lab.engine.snapshot().population
     worst = len(pop.fitness) - 1
     tab(page, "Population")
-    member = input_for(page, "Member")
-    member.click()
-    page.get_by_role("option", name=re.compile(rf"^#{worst + 1}\s")).click()
+    choose(page, "Member", re.compile(rf"^#{worst + 1}\s"), exact=None)
     page.get_by_role("button", name="Mark as favourite", exact=True).click()
     page.get_by_text(f"Favourites for the next generation: #{worst + 1}").wait_for(
         timeout=30_000)
@@ -157,13 +169,9 @@ def test_a_favourite_of_low_fitness_passes_into_the_next_generations_elites(page
 
 def test_the_footfall_diagram_shows_what_the_simulation_measured(page, lab):
     tab(page, "Playback")
-    mode = input_for(page, "Show")
-    mode.click()
-    page.get_by_role("option", name="best so far", exact=True).click()
+    choose(page, "Show", "best so far")
     pb = lab.lab.playback
-    wait_until(lambda: pb.playback.recording is not None and not pb.playback.recording.grid
-               and pb.playback.recording.labels == ("best so far",), 120, what="the best")
-    rec = pb.playback.recording
+    rec = shown(lab, ("best so far",))
     genome, config = lab.engine.snapshot().best
     truth = simulate([genome], config, times=(20.0,), record=True)[0]
     shares = truth.contacts.mean(axis=0)
@@ -184,14 +192,9 @@ def test_the_footfall_diagram_shows_what_the_simulation_measured(page, lab):
 
 def test_both_engines_side_by_side(page, lab):
     tab(page, "Playback")
-    mode = input_for(page, "Show")
-    mode.click()
-    page.get_by_role("option", name="both engines side by side", exact=True).click()
-    pb = lab.lab.playback
-    wait_until(lambda: pb.playback.recording is not None
-               and pb.playback.recording.labels == ("pymunk", "box2d"), 120, what="two lanes")
+    choose(page, "Show", "both engines side by side")
+    rec = shown(lab, ("pymunk", "box2d"))
     assert lab.lab.scene.count == 2 and not lab.lab.scene.grid
-    rec = pb.playback.recording
     assert rec.frames.shape[0] == 2 and not np.array_equal(rec.frames[0], rec.frames[1])
     page.get_by_text(re.compile(r"box2d.*fitness")).first.wait_for(timeout=30_000)
     page.wait_for_timeout(3000)
@@ -201,9 +204,7 @@ def test_both_engines_side_by_side(page, lab):
 def test_the_engine_dropdown_waits_for_a_reset_then_the_run_is_on_box2d(page, lab):
     tab(page, "Settings")
     page.get_by_text("Body", exact=True).first.click()  # open the folder
-    engine = input_for(page, "physics engine")
-    engine.click()
-    page.get_by_role("option", name="box2d", exact=True).click()
+    choose(page, "physics engine", "box2d")
     wait_until(lambda: lab.engine.status.pending.get("body.engine") == "box2d", 30,
                what="the pending engine")
     before = run_dir(lab)

@@ -54,6 +54,15 @@ def processes_of(group: int) -> list[int]:
     return sorted(found)
 
 
+def evolving(tmp_path: Path, out: Path, workers: int = 2, generations: int = 1):
+    """``evolve`` into ``out``, once it has finished ``generations`` generations."""
+    proc, err = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers",
+                      str(workers), "--out", out)
+    wait_until(lambda: out.exists() and rows(out) >= generations, 60,
+               what=f"{generations} generations")
+    return proc, err
+
+
 def start(tmp_path: Path, *args: str) -> tuple[subprocess.Popen, Path]:
     """The command in its own session (so its own process group), stderr to a file."""
     err = tmp_path / f"stderr-{time.monotonic_ns()}.txt"
@@ -88,10 +97,7 @@ def resumable(run: Path) -> int:
 @pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: signal.Signals(s).name)
 def test_evolve_stops_on_a_signal_and_resumes(tmp_path, sig):
     out = tmp_path / "run"
-    proc, err = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers", "2",
-                      "--out", out)
-    wait_until(lambda: (out / "checkpoint.npz").exists() and rows(out) >= 2, 60,
-               what="two generations")
+    proc, err = evolving(tmp_path, out, generations=2)
     last = stop_and_check(proc, err, sig)
     assert last.startswith(f"stopped by {signal.Signals(sig).name}; ")
     assert f"creepture-lab evolve --resume {out}" in last
@@ -100,9 +106,7 @@ def test_evolve_stops_on_a_signal_and_resumes(tmp_path, sig):
 
 def test_a_second_ctrl_c_stops_at_once_without_orphans(tmp_path):
     out = tmp_path / "run"
-    proc, err = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers", "2",
-                      "--out", out)
-    wait_until(lambda: rows(out) >= 1, 60, what="a generation")
+    proc, _ = evolving(tmp_path, out)
     os.kill(proc.pid, signal.SIGINT)
     os.kill(proc.pid, signal.SIGINT)
     assert proc.wait(timeout=5) == 130
@@ -154,8 +158,8 @@ def test_serve_with_a_client_and_a_run_going_stops_on_a_signal(tmp_path, sig):
 def test_sigkill_of_the_main_process_alone_leaves_no_process_within_5_s(tmp_path, command):
     out = tmp_path / "out"
     if command == "evolve":
-        proc, err = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers",
-                          "2", "--out", out)
+        proc, _ = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers",
+                        "2", "--out", out)
         run = out
     elif command == "experiment":
         proc, err = start(tmp_path, "experiment", "--segments", "2", "--runs", "1",
@@ -189,9 +193,7 @@ def test_sigkill_of_the_main_process_alone_leaves_no_process_within_5_s(tmp_path
 
 def test_one_writer_per_run_directory(tmp_path):
     out = tmp_path / "run"
-    proc, err = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers", "1",
-                      "--out", out)
-    wait_until(lambda: rows(out) >= 1, 60, what="a generation")
+    proc, _ = evolving(tmp_path, out, workers=1)
     second = subprocess.run([sys.executable, "-m", "creepture_lab", "evolve", "--resume",
                              str(out)], capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert second.returncode == 2
@@ -213,9 +215,7 @@ def test_the_lab_never_picks_a_run_directory_another_process_writes(tmp_path):
     from creepture_lab import LabEngine
 
     root = tmp_path / "lab"
-    proc, err = start(tmp_path, "evolve", *SMALL, "--generations", "500", "--workers", "1",
-                      "--out", root / "run-001")
-    wait_until(lambda: rows(root / "run-001") >= 1, 60, what="a generation")
+    proc, _ = evolving(tmp_path, root / "run-001", workers=1)
     cfg = LabConfig().with_overrides({"body.segments": 2, "ga.population": 24,
                                       "ga.elites": 6, "ga.seed": 3})
     engine = LabEngine(cfg, LocalEvaluator(), root)

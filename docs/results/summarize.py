@@ -1,0 +1,209 @@
+"""Build the tables and figures of docs/results.md from the experiments under docs/results/.
+
+    python docs/results/summarize.py
+
+Reads each experiment's runs.csv (written by ``creepture-lab experiment``) and replays the
+committed best genomes where a table needs more (300 s, other terrains): every number it
+prints can be reproduced with ``creepture-lab replay DIR/segments-S/run-R/best.yaml``.
+Writes docs/results/summary.json, docs/results/distance-300s.png and
+docs/results/robustness.md, and prints the Markdown tables.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import statistics
+from pathlib import Path
+
+import numpy as np
+
+import creepture_lab as cl
+
+HERE = Path(__file__).resolve().parent
+ORIGINAL_RERUN = {  # model.md: the original C++ program rerun, 3 seeds each
+    "Table 2 as written": {2: (62, 112, 157), 3: (58, 85, 101), 4: (62, 91, 108),
+                           5: (49, 58, 58)},
+    "its main program's settings": {2: (51, 111, 153), 3: (42, 95, 128), 4: (38, 82, 102),
+                                    5: (27, 51, 65)},
+}
+FIDELITY = [("box2d", "paper", "box2d-paper"), ("box2d", "original", "box2d-original"),
+            ("box2d", "original-main", "box2d-original-main"),
+            ("pymunk", "paper", "pymunk-paper"), ("pymunk", "original", "pymunk-original")]
+
+
+def runs(experiment: str) -> list[dict[str, float]]:
+    path = HERE / experiment / "runs.csv"
+    if not path.exists():
+        return []
+    with open(path) as f:
+        return [{k: float(v) for k, v in row.items() if v != ""} for row in csv.DictReader(f)]
+
+
+def by_segments(rows: list[dict[str, float]]) -> dict[int, list[dict[str, float]]]:
+    out: dict[int, list[dict[str, float]]] = {}
+    for r in rows:
+        out.setdefault(int(r["segments"]), []).append(r)
+    return dict(sorted(out.items()))
+
+
+def mean_sd(values: list[float]) -> tuple[float, float]:
+    return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0
+
+
+def cell(values: list[float]) -> str:
+    m, sd = mean_sd(values)
+    return f"{m:.1f} ± {sd:.1f}"
+
+
+def fidelity_table() -> tuple[str, dict]:
+    head = ("| segments | time | paper (Table 3) | original code rerun (Table 2 as written) | "
+            "original code rerun (main settings) | " +
+            " | ".join(f"{engine} `{preset}`" for engine, preset, _ in FIDELITY) + " |")
+    lines = [head, "|" + "---:|" * (5 + len(FIDELITY))]
+    data: dict = {}
+    for s in (2, 3, 4, 5):
+        for k, t in enumerate(("20", "40", "60")):
+            row = [str(s), f"{t} s", str(cl.PAPER_TABLE3[s][k]),
+                   *(str(v[s][k]) for v in ORIGINAL_RERUN.values())]
+            for engine, preset, exp in FIDELITY:
+                group = by_segments(runs(exp)).get(s, [])
+                values = [r[f"d{t}"] for r in group]
+                row.append(cell(values) if values else "–")
+                if values:
+                    data.setdefault(exp, {}).setdefault(s, {})[t] = mean_sd(values)
+            lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines), data
+
+
+def within_rerun(data: dict) -> str:
+    """box2d `original` against the original code's rerun (Table 2 as written): is the
+    rerun's mean within one sd of ours, at each time?"""
+    out = []
+    for s, times in data.get("box2d-original", {}).items():
+        for k, t in enumerate(("20", "40", "60")):
+            m, sd = times[t]
+            ref = ORIGINAL_RERUN["Table 2 as written"][s][k]
+            out.append(f"{s} segments {t} s: {m:.1f} ± {sd:.1f} vs {ref} "
+                       f"({'within' if abs(m - ref) <= sd else 'outside'} one sd)")
+    return "\n".join(out)
+
+
+def stall_table(experiment: str) -> str:
+    lines = ["| segments | runs | 20 s | 60 s | 120 s | 300 s | d300 / d60 (each run) |",
+             "|---:|---:|---:|---:|---:|---:|---|"]
+    for s, group in by_segments(runs(experiment)).items():
+        ratios = ", ".join(f"{r['d300'] / r['d60']:.2f}" for r in group if "d300" in r)
+        lines.append(f"| {s} | {len(group)} | " + " | ".join(
+            cell([r[f"d{t}"] for r in group]) if all(f"d{t}" in r for r in group) else "–"
+            for t in ("20", "60", "120", "300")) + f" | {ratios} |")
+    return "\n".join(lines)
+
+
+def replay_at(best: Path, seconds: float, **overrides: object) -> float:
+    saved = cl.load_genome(best)
+    config = saved.config.with_overrides(overrides) if overrides else saved.config
+    return cl.simulate([saved.genome], config, times=(seconds,))[0].distances[seconds]
+
+
+def bests(experiment: str) -> dict[int, list[Path]]:
+    out: dict[int, list[Path]] = {}
+    for path in sorted((HERE / experiment).glob("segments-*/run-*/best.yaml")):
+        out.setdefault(int(path.parent.parent.name.split("-")[1]), []).append(path)
+    return out
+
+
+def feedback_table() -> tuple[str, dict]:
+    """Rough terrain: with feedback against without, at 60 s on rough and on flat."""
+    lines = ["| segments | on rough, no feedback | on rough, feedback | change | on flat, no "
+             "feedback | on flat, feedback | change |", "|---:|---:|---:|---:|---:|---:|---:|"]
+    data: dict = {}
+    plain, fed = bests("rough/plain"), bests("rough/feedback")
+    for s in sorted(set(plain) & set(fed)):
+        cells = []
+        for terrain in ("rough", "flat"):
+            a = [replay_at(p, 60.0, **{"world.terrain": terrain}) for p in plain[s]]
+            b = [replay_at(p, 60.0, **{"world.terrain": terrain}) for p in fed[s]]
+            change = statistics.mean(b) / statistics.mean(a) - 1
+            data.setdefault(s, {})[terrain] = (a, b)
+            cells += [cell(a), cell(b), f"{100 * change:+.0f} %"]
+        lines.append(f"| {s} | " + " | ".join(cells) + " |")
+    return "\n".join(lines), data
+
+
+def robustness_table() -> str:
+    """Gaits evolved on each terrain, replayed on each terrain (mean distance at 60 s)."""
+    evolved = {"flat": "never-stall", "rough": "rough/plain", "rough, with feedback":
+               "rough/feedback", "slope": "slope"}
+    lines = ["| evolved on | segments | on flat | on rough | on slope |",
+             "|---|---:|---:|---:|---:|"]
+    for name, exp in evolved.items():
+        for s, paths in bests(exp).items():
+            if s not in (2, 4, 6):
+                continue
+            cells = [cell([replay_at(p, 60.0, **{"world.terrain": t}) for p in paths])
+                     for t in ("flat", "rough", "slope")]
+            lines.append(f"| {name} | {s} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def distance_curves(path: Path) -> None:
+    """Mean distance against time, to 300 s, per segment count and variant."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    variants = {"paper's settings (pymunk)": "pymunk-paper", "never-stall": "never-stall",
+                "rough terrain, feedback (replayed on flat)": "rough/feedback",
+                "rough terrain, no feedback (replayed on flat)": "rough/plain"}
+    times = np.arange(5.0, 301.0, 5.0)
+    segments = (2, 3, 4, 5, 6, 8)
+    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5), dpi=110, sharex=True)
+    for ax, s in zip(axes.ravel(), segments):
+        for k, (label, exp) in enumerate(variants.items()):
+            paths = bests(exp).get(s, [])
+            if not paths:
+                continue
+            curves = []
+            for p in paths:
+                saved = cl.load_genome(p)
+                config = saved.config.with_value("world.terrain", "flat")
+                d = cl.simulate([saved.genome], config, times=tuple(times))[0].distances
+                curves.append([d[t] for t in times])
+            mean = np.mean(curves, axis=0)
+            ax.plot(times, mean, color=f"C{k}", label=label)
+            for c in curves:
+                ax.plot(times, c, color=f"C{k}", alpha=0.25, linewidth=0.8)
+        if s in cl.PAPER_TABLE3:
+            ax.plot((20, 40, 60), cl.PAPER_TABLE3[s], "kx", label="paper (Table 3)")
+        ax.set_title(f"{s} segments")
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("simulated time (s)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("distance")
+    handles, labels = axes.ravel()[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    fig.savefig(path)
+
+
+def main() -> None:
+    fidelity, data = fidelity_table()
+    print("## Fidelity: Table 3\n\n" + fidelity + "\n")
+    print(within_rerun(data) + "\n")
+    print("## Never stalls\n\n" + stall_table("never-stall") + "\n")
+    feedback, fdata = feedback_table()
+    print("## Feedback on rough ground\n\n" + feedback + "\n")
+    robust = robustness_table()
+    print("## Robustness\n\n" + robust + "\n")
+    (HERE / "robustness.md").write_text(robust + "\n")
+    distance_curves(HERE / "distance-300s.png")
+    (HERE / "summary.json").write_text(json.dumps(
+        {"fidelity": {k: {str(s): v for s, v in d.items()} for k, d in data.items()},
+         "feedback": {str(s): v for s, v in fdata.items()}}, indent=1))
+
+
+if __name__ == "__main__":
+    main()

@@ -126,6 +126,10 @@ def test_the_whole_population_is_in_the_scene(page, lab):
     assert pop is not None and len(pop.fitness) == 100
     page.wait_for_timeout(4000)
     page.screenshot(path=ARTIFACTS / "tour-population.png")
+    # back to one creature: every re-recording of 100 creatures costs the GA's cores
+    tab(page, "Playback")
+    choose(page, "Show", "best so far")
+    shown(lab, ("best so far",))
 
 
 def test_the_champions_ancestry_lists_earlier_generations(page, lab):
@@ -136,8 +140,8 @@ def test_the_champions_ancestry_lists_earlier_generations(page, lab):
     table.wait_for(timeout=30_000)
     generations = [int(x) for x in re.findall(r"^\s*(\d+)\s", table.inner_text(), re.M)]
     assert len(generations) >= 5 and min(generations) < max(generations) - 3
-    x, y = lab.lab.population.ancestry_plot.data
-    assert len(x) == len(line) and y[-1] == line[0].fitness
+    x, y = lab.lab.population.ancestry_plot.data  # the run goes on: one generation or more on
+    assert len(x) >= len(line) - 1 and np.all(np.diff(x) == 1) and x[-1] >= line[0].generation
 
 
 def test_a_favourite_of_low_fitness_passes_into_the_next_generations_elites(page, lab):

@@ -10,6 +10,7 @@ import json
 import logging
 import math
 import os
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -296,6 +297,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 _RESUME_HINT: list[str] = []  # how to go on after a stop, as the command knows it
+STOP_WITHIN = 4.0  # s: a stop still unwinding by then is finished by force (promise: 5 s)
+
+
+def _stop_line(signum: int) -> str:
+    hint = _RESUME_HINT[0] if _RESUME_HINT else "nothing had started"
+    return f"stopped by {signal.Signals(signum).name}; {hint}"
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -303,11 +310,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     _RESUME_HINT[:] = []
     try:
-        with stop_on_signals():
+        with stop_on_signals(deadline=STOP_WITHIN, last_words=_stop_line):
             return int(args.func(args))
     except Stopped as stop:
-        hint = _RESUME_HINT[0] if _RESUME_HINT else "nothing had started"
-        print(f"\nstopped by {stop.name}; {hint}", file=sys.stderr)
+        print(f"\n{_stop_line(stop.signum)}", file=sys.stderr)
         return stop.exit_code
     except CreeptureError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -36,6 +36,7 @@ def _watch_parent_plugin(pid: int, started: str | None) -> Any:
 class DaskEvaluator(Evaluator):
     def __init__(self, scheduler: str, workers: int | None = None) -> None:
         try:
+            import dask.config
             from dask.distributed import Client, LocalCluster
         except ImportError:
             raise ConfigError("--scheduler needs Dask: pip install 'creepture-lab[cluster]'") \
@@ -48,7 +49,9 @@ class DaskEvaluator(Evaluator):
                                              host="127.0.0.1", dashboard_address=None)
                 self._client = Client(self._cluster)
             else:
-                self._client = Client(scheduler, timeout="20s")
+                # how long to try: Dask config (env DASK_CREEPTURE__CONNECT_TIMEOUT=5s)
+                timeout = dask.config.get("creepture.connect-timeout", "20s")
+                self._client = Client(scheduler, timeout=timeout)
         except (OSError, TimeoutError) as exc:
             self.close()
             raise RunError(f"cannot reach the Dask scheduler at {scheduler}: {exc}") from None

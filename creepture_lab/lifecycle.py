@@ -19,7 +19,7 @@ import os
 import signal
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from types import FrameType
 
 WATCH_EVERY = 0.25  # s
@@ -46,9 +46,15 @@ _held = {"depth": 0, "pending": 0}  # critical sections open, and a signal they 
 
 
 @contextlib.contextmanager
-def stop_on_signals() -> Iterator[None]:
+def stop_on_signals(deadline: float | None = None,
+                    last_words: Callable[[int], str] | None = None) -> Iterator[None]:
     """Within this block, the first stop signal raises ``Stopped`` in the main thread (after
-    any ``signals_held`` section ends); any later one kills every descendant and exits."""
+    any ``signals_held`` section ends); any later one kills every descendant and exits.
+
+    With ``deadline`` (seconds), a stop that has not finished unwinding by then (a thread
+    that will not end, a slow exit) is finished by force: ``last_words(signum)`` goes to
+    stderr, every descendant is killed and the process exits 128 + the signal's number.
+    Safe because every run directory commit is all or nothing."""
     received: list[int] = []
 
     def handler(signum: int, frame: FrameType | None) -> None:
@@ -56,6 +62,8 @@ def stop_on_signals() -> Iterator[None]:
             kill_descendants()
             os._exit(128 + signum)
         received.append(signum)
+        if deadline is not None:
+            _force_exit_after(deadline, signum, last_words)
         if _held["depth"]:
             _held["pending"] = signum
             return
@@ -67,6 +75,20 @@ def stop_on_signals() -> Iterator[None]:
     finally:
         for s, h in previous.items():
             signal.signal(s, h)
+
+
+def _force_exit_after(seconds: float, signum: int,
+                      last_words: Callable[[int], str] | None) -> None:
+    def force() -> None:
+        if last_words is not None:
+            with contextlib.suppress(Exception):
+                os.write(2, (last_words(signum) + "\n").encode())
+        kill_descendants()
+        os._exit(128 + signum)
+
+    timer = threading.Timer(seconds, force)
+    timer.daemon = True  # the normal exit does not wait for it
+    timer.start()
 
 
 @contextlib.contextmanager

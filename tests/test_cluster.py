@@ -4,6 +4,7 @@ processes started from the command line, must give what the process pool gives."
 from __future__ import annotations
 
 import csv
+import os
 import subprocess
 import sys
 import time
@@ -65,7 +66,10 @@ def test_evolve_on_a_dask_cluster_matches_the_process_pool(scheduler, tmp_path, 
 
 
 def test_unreachable_scheduler_is_one_line(tmp_path):
-    proc = run_cli("evolve", *RUN, "--scheduler", f"tcp://127.0.0.1:{free_port()}", "--out",
-                   tmp_path / "x", timeout=120)
+    env = {**os.environ, "DASK_CREEPTURE__CONNECT_TIMEOUT": "3s"}  # not the default 20 s
+    proc = subprocess.run([sys.executable, "-m", "creepture_lab", "evolve", *map(str, RUN),
+                           "--scheduler", f"tcp://127.0.0.1:{free_port()}", "--out",
+                           str(tmp_path / "x")], capture_output=True, text=True, timeout=120,
+                          env=env, cwd=ROOT)
     assert proc.returncode == 2 and proc.stderr.startswith("error: cannot reach the Dask")
     assert "Traceback" not in proc.stderr

@@ -105,20 +105,21 @@ def test_sigkill_right_after_a_checkpoint_then_resume(tmp_path, reference):
 KILL_DURING_CHECKPOINT = """
 import os, signal, sys
 import creepture_lab.run as run
-real = run.write_atomic
+real = run.write_group
 count = {"n": 0}
-def torn(path, data):
-    if str(path).endswith("checkpoint.npz"):
-        count["n"] += 1
-        if count["n"] == 4:  # the 4th generation's checkpoint: half written, then death
-            tmp = os.path.join(os.path.dirname(path), ".checkpoint.npz.torn.tmp")
-            with open(tmp, "wb") as f:
-                f.write(data[: len(data) // 2])
-                f.flush()
-                os.fsync(f.fileno())
-            os.killpg(os.getpgid(0), signal.SIGKILL)
-    real(path, data)
-run.write_atomic = torn
+def torn(files):
+    for path, data in files:
+        if str(path).endswith("checkpoint.npz"):
+            count["n"] += 1
+            if count["n"] == 4:  # the 4th generation's commit: checkpoint half written, death
+                tmp = os.path.join(os.path.dirname(path), ".checkpoint.npz.torn.tmp")
+                with open(tmp, "wb") as f:
+                    f.write(data[: len(data) // 2])
+                    f.flush()
+                    os.fsync(f.fileno())
+                os.killpg(os.getpgid(0), signal.SIGKILL)
+    real(files)
+run.write_group = torn
 from creepture_lab.cli import main
 raise SystemExit(main())
 """

@@ -159,9 +159,10 @@ def test_start_makes_the_fitness_chart_gain_points(page, lab):
     before = colour_pixels(chart_png(page, "Fitness per generation"), (214, 118, 31))
     page.get_by_role("button", name="Start", exact=True).click()
     wait_until(lambda: lab.engine.status.generation >= 4, 120, what="4 generations")
-    page.wait_for_timeout(1500)
-    after = colour_pixels(chart_png(page, "Fitness per generation"), (214, 118, 31))
-    assert after > before + 150, (before, after)  # the best-fitness line is drawn
+    # the best-fitness line is drawn (the page may take a while to render on a busy machine)
+    wait_until(lambda: colour_pixels(chart_png(page, "Fitness per generation"),
+                                     (214, 118, 31)) > before + 150, 60,
+               what=f"the best-fitness line ({before} orange pixels before Start)")
     assert page.get_by_text("running").first.is_visible()
     page.screenshot(path=ARTIFACTS / "lab-curves.png")
 
@@ -201,6 +202,26 @@ def test_refused_value_reverts_and_notifies(page, lab):
     assert lab.engine.config.ga.elites == 30 and lab.lab.settings.handles["ga.elites"].value == 30
 
 
+def _upload(page, label, name, content: bytes):
+    button = page.get_by_role("button", name=label)
+    button_id = button.get_attribute("id")
+    page.locator(f'input[type=file][id="file_upload_{button_id}"]').set_input_files(
+        {"name": name, "mimeType": "application/x-yaml", "buffer": content})
+
+
+def test_malformed_upload_shows_an_error_and_the_run_goes_on(page, lab):
+    tab(page, "Files")
+    generation = lab.engine.status.generation
+    _upload(page, "Upload genome", "broken.yaml", b"format: creepture-genome/1\nsegments: [")
+    page.get_by_text("Upload refused: broken.yaml").first.wait_for(timeout=15_000)
+    assert page.get_by_text("not valid YAML").first.is_visible()
+    _upload(page, "Upload config", "bad-config.yaml", b"cpg:\n  tau: .nan\n")
+    page.get_by_text("Upload refused: bad-config.yaml").first.wait_for(timeout=15_000)
+    page.screenshot(path=ARTIFACTS / "lab-upload-error.png")
+    assert lab.engine.config.cpg.tau == 0.6
+    wait_until(lambda: lab.engine.status.generation > generation + 1, 60, what="the run")
+
+
 def test_pause_stops_the_generation_count(page, lab):
     tab(page, "Run")
     page.get_by_role("button", name="Pause", exact=True).click()
@@ -213,6 +234,10 @@ def test_pause_stops_the_generation_count(page, lab):
     finally:
         page.get_by_role("button", name="Resume", exact=True).click()
     wait_until(lambda: _shown_generation(page) > paused_at, 60, what="resume")
+    # Paused again for the tests that follow, which need no evolution: a running GA holds
+    # both cores, which the software-rendered page, playback and exports need.
+    page.get_by_role("button", name="Pause", exact=True).click()
+    wait_until(lambda: lab.engine.status.state == "paused", 60, what="pause")
 
 
 def _shown_generation(page) -> int:
@@ -266,26 +291,6 @@ def test_history_and_config_downloads(page, lab, tmp_path):
     from creepture_lab.config import LabConfig
 
     assert LabConfig.from_yaml((tmp_path / "c.yaml").read_text()).ga.mutation_rate == 0.2
-
-
-def _upload(page, label, name, content: bytes):
-    button = page.get_by_role("button", name=label)
-    button_id = button.get_attribute("id")
-    page.locator(f'input[type=file][id="file_upload_{button_id}"]').set_input_files(
-        {"name": name, "mimeType": "application/x-yaml", "buffer": content})
-
-
-def test_malformed_upload_shows_an_error_and_the_run_goes_on(page, lab):
-    tab(page, "Files")
-    generation = lab.engine.status.generation
-    _upload(page, "Upload genome", "broken.yaml", b"format: creepture-genome/1\nsegments: [")
-    page.get_by_text("Upload refused: broken.yaml").first.wait_for(timeout=15_000)
-    assert page.get_by_text("not valid YAML").first.is_visible()
-    _upload(page, "Upload config", "bad-config.yaml", b"cpg:\n  tau: .nan\n")
-    page.get_by_text("Upload refused: bad-config.yaml").first.wait_for(timeout=15_000)
-    page.screenshot(path=ARTIFACTS / "lab-upload-error.png")
-    assert lab.engine.config.cpg.tau == 0.6
-    wait_until(lambda: lab.engine.status.generation > generation + 1, 60, what="the run")
 
 
 def test_exported_html_plays_from_disk(page, lab, browser, tmp_path):

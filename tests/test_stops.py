@@ -131,6 +131,25 @@ def test_experiment_and_bench_stop_on_signals(tmp_path):
     assert "nothing to resume" in stop_and_check(proc, err, signal.SIGHUP)
 
 
+STUCK = """
+import threading, time
+from creepture_lab import stop_on_signals
+threading.Thread(target=lambda: time.sleep(3600)).start()  # would hold the exit for good
+with stop_on_signals(deadline=0.5, last_words=lambda s: f"forced after signal {s}"):
+    print("ready", flush=True)
+    threading.Event().wait()
+"""
+
+
+def test_a_stop_that_cannot_unwind_is_finished_by_force_at_the_deadline(tmp_path):
+    proc = subprocess.Popen([sys.executable, "-c", STUCK], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    assert proc.stdout is not None and proc.stdout.readline() == "ready\n"
+    os.kill(proc.pid, signal.SIGTERM)
+    assert proc.wait(timeout=5) == 128 + signal.SIGTERM
+    assert proc.stderr is not None and "forced after signal 15" in proc.stderr.read()
+
+
 @pytest.mark.parametrize("sig", SIGNALS, ids=lambda s: signal.Signals(s).name)
 def test_serve_with_a_client_and_a_run_going_stops_on_a_signal(tmp_path, sig):
     from test_lab_server import RawClient

@@ -10,9 +10,9 @@ the page and the playback clock do not stutter.
 from __future__ import annotations
 
 import logging
+import queue
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -60,13 +60,25 @@ POPULATION_EVERY = 15.0    # s of wall time between re-recordings of the populat
                            # simulates every member, which the GA's cores would feel
 
 
+def footfall_series(j: int) -> up.Series:
+    """Circle j's bars as dense square points: uPlot breaks a line only at null, which a
+    Float64Array cannot hold, so a line would bridge the NaN gaps; points skip them."""
+    return up.Series(label=f"circle {j + 1}", stroke="rgba(0,0,0,0)", width=0,
+                     points=up.Series_Points(show=True, size=8, width=0, fill=colour(j),
+                                             stroke=colour(j)))
+
+
 class PlaybackPanel:
     def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabEngine,
                  notify: Notify, connections: Any, clients: Any) -> None:
         self.engine, self._notify, self._connections = engine, notify, connections
         self._server_clients = clients
         self._chosen: tuple[Genome, LabConfig, str] | None = None
-        self._recorder = ThreadPoolExecutor(1, thread_name_prefix="creepture-record")
+        # One daemon thread records (a pool's threads would hold the process's exit).
+        self._requests: queue.SimpleQueue[int | None] = queue.SimpleQueue()
+        self._recorder = threading.Thread(target=self._record_requests, daemon=True,
+                                          name="creepture-record")
+        self._recorder.start()
         self._simulator = worker_pool(1)
         self._ticket = 0
         self._ticket_lock = threading.Lock()
@@ -159,7 +171,12 @@ class PlaybackPanel:
         with self._ticket_lock:
             self._ticket += 1
             ticket = self._ticket
-        self._recorder.submit(self._record, ticket)
+        self._requests.put(ticket)
+
+    def _record_requests(self) -> None:
+        while (ticket := self._requests.get()) is not None:
+            if ticket == self._ticket:  # skip requests a newer one has replaced
+                self._record(ticket)
 
     def _items(self) -> tuple[list[tuple[Genome, LabConfig, str]], bool, int] | None:
         snap, mode = self.engine.snapshot(), self.show_mode.value
@@ -287,8 +304,7 @@ class PlaybackPanel:
         self.cpg_plot.scales = {"x": scale(x, pad=0.0), "y": scale(*outputs),
                                 "c": CURSOR_SCALE}
         self.footfall_plot.series = (up.Series(label="t (s)"), *(
-            up.Series(label=f"circle {j + 1}", stroke=colour(j), width=9)
-            for j in range(len(feet))), cursor_series())
+            footfall_series(j) for j in range(len(feet))), cursor_series())
         self.footfall_plot.scales = {"x": scale(fx, pad=0.0),
                                      "y": up.Scale(auto=False, range=(0.3, len(feet) + 0.7)),
                                      "c": CURSOR_SCALE}
@@ -323,5 +339,5 @@ class PlaybackPanel:
         if self._population_timer is not None:
             self._population_timer.cancel()
         self.playback.stop()
-        self._recorder.shutdown(wait=False, cancel_futures=True)
+        self._requests.put(None)
         stop_pool(self._simulator)

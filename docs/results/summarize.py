@@ -154,12 +154,23 @@ def distance_curves(path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    variants = {"paper's settings (pymunk)": "pymunk-paper", "never-stall": "never-stall",
+    variants = {"paper's settings (pymunk)": "pymunk-paper",
+                "paper's settings (box2d)": "box2d-paper",
+                "never-stall": "never-stall",
+                "pilot A: fixed 60 s, worst of 3 parts": "pilots/never-stall-A",
+                "pilot B: random 20-60 s window": "pilots/never-stall-B",
+                "pilot C: random 30-90 s window": "pilots/never-stall-C",
                 "rough terrain, feedback (replayed on flat)": "rough/feedback",
                 "rough terrain, no feedback (replayed on flat)": "rough/plain"}
+    variants = {k: v for k, v in variants.items() if bests(v)}
     times = np.arange(5.0, 301.0, 5.0)
-    segments = (2, 3, 4, 5, 6, 8)
-    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5), dpi=110, sharex=True)
+    segments = sorted({s for exp in variants.values() for s in bests(exp)})
+    cols = 2 if len(segments) == 4 else min(3, len(segments))
+    rows = -(-len(segments) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3.3 * rows + 0.6), dpi=110,
+                             sharex=True, squeeze=False)
+    for ax in axes.ravel()[len(segments):]:
+        ax.set_visible(False)
     for ax, s in zip(axes.ravel(), segments):
         for k, (label, exp) in enumerate(variants.items()):
             paths = bests(exp).get(s, [])
@@ -183,9 +194,13 @@ def distance_curves(path: Path) -> None:
         ax.set_xlabel("simulated time (s)")
     for ax in axes[:, 0]:
         ax.set_ylabel("distance")
-    handles, labels = axes.ravel()[0].get_legend_handles_labels()
+    handles, labels = {}, []
+    for ax in axes.ravel():
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    handles, labels = list(handles.values()), list(handles)
     fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(path)
 
 

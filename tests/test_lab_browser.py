@@ -1,7 +1,7 @@
 """The lab end to end in headless Chromium (Debian's /usr/bin/chromium, driven by Playwright).
 
-One lab runs for the whole module, with the paper's defaults (4 segments, population 100),
-evolving in worker processes while the tests drive the page. Screenshots and measurements go
+One lab runs for the whole module, with the paper's Table 1 and 2 (2 segments, population
+100), evolving in worker processes while the tests drive the page. Screenshots and measurements go
 to tests/artifacts/.
 """
 
@@ -54,8 +54,10 @@ def lab(tmp_path_factory):
     from creepture_lab.lab.server import LabServer
 
     out = tmp_path_factory.mktemp("lab")
-    server = LabServer(LabConfig(), host="127.0.0.1", port=free_port(), out=out,
-                       workers=2)
+    # Table 1 and 2 as the paper has them; 2 segments, so generations and recordings cost
+    # half as much on the CI machine's two cores
+    server = LabServer(LabConfig().with_value("body.segments", 2), host="127.0.0.1",
+                       port=free_port(), out=out, workers=2)
     yield server
     server.close()
 

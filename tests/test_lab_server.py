@@ -77,8 +77,9 @@ class RawClient:
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
     # enough generations that the load test never sees the run finish
-    server = LabServer(LabConfig().with_value("ga.generations", 2000), port=free_port(),
-                       out=tmp_path_factory.mktemp("lab"), workers=2)
+    config = LabConfig().with_overrides({"ga.generations": 2000, "body.segments": 2})
+    server = LabServer(config, port=free_port(), out=tmp_path_factory.mktemp("lab"),
+                       workers=2)
     yield server
     server.close()
 
@@ -167,7 +168,7 @@ class Swarm:
 def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab, tmp_path):
     lab.engine.start()
     wait_until(lambda: lab.engine.status.generation >= 2, 60)
-    window = 6.0
+    window = 4.0
     # Quiet and loaded windows alternate (Q L Q L Q L Q), so that this VM's slow drifts in
     # speed fall on both conditions alike.
     quiet, loaded = generation_rates(lab, window), []

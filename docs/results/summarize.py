@@ -29,7 +29,7 @@ ORIGINAL_RERUN = {  # model.md: the original C++ program rerun, 3 seeds each
 }
 FIDELITY = [("box2d", "paper", "box2d-paper"), ("box2d", "original", "box2d-original"),
             ("box2d", "original-main", "box2d-original-main"),
-            ("pymunk", "paper", "pymunk-paper"), ("pymunk", "original", "pymunk-original")]
+            ("pymunk", "paper", "pymunk-paper")]
 
 
 def runs(experiment: str) -> list[dict[str, float]]:

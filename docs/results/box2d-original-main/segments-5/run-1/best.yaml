@@ -1,0 +1,36 @@
+format: creepture-genome/2
+segments: 5
+weights:
+- [-1, -1, 0, 1, 1, 1, 0, -1, 1, -1]
+- [0, 1, -1, 0, -1, 0, -1, 0, -1, 1]
+- [-1, 0, 0, 0, 0, 1, 1, 1, 1, 1]
+- [1, 0, 1, -1, 1, 1, -1, -1, 0, 1]
+- [1, 0, 0, 1, 0, 0, 0, 0, 0, 1]
+- [-1, -1, 1, -1, 0, 1, 1, 0, -1, -1]
+- [0, 1, 1, 1, -1, 0, 0, 0, -1, 0]
+- [0, 0, -1, 0, -1, -1, -1, 0, 0, 1]
+- [1, -1, 1, 1, 1, 0, -1, -1, 1, 0]
+- [0, -1, 0, 0, -1, -1, 0, 1, 1, 0]
+initial_state:
+- [0.902, 0.50886, -0.047, -0.837]
+- [0.995, -0.19305, -0.634, 0.534]
+- [0.748, 0.856, 0.179, -0.218]
+- [0.208, -0.755, -0.057, -0.491]
+- [0.147, -0.073, 0.151, -0.618]
+- [-0.006, 0.23, -0.372, 0.635]
+- [0.18909, 0.428, 0.924, 0.483]
+- [0.967, -0.526, -0.836, 0.342]
+- [0.921, 0.455, 0.20987999999999998, -0.434]
+- [0.873, -0.496, -0.194, -0.442]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  ga: {population: 100, generations: 150, elites: 70, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 4331931061779238879}
+  body: {engine: box2d, segments: 5, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0}
+  fitness: {seconds: 31.666666666666668, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0,
+    scale: 1.0, measure: eq6, plugin: ''}
+result: {fitness: 50.95218961897064, distance: 54.64851379394531, energy: 3696.3241749746685, generation: 111, seed: 4331931061779238879}

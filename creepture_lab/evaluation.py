@@ -15,8 +15,14 @@ import math
 import multiprocessing
 import os
 import time
-from collections.abc import Callable, Sequence
-from concurrent.futures import CancelledError, Future, ProcessPoolExecutor, as_completed
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import (
+    FIRST_COMPLETED,
+    CancelledError,
+    Future,
+    ProcessPoolExecutor,
+    wait,
+)
 from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
@@ -32,6 +38,7 @@ log = logging.getLogger(__name__)
 
 MAX_CHUNK = 32
 MIN_CHUNK = 2
+CLOSED_POLL = 0.1  # s: how often a wait for chunks checks that the evaluator is still open
 MAX_RETRIES = 2  # a lone genome that kills its worker this many times is marked invalid
 
 Progress = Callable[[int, int], None]  # (evaluations done, evaluations asked)
@@ -196,7 +203,7 @@ class ProcessEvaluator(Evaluator):
                         raise EvaluatorClosed("the evaluator was closed: the run is "
                                               "stopping") from None
                     raise
-            for fut in as_completed(futures):
+            for fut in self._completed(futures):
                 part = futures[fut]
                 try:
                     out = fut.result()
@@ -233,6 +240,17 @@ class ProcessEvaluator(Evaluator):
                                    "try --workers 1 to see why")
             batch = retry
         return results  # type: ignore[return-value]
+
+    def _completed(self, futures: dict[Future[list[Evaluation]], slice]
+                   ) -> Iterator[Future[list[Evaluation]]]:
+        """Futures as they finish; EvaluatorClosed once the evaluator is closed (a pool
+        stopped under running chunks may never finish their futures, so this polls)."""
+        pending = set(futures)
+        while pending:
+            if self._closed:
+                raise EvaluatorClosed("the evaluator was closed: the run is stopping")
+            finished, pending = wait(pending, timeout=CLOSED_POLL, return_when=FIRST_COMPLETED)
+            yield from finished
 
     def _replace_pool(self) -> None:
         if self._pool is not None:

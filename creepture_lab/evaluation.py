@@ -114,6 +114,9 @@ def stop_pool(pool: ProcessPoolExecutor, grace: float = 1.0) -> None:
 class EvaluatorClosed(RunError):
     """Evaluations were asked of an evaluator that has been closed (the run is stopping)."""
 
+    def __init__(self, message: str = "the evaluator was closed: the run is stopping") -> None:
+        super().__init__(message)
+
 
 class Evaluator:
     """Evaluates genomes under a config; subclasses decide where."""
@@ -164,7 +167,7 @@ class ProcessEvaluator(Evaluator):
 
     def _executor(self) -> ProcessPoolExecutor:
         if self._closed:
-            raise EvaluatorClosed("the evaluator was closed: the run is stopping")
+            raise EvaluatorClosed()
         if self._pool is None:
             self._pool = worker_pool(self.workers)
         return self._pool
@@ -200,8 +203,7 @@ class ProcessEvaluator(Evaluator):
                     break
                 except RuntimeError:  # shut down under us
                     if self._closed:
-                        raise EvaluatorClosed("the evaluator was closed: the run is "
-                                              "stopping") from None
+                        raise EvaluatorClosed() from None
                     raise
             for fut in self._completed(futures):
                 part = futures[fut]
@@ -209,8 +211,7 @@ class ProcessEvaluator(Evaluator):
                     out = fut.result()
                 except (BrokenProcessPool, CancelledError):
                     if self._closed:
-                        raise EvaluatorClosed("the evaluator was closed: the run is "
-                                              "stopping") from None
+                        raise EvaluatorClosed() from None
                     broke = True
                     key = (part.start, part.stop)
                     failures[key] = failures.get(key, 0) + 1
@@ -248,7 +249,7 @@ class ProcessEvaluator(Evaluator):
         pending = set(futures)
         while pending:
             if self._closed:
-                raise EvaluatorClosed("the evaluator was closed: the run is stopping")
+                raise EvaluatorClosed()
             finished, pending = wait(pending, timeout=CLOSED_POLL, return_when=FIRST_COMPLETED)
             yield from finished
 

@@ -55,10 +55,12 @@ class CPGConfig:
     ue: float = _num(1.0, -100.0, 100.0, "tonic input ue")
     m1: float = _num(700.0, 0.0, 10_000.0, "output gain m1 of the extensor y1 (eq. 5)")
     m2: float = _num(700.0, 0.0, 10_000.0, "output gain m2 of the flexor y2 (eq. 5)")
-    feedback: str = _choice("none", ("none", "contact", "contact_events", "joint_angle"),
+    feedback: str = _choice("none", ("none", "contact", "contact_events", "joint_angle",
+                                     "joint_position"),
                             "sensory feedback into the CPGs (beyond the paper): contact (a "
                             "level while a foot touches), contact_events (decaying pulses at "
-                            "touch-down and lift-off), joint_angle (a stretch reflex)")
+                            "touch-down and lift-off), joint_angle (a stretch reflex with a "
+                            "washout), joint_position (one without)")
     feedback_gain: float = _num(0.1, -10.0, 10.0, "gain k of the feedback")
     feedback_tau: float = _num(0.1, 0.0, 10.0, "decay time of a contact event's pulse (s)",
                                lo_open=True)

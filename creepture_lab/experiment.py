@@ -6,7 +6,11 @@ Layout under the output directory:
     segments-S/run-R/     one run directory each (config, history, best, checkpoint)
     segments-S/run-R/replay.json   the best's distances at 20/40/60 s: written last, so its
                           presence means the run is finished and is never redone
-    runs.csv              one row per run (seed, distances, fitness)
+    experiment.json       the seed and config every run was made with, and the segment
+                          counts so far: a later command adds segment counts or runs, but
+                          one with another seed or config is refused (its runs would not
+                          belong in the same table)
+    runs.csv              one row per finished run (seed, distances, fitness), all segments
     table3.csv, table3.md, table3.png   the means and spreads beside the paper's Table 3
 """
 
@@ -24,6 +28,7 @@ from typing import Any, TextIO
 import numpy as np
 
 from .config import LabConfig
+from .errors import RunError
 from .evaluation import Evaluator
 from .genome import SavedGenome
 from .progress import ProgressBar
@@ -57,16 +62,55 @@ def run_experiment(config: LabConfig, segments: Sequence[int], runs: int, seed: 
     """Run (or resume) the experiment; ``times`` adds replay times to the 20, 40, 60 s."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    earlier = _earlier_segments(out, config, seed)
     write_atomic(out / "experiment.json", json.dumps(
-        {"segments": list(segments), "runs": runs, "seed": seed,
+        {"segments": sorted({*earlier, *segments}), "runs": runs, "seed": seed,
          "config": config.to_dict()}, indent=2))
     rows = []
     for s in segments:
         for r in range(1, runs + 1):
             rows.append(_one_run(config, s, r, run_seed(seed, s, r), evaluator,
                                  out / f"segments-{s}" / f"run-{r}", log, times))
-    write_tables(rows, out)
+    write_tables(_finished_rows(out), out)
     return rows
+
+
+def _per_run(data: dict[str, Any]) -> dict[str, Any]:
+    """A config as experiment.json keeps it, less what each run sets for itself."""
+    config = LabConfig.from_dict(data).to_dict()
+    config["body"].pop("segments")
+    config["ga"].pop("seed")
+    return config
+
+
+def _earlier_segments(out: Path, config: LabConfig, seed: int) -> list[int]:
+    """The segment counts already in ``out``; refuses an experiment made otherwise."""
+    path = out / "experiment.json"
+    if not path.exists():
+        return []
+    try:
+        earlier = json.loads(path.read_text())
+        theirs, ours = _per_run(earlier["config"]), _per_run(config.to_dict())
+        segments = [int(s) for s in earlier["segments"]]
+        their_seed = int(earlier["seed"])
+    except (ValueError, KeyError, TypeError) as exc:
+        raise RunError(f"{path} is not an experiment's record ({exc}); give a new --out") \
+            from None
+    if their_seed != seed:
+        raise RunError(f"{out} holds an experiment with --seed {their_seed}, not {seed}; "
+                       "give a new --out")
+    for section, values in ours.items():
+        for key, value in values.items():
+            if theirs[section].get(key) != value:
+                raise RunError(f"{out} holds an experiment with {section}.{key} = "
+                               f"{theirs[section].get(key)!r}, not {value!r}; give a new --out")
+    return segments
+
+
+def _finished_rows(out: Path) -> list[dict[str, Any]]:
+    """Every finished run under ``out``, by segment count and run."""
+    rows = [json.loads(p.read_text()) for p in out.glob("segments-*/run-*/replay.json")]
+    return sorted(rows, key=lambda r: (r["segments"], r["run"]))
 
 
 def _one_run(config: LabConfig, segments: int, run: int, seed: int, evaluator: Evaluator,

@@ -15,6 +15,9 @@ reflexes do in Taga's and Kimura's models. The forms:
 - ``joint_angle``: f_i = theta_i - theta_bar_i, the joint angle (circle minus beam, rad) less
   its own slow average (tau_f dtheta_bar/dt = theta - theta_bar): a stretch reflex with a
   washout, so a joint held still at any angle gives nothing either.
+- ``joint_position``: f_i = theta_i, the joint angle itself: a stretch reflex without the
+  washout, so it pulls against a slow drift of the joint too. A creature resting in its
+  starting pose (every theta_i = 0) gets nothing; one held bent gets a steady bias.
 
 References: G. Taga, Y. Yamaguchi, H. Shimizu (1991), "Self-organized control of bipedal
 locomotion by neural oscillators in unpredictable environment", Biol. Cybern. 65; H. Kimura,
@@ -30,7 +33,7 @@ import numpy as np
 
 from .config import CPGConfig
 
-FORMS = ("none", "contact", "contact_events", "joint_angle")
+FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_position")
 
 
 class Feedback:
@@ -49,7 +52,7 @@ class Feedback:
 
     @property
     def needs_angles(self) -> bool:
-        return self.form == "joint_angle"
+        return self.form in ("joint_angle", "joint_position")
 
     def __call__(self, contacts: np.ndarray | None, angles: np.ndarray | None) -> np.ndarray:
         """The (2, batch, num) input to add to s1, s2, from this tick's sensors:
@@ -72,6 +75,9 @@ class Feedback:
                 self._memory = angles.copy()
             self._memory += (1.0 - self._decay) * (angles - self._memory)
             np.subtract(angles, self._memory, out=f)
+        elif self.form == "joint_position":
+            assert angles is not None
+            f[...] = angles
         np.multiply(f, self.gain, out=self._out[0])
         np.negative(self._out[0], out=self._out[1])
         return self._out

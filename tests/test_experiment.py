@@ -45,3 +45,27 @@ def test_tiny_experiment_tables_match_replay_and_resume(tmp_path):
 def test_seeds_are_distinct_and_stable():
     seeds = {run_seed(2014, s, r) for s in PAPER_TABLE3 for r in (1, 2, 3)}
     assert len(seeds) == 12 and run_seed(2014, 2, 1) == run_seed(2014, 2, 1)
+
+
+def test_an_experiment_grows_by_segment_counts_and_refuses_another_config(tmp_path):
+    out = tmp_path / "exp"
+    assert run_cli(*ARGS, "--out", out).returncode == 0
+    three = [a if a != "2" else "3" for a in ARGS]  # --segments 3
+    grown = run_cli(*three, "--out", out)
+    assert grown.returncode == 0, grown.stderr
+    with open(out / "runs.csv") as f:
+        assert [r["segments"] for r in csv.DictReader(f)] == ["2", "3"]  # 2 is kept
+    assert json.loads((out / "experiment.json").read_text())["segments"] == [2, 3]
+    assert "| 2 | 1 |" in grown.stdout and "| 3 | 1 |" in grown.stdout
+
+    before = (out / "runs.csv").read_text()
+    other = tmp_path / "other.yaml"
+    other.write_text("fitness: {seconds: 30.0}\n")
+    reseeded = [a if a != "9" else "10" for a in ARGS]  # --seed 10
+    for args, says in (([*ARGS, "--config", other], "fitness.seconds = 20.0, not 30.0"),
+                       (reseeded, "--seed 9, not 10")):
+        refused = run_cli(*args, "--out", out)
+        assert refused.returncode == 2
+        assert refused.stderr.strip().splitlines() == \
+            [f"error: {out} holds an experiment with {says}; give a new --out"]
+    assert (out / "runs.csv").read_text() == before

@@ -109,6 +109,32 @@ def test_new_feedback_forms_leave_a_resting_cpg_oscillating(form, gain):
     assert abs(_lone_cpg(form, gain, 1.0, 0.4) / free - 1) < 0.10
 
 
+@pytest.mark.parametrize("gain", (0.5, 2.0, -2.0))
+def test_joint_position_feedback_leaves_a_cpg_resting_in_the_starting_pose_oscillating(gain):
+    free = _lone_cpg("none", 0.0, 1.0, 0.0)
+    # steady contact, every joint at its starting angle 0: f = theta = 0
+    assert abs(_lone_cpg("joint_position", gain, 1.0, 0.0) / free - 1) < 0.10
+    # held slightly bent, k theta = 0.1: a small steady bias, the rhythm stays
+    assert abs(_lone_cpg("joint_position", gain, 1.0, 0.1 / abs(gain)) / free - 1) < 0.10
+    # held bent far enough, the bias stops it, as the contact level does
+    assert np.isnan(_lone_cpg("joint_position", gain, 1.0, 1.0 / abs(gain)))
+
+
+def test_joint_position_feedback_pulls_joints_off_their_limits():
+    pool = genomes(12, segments=2, seed=3)
+    cfg = LabConfig().with_overrides({"body.segments": 2, "fitness.seconds": 60.0})
+
+    def at_limit(form: str, gain: float) -> float:
+        runs = simulate(pool, cfg.with_overrides({"cpg.feedback": form,
+                                                  "cpg.feedback_gain": gain}), record=True)
+        angles = np.degrees(np.array([r.joint_angles for r in runs]))
+        return float((np.abs(angles) > 85).mean())
+
+    free = at_limit("none", 0.0)
+    assert at_limit("joint_position", 2.0) < 0.8 * free  # a stretch reflex: restoring
+    assert at_limit("joint_position", -2.0) > 1.5 * free  # the wrong sign pushes them out
+
+
 def test_the_contact_level_biases_a_resting_cpg_until_it_stops():
     assert np.isnan(_lone_cpg("contact", 1.0, 1.0, 0.0))  # no more oscillation
 
@@ -117,7 +143,7 @@ def test_feedback_forms_change_a_gait_and_zero_gain_changes_nothing():
     pool = genomes(3, segments=2, seed=4)
     cfg = LabConfig().with_value("body.segments", 2)
     plain = [r.fitness for r in simulate(pool, cfg)]
-    for form in ("contact_events", "joint_angle"):
+    for form in ("contact_events", "joint_angle", "joint_position"):
         zero = simulate(pool, cfg.with_overrides({"cpg.feedback": form,
                                                   "cpg.feedback_gain": 0.0}))
         fed = simulate(pool, cfg.with_overrides({"cpg.feedback": form,

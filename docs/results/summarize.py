@@ -66,7 +66,7 @@ def fidelity_table() -> tuple[str, dict]:
         for k, t in enumerate(("20", "40", "60")):
             row = [str(s), f"{t} s", str(cl.PAPER_TABLE3[s][k]),
                    *(str(v[s][k]) for v in ORIGINAL_RERUN.values())]
-            for engine, preset, exp in FIDELITY:
+            for _, _, exp in FIDELITY:
                 group = by_segments(runs(exp)).get(s, [])
                 values = [r[f"d{t}"] for r in group]
                 row.append(cell(values) if values else "–")
@@ -100,6 +100,32 @@ def stall_table(experiment: str) -> str:
     return "\n".join(lines)
 
 
+NEVER_STALL_PILOTS = {  # name: (what it is, where its runs are)
+    "A": ("pymunk `paper`, fixed 60 s window, worst of 3 parts", "pilots/never-stall-A"),
+    "A (seed 2014)": ("the same, on the full runs' seeds", "pilots/never-stall-A-2014"),
+    "B": ("pymunk `paper`, a 20-60 s window drawn per generation", "pilots/never-stall-B"),
+    "C": ("pymunk `paper`, a 30-90 s window drawn per generation", "pilots/never-stall-C"),
+    "D": ("A with joint-position feedback, k = 1", "pilots/never-stall-D"),
+    "E": ("A on Box2D with the `original` preset", "pilots/never-stall-E"),
+    "G": ("E with a 120 s window, worst of 4 parts", "never-stall"),
+    "H": ("E with the worst of 6 parts (10 s each)", "pilots/never-stall-H"),
+}
+
+
+def pilot_table() -> str:
+    """Every never-stall pilot's runs: its 60 s distance and d300 / d60, run by run."""
+    lines = ["| pilot | what | segments | d60 (each run) | d300 / d60 (each run) |",
+             "|---|---|---:|---|---|"]
+    for name, (what, exp) in NEVER_STALL_PILOTS.items():
+        for s, group in by_segments(runs(exp)).items():
+            if exp == "never-stall" and s != 2:
+                continue  # G's pilot is the full runs' 2 segments
+            d60 = ", ".join(f"{r['d60']:.1f}" for r in group)
+            ratios = ", ".join(f"{r['d300'] / r['d60']:.2f}" for r in group if "d300" in r)
+            lines.append(f"| {name} | {what} | {s} | {d60} | {ratios} |")
+    return "\n".join(lines)
+
+
 def replay_at(best: Path, seconds: float, **overrides: object) -> float:
     saved = cl.load_genome(best)
     config = saved.config.with_overrides(overrides) if overrides else saved.config
@@ -108,42 +134,77 @@ def replay_at(best: Path, seconds: float, **overrides: object) -> float:
 
 def bests(experiment: str) -> dict[int, list[Path]]:
     out: dict[int, list[Path]] = {}
-    for path in sorted((HERE / experiment).glob("segments-*/run-*/best.yaml")):
+    for done in sorted((HERE / experiment).glob("segments-*/run-*/replay.json")):
+        path = done.with_name("best.yaml")  # finished runs only: replay.json comes last
         out.setdefault(int(path.parent.parent.name.split("-")[1]), []).append(path)
     return out
 
 
+UNSEEN = (1, 2, 3, 4, 5)  # rough ground the gaits never saw: other terrain seeds
+
+
+def on_terrains(best: Path, terrain: str = "") -> dict[str, float]:
+    """A best's 60 s distance on rough ground (seed 0: a rough-evolved gait's own), on
+    unseen rough (the mean over UNSEEN terrain seeds) and on flat ground; ``terrain``
+    replays it on rough whatever it was evolved on."""
+    rough = {"world.terrain": terrain} if terrain else {}
+    return {"rough": replay_at(best, 60.0, **rough),
+            "unseen rough": statistics.mean(
+                replay_at(best, 60.0, **rough, **{"world.terrain_seed": k}) for k in UNSEEN),
+            "flat": replay_at(best, 60.0, **{"world.terrain": "flat"})}
+
+
+def rough_pilot_table() -> str:
+    lines = ["| feedback | runs | on its rough ground | on unseen rough ground | on flat |",
+             "|---|---:|---|---|---|"]
+    for form in ("none", "events", "joint-position", "joint-angle"):
+        paths = sorted((HERE / "pilots" / f"rough2-{form}").glob("segments-*/run-*/replay.json"))
+        rows = [on_terrains(p.with_name("best.yaml")) for p in paths]
+        if rows:
+            lines.append(f"| {form} | {len(rows)} | " + " | ".join(
+                ", ".join(f"{r[t]:.1f}" for r in rows) for t in rows[0]) + " |")
+    return "\n".join(lines)
+
+
 def feedback_table() -> tuple[str, dict]:
-    """Rough terrain: with feedback against without, at 60 s on rough and on flat."""
-    lines = ["| segments | on rough, no feedback | on rough, feedback | change | on flat, no "
-             "feedback | on flat, feedback | change |", "|---:|---:|---:|---:|---:|---:|---:|"]
+    """Rough terrain: with feedback against without, at 60 s on rough (its own and unseen)
+    and on flat ground."""
+    terrains = ("rough", "unseen rough", "flat")
+    lines = ["| segments | " + " | ".join(f"on {t}: no feedback | feedback | change"
+                                         for t in terrains) + " |", "|---:" * 10 + "|"]
     data: dict = {}
     plain, fed = bests("rough/plain"), bests("rough/feedback")
     for s in sorted(set(plain) & set(fed)):
+        if len(plain[s]) != len(fed[s]):
+            continue  # a segment count still running
+        a = [on_terrains(p) for p in plain[s]]
+        b = [on_terrains(p) for p in fed[s]]
         cells = []
-        for terrain in ("rough", "flat"):
-            a = [replay_at(p, 60.0, **{"world.terrain": terrain}) for p in plain[s]]
-            b = [replay_at(p, 60.0, **{"world.terrain": terrain}) for p in fed[s]]
-            change = statistics.mean(b) / statistics.mean(a) - 1
-            data.setdefault(s, {})[terrain] = (a, b)
-            cells += [cell(a), cell(b), f"{100 * change:+.0f} %"]
+        for t in terrains:
+            x, y = [r[t] for r in a], [r[t] for r in b]
+            data.setdefault(s, {})[t] = (x, y)
+            change = statistics.mean(y) / statistics.mean(x) - 1
+            cells += [cell(x), cell(y), f"{100 * change:+.0f} %"]
         lines.append(f"| {s} | " + " | ".join(cells) + " |")
     return "\n".join(lines), data
 
 
 def robustness_table() -> str:
     """Gaits evolved on each terrain, replayed on each terrain (mean distance at 60 s)."""
-    evolved = {"flat": "never-stall", "rough": "rough/plain", "rough, with feedback":
-               "rough/feedback", "slope": "slope"}
-    lines = ["| evolved on | segments | on flat | on rough | on slope |",
-             "|---|---:|---:|---:|---:|"]
+    evolved = {"flat (never-stall)": "never-stall", "rough": "rough/plain",
+               "rough, with feedback": "rough/feedback", "slope": "slope"}
+    lines = ["| evolved on | segments | on flat | on rough (seed 0) | on unseen rough "
+             "(seeds 1-5) | on slope (5°) |", "|---|---:|---:|---:|---:|---:|"]
     for name, exp in evolved.items():
         for s, paths in bests(exp).items():
             if s not in (2, 4, 6):
                 continue
-            cells = [cell([replay_at(p, 60.0, **{"world.terrain": t}) for p in paths])
-                     for t in ("flat", "rough", "slope")]
-            lines.append(f"| {name} | {s} | " + " | ".join(cells) + " |")
+            rows = [{**on_terrains(p, "rough"), "slope": replay_at(
+                p, 60.0, **{"world.terrain": "slope", "world.slope_angle": 5.0})}
+                for p in paths]
+            lines.append(f"| {name} | {s} | " + " | ".join(
+                cell([r[t] for r in rows]) for t in ("flat", "rough", "unseen rough", "slope"))
+                + " |")
     return "\n".join(lines)
 
 
@@ -154,12 +215,11 @@ def distance_curves(path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    variants = {"paper's settings (pymunk)": "pymunk-paper",
-                "paper's settings (box2d)": "box2d-paper",
-                "never-stall": "never-stall",
-                "pilot A: fixed 60 s, worst of 3 parts": "pilots/never-stall-A",
-                "pilot B: random 20-60 s window": "pilots/never-stall-B",
-                "pilot C: random 30-90 s window": "pilots/never-stall-C",
+    variants = {"paper's settings, pymunk (20 s window)": "pymunk-paper",
+                "`original` preset, box2d (20 s window)": "box2d-original",
+                "never-stall (G: box2d `original`, 120 s, worst of 4)": "never-stall",
+                "pilot A: pymunk `paper`, 60 s, worst of 3": "pilots/never-stall-A-2014",
+                "pilot E: box2d `original`, 60 s, worst of 3": "pilots/never-stall-E",
                 "rough terrain, feedback (replayed on flat)": "rough/feedback",
                 "rough terrain, no feedback (replayed on flat)": "rough/plain"}
     variants = {k: v for k, v in variants.items() if bests(v)}
@@ -208,7 +268,9 @@ def main() -> None:
     fidelity, data = fidelity_table()
     print("## Fidelity: Table 3\n\n" + fidelity + "\n")
     print(within_rerun(data) + "\n")
+    print("## Never-stall pilots\n\n" + pilot_table() + "\n")
     print("## Never stalls\n\n" + stall_table("never-stall") + "\n")
+    print("## Feedback pilots on rough ground\n\n" + rough_pilot_table() + "\n")
     feedback, fdata = feedback_table()
     print("## Feedback on rough ground\n\n" + feedback + "\n")
     robust = robustness_table()

@@ -1,3 +1,0 @@
-# The never-stall variant (chosen from pilots A, B, C): a fixed 60 s window cut in 3 parts,
-# fitness = 3 x the worst part's eq. 6, so a gait must keep its pace for the whole minute.
-fitness: {seconds: 60.0, windows: 3}

@@ -1,5 +1,0 @@
-# Rough-terrain pilot: the never-stall fitness on rough ground (bumps up to 1.0, about 8
-# long), feedback: joint
-fitness: {seconds: 60.0, windows: 3}
-world: {terrain: rough, rough_amplitude: 1.0, rough_wavelength: 8.0}
-cpg: {feedback: joint_angle, feedback_gain: 1.0, feedback_tau: 1.0}

@@ -1,0 +1,33 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [0, -1, -1, 0, 1, 1, -1, 1]
+- [1, 0, -1, 0, -1, 1, 0, 1]
+- [-1, 1, -1, 0, 1, 0, 0, -1]
+- [1, 1, 0, 1, -1, -1, 1, -1]
+- [0, 0, 0, 1, -1, 0, 0, -1]
+- [1, 1, -1, 0, 1, 0, -1, -1]
+- [-1, 1, 0, 0, 0, -1, 1, 1]
+- [0, 1, 1, 1, 1, 0, -1, 0]
+initial_state:
+- [0.877, -0.152, -0.591, 0.265]
+- [-0.321, -0.283, -0.978, 0.3]
+- [-0.481, -0.743, -0.091, 0.415]
+- [0.125, -0.687, -0.403, -0.411]
+- [0.886, 0.776, -0.408, -0.157]
+- [0.75, 0.513, -0.76, -0.407]
+- [0.364, -0.583, -0.202, -0.7898200000000001]
+- [-0.888, 0.23734999999999998, 0.638, 0.051]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: joint_angle, feedback_gain: 0.5,
+    feedback_tau: 1.0}
+  ga: {population: 100, generations: 60, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 8922514844421172322}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: rough, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0}
+  fitness: {seconds: 60.0, gamma: 0.01, distance: head, energy: drive, windows: 3, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 12.650729741808751, distance: 24.31801986694336, energy: 6708.318377189994, generation: 51, seed: 8922514844421172322}

@@ -1,0 +1,33 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [1, 1, -1, 0, 1, 0, 0, 0]
+- [-1, 1, 1, 1, 1, 1, 1, 1]
+- [-1, 0, -1, 0, -1, 1, 0, -1]
+- [0, 1, 1, 1, 0, -1, 0, 1]
+- [1, 0, -1, 1, 1, 0, -1, 1]
+- [1, -1, -1, 0, 1, 1, 0, 1]
+- [1, -1, -1, 1, -1, -1, 1, 1]
+- [-1, 1, -1, 1, -1, 0, 1, 1]
+initial_state:
+- [-0.275, -0.273, -0.09, -0.869]
+- [0.572, -0.86, 0.423, -0.058]
+- [-0.671, -0.874, 0.531, -0.321]
+- [0.155, 0.11817000000000001, 0.395, 0.264]
+- [-0.373, 0.605, 0.554, -0.217]
+- [0.869, 0.254, -0.799, 0.383]
+- [0.36, -0.467, 0.054, -0.119]
+- [0.443, 0.268, 0.979, -0.454]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: joint_position, feedback_gain: 0.3,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 60, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 8922514844421172322}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: rough, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0}
+  fitness: {seconds: 60.0, gamma: 0.01, distance: head, energy: drive, windows: 3, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 33.80030450170608, distance: 49.20444869995117, energy: 7079.87377291604, generation: 56, seed: 8922514844421172322}

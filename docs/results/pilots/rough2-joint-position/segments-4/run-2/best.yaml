@@ -1,0 +1,33 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [0, 1, 1, 1, 1, 1, 1, 1]
+- [0, 1, 0, 0, 0, 0, -1, -1]
+- [-1, 1, 0, 0, -1, 0, -1, 0]
+- [0, -1, 0, 1, 1, 1, -1, -1]
+- [-1, 0, -1, -1, 1, 1, 1, 1]
+- [1, -1, 0, 0, -1, -1, 1, 0]
+- [1, -1, 1, -1, -1, 0, 1, -1]
+- [1, -1, 1, -1, 0, 1, 1, 0]
+initial_state:
+- [0.022, 0.677, 0.171, -0.08]
+- [-0.233, 0.23759999999999998, 0.868, -0.01]
+- [-0.835, 0.518, -0.168, 0.447]
+- [-0.343, -0.576, 0.5563800000000001, 0.093]
+- [0.365, -0.766, -0.515, -0.35]
+- [0.405, 0.53, 0.082, -0.475]
+- [-0.498, -0.428, 0.706, -0.752]
+- [-0.309, 0.703, -0.63, -0.47]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: joint_position, feedback_gain: 0.3,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 60, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 4868251178854234535}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: rough, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0}
+  fitness: {seconds: 60.0, gamma: 0.01, distance: head, energy: drive, windows: 3, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 22.140781906886573, distance: 39.21934127807617, energy: 7032.473960708819, generation: 57, seed: 4868251178854234535}

@@ -227,7 +227,7 @@ def distance_curves(path: Path) -> None:
     segments = sorted({s for exp in variants.values() for s in bests(exp)})
     cols = 2 if len(segments) == 4 else min(3, len(segments))
     rows = -(-len(segments) // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3.3 * rows + 0.6), dpi=110,
+    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3.3 * rows + 1.0), dpi=110,
                              sharex=True, squeeze=False)
     for ax in axes.ravel()[len(segments):]:
         ax.set_visible(False)
@@ -259,8 +259,8 @@ def distance_curves(path: Path) -> None:
         for h, label in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(label, h)
     handles, labels = list(handles.values()), list(handles)
-    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8)
-    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8)
+    fig.tight_layout(rect=(0, 0.15, 1, 1))
     fig.savefig(path)
 
 

@@ -15,6 +15,7 @@ import csv
 import json
 import statistics
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -254,12 +255,11 @@ def distance_curves(path: Path) -> None:
         ax.set_xlabel("simulated time (s)")
     for ax in axes[:, 0]:
         ax.set_ylabel("distance")
-    handles, labels = {}, []
+    by_label: dict[str, Any] = {}  # one legend entry per variant, from whichever panel
     for ax in axes.ravel():
         for h, label in zip(*ax.get_legend_handles_labels()):
-            handles.setdefault(label, h)
-    handles, labels = list(handles.values()), list(handles)
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8)
+            by_label.setdefault(label, h)
+    fig.legend(list(by_label.values()), list(by_label), loc="lower center", ncol=2, fontsize=8)
     fig.tight_layout(rect=(0, 0.15, 1, 1))
     fig.savefig(path)
 

@@ -12,6 +12,7 @@ docs/results/robustness.md, and prints the Markdown tables.
 from __future__ import annotations
 
 import csv
+import functools
 import json
 import statistics
 from pathlib import Path
@@ -127,6 +128,7 @@ def pilot_table() -> str:
     return "\n".join(lines)
 
 
+@functools.cache  # the feedback and robustness tables replay the same bests
 def replay_at(best: Path, seconds: float, **overrides: object) -> float:
     saved = cl.load_genome(best)
     config = saved.config.with_overrides(overrides) if overrides else saved.config

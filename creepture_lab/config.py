@@ -141,6 +141,9 @@ class WorldConfig:
     rough_wavelength: float = _num(8.0, 1.0, 1000.0, "rough terrain: typical bump length",
                                    reset=True)
     terrain_seed: int = _num(0, 0, 2**63 - 1, "rough terrain: seed of its bumps", reset=True)
+    terrain_draw: str = _choice("fixed", ("fixed", "random"),
+                                "fixed: evolve on terrain_seed; random: each generation draws "
+                                "its terrain seed, the same for all its members", reset=True)
 
 
 @dataclass(frozen=True)

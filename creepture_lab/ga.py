@@ -20,9 +20,10 @@ probability ``mutation_rate`` (a weight is redrawn from {-1, 0, 1}; a state move
 
 All randomness comes from one seeded numpy Generator, drawn in a fixed order, so a seed
 fixes the run. Members chosen by hand (``favour``) pass to the next generation as elites,
-in place of the weakest elites, whatever their fitness. Each member carries its ``Lineage``:
-the member of the previous generation it started from, its elite partner and how much of
-it came from where.
+in place of the weakest elites, whatever their fitness. Each member carries its
+``Lineage``: the member of the previous generation it started from, its elite partner and
+how much of it came from where. A ``random`` fitness window and ``world.terrain_draw:
+random`` are drawn once per generation, after breeding.
 """
 
 from __future__ import annotations
@@ -36,6 +37,8 @@ import numpy as np
 from .config import LabConfig
 from .errors import ConfigError
 from .genome import Genome
+
+TERRAIN_SEEDS = 2**31  # a drawn terrain seed is below this (what the lab's seed box shows)
 
 
 @dataclass
@@ -149,7 +152,7 @@ class GeneticAlgorithm:
                 self._random_population()
             else:
                 self._breed()
-            self.evaluation_config = self._draw_window()
+            self.evaluation_config = self._draw_generation()
             if self.evaluation_config is not self.config:
                 self.cached[:] = False  # last generation's window was another one
             self._asked = np.flatnonzero(~self.cached)
@@ -178,18 +181,22 @@ class GeneticAlgorithm:
             self.best = Best(Genome(self.weights[0].copy(), self.states[0].copy()),
                              float(self.fitness[0]), self.extras[0], self.generation)
 
-    def _draw_window(self) -> LabConfig:
-        """The generation's evaluation config: the run's, or with a ``random`` window, a
-        fixed window of a length drawn here (whole ticks, the same for every member) and
-        the fitness scaled to ``fitness.seconds``."""
+    def _draw_generation(self) -> LabConfig:
+        """The generation's evaluation config: the run's, or with what it draws here from
+        the GA's generator (the same for every member): with a ``random`` window, a fixed
+        window of a whole number of ticks and the fitness scaled to ``fitness.seconds``;
+        with ``world.terrain_draw: random``, the terrain seed."""
         fit, dt = self.config.fitness, self.config.world.step
-        if fit.window != "random":
-            return self.config
-        ticks = round(self.rng.uniform(fit.min_seconds, fit.seconds) / dt)
-        seconds = max(1, ticks) * dt
-        return self.config.with_overrides({"fitness.window": "fixed",
-                                           "fitness.seconds": seconds,
-                                           "fitness.scale": fit.seconds / seconds})
+        drawn: dict[str, object] = {}
+        if fit.window == "random":
+            ticks = round(self.rng.uniform(fit.min_seconds, fit.seconds) / dt)
+            seconds = max(1, ticks) * dt
+            drawn |= {"fitness.window": "fixed", "fitness.seconds": seconds,
+                      "fitness.scale": fit.seconds / seconds}
+        if self.config.world.terrain_draw == "random":
+            drawn |= {"world.terrain_draw": "fixed",
+                      "world.terrain_seed": int(self.rng.integers(0, TERRAIN_SEEDS))}
+        return self.config.with_overrides(drawn) if drawn else self.config
 
     # --- breeding ------------------------------------------------------------------------
     def _random_states(self, shape: tuple[int, ...]) -> np.ndarray:

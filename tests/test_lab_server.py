@@ -125,10 +125,13 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
 
 
 def generation_rates(lab, seconds: float) -> list[float]:
-    """Evaluations/s of each generation that ran within the next ``seconds`` (its own
-    evaluations over its own time: no quantisation at the window's edges)."""
+    """Evaluations/s of each generation that ran within the next ``seconds``, or until three
+    have (its own evaluations over its own time: no quantisation at the window's edges)."""
     start = len(lab.engine.evolution.history)
-    time.sleep(seconds)
+    end = time.monotonic() + seconds
+    wait_until(lambda: time.monotonic() >= end and
+               len(lab.engine.evolution.history) - max(start, 1) >= 3, seconds + 90,
+               what="three generations")
     rows = lab.engine.evolution.history[max(start, 1):]
     before = lab.engine.evolution.history[max(start, 1) - 1:-1]
     rates = [(r.evaluations - p.evaluations) / max(r.wall_seconds - p.wall_seconds, 1e-6)

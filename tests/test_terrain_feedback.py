@@ -199,3 +199,47 @@ def test_random_windows_differ_between_generations():
         assert ev.fitness_ticks * cfg.world.step == pytest.approx(ev.fitness.seconds)
         ga.tell(list(range(10)))
     assert len(set(seconds)) == 6 and all(10.0 <= s <= 60.0 for s in seconds)
+
+
+def test_drawn_terrain_is_the_same_for_1_and_2_workers_and_after_a_resume(tmp_path):
+    config = tmp_path / "drawn.yaml"
+    config.write_text("world: {terrain: rough, terrain_draw: random}\n"
+                      "fitness: {seconds: 10.0}\n")
+    args = ("evolve", "--config", config, "--segments", 2, "--population", 12, "--elites", 3,
+            "--seed", 4)
+    for name, workers, generations in (("one", 1, 4), ("two", 2, 4), ("cut", 2, 2)):
+        proc = run_cli(*args, "--generations", generations, "--workers", workers,
+                       "--out", tmp_path / name)
+        assert proc.returncode == 0, proc.stderr
+    proc = run_cli("evolve", "--resume", tmp_path / "cut", "--generations", 4, "--workers", 1)
+    assert proc.returncode == 0, proc.stderr
+    one = _history(tmp_path / "one")
+    assert one == _history(tmp_path / "two") == _history(tmp_path / "cut")
+    assert [int(r["evaluations"]) for r in one] == [12, 24, 36, 48]  # elites re-evaluated
+    best = SavedGenome.from_yaml((tmp_path / "one" / "best.yaml").read_text())
+    assert best.config.world.terrain_draw == "fixed" and best.config.world.terrain_seed != 0
+    replay = run_cli("replay", tmp_path / "one" / "best.yaml")
+    assert "(identical)" in replay.stdout  # replayed on the ground it was measured on
+    saved = LabConfig.from_yaml((tmp_path / "one" / "config.yaml").read_text())
+    assert saved.world.terrain_draw == "random"
+
+
+def test_drawn_terrains_differ_between_generations():
+    from creepture_lab.ga import GeneticAlgorithm
+
+    cfg = LabConfig().with_overrides({"world.terrain": "rough", "world.terrain_draw": "random",
+                                      "fitness.seconds": 5.0, "ga.population": 6,
+                                      "ga.elites": 2, "body.segments": 2})
+    ga = GeneticAlgorithm(cfg)
+    seeds, grounds = [], []
+    x = np.linspace(50.0, 200.0, 40)  # past the starting pad
+    for _ in range(4):
+        asked = ga.ask()
+        ev = ga.evaluation_config
+        seeds.append(ev.world.terrain_seed)
+        grounds.append(Terrain.of(ev.world, Layout.of(ev.body)).height(x))
+        assert ev.world.terrain_draw == "fixed" and ev.fitness == cfg.fitness
+        ga.tell(list(range(len(asked))))
+    assert len(set(seeds)) == 4
+    assert all(np.ptp(g) > 0.5 for g in grounds)
+    assert not np.allclose(grounds[0], grounds[1]) and not np.allclose(grounds[1], grounds[2])

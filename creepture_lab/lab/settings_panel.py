@@ -94,6 +94,7 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("world.rough_amplitude", "roughness", "slider", 0.0, 4.0, 0.05),
         Control("world.rough_wavelength", "bump length", "slider", 1.0, 40.0, 0.5),
         Control("world.terrain_seed", "terrain seed", "number", 0, 2**31 - 1, 1),
+        Control("world.terrain_draw", "terrain per generation", "dropdown"),
     )),
 )
 

@@ -10,10 +10,13 @@ for s in 2 4 6; do
         --generations 60 --population 100 --seed 2014 --workers 2 --out docs/results/rough/$v
   done
 done
-# 2. Never-stall (pilot G), each best replayed to 300 s.
+# 2. Gaits evolved on the slope, for the robustness table (6 segments last, step 4).
+creepture-lab experiment --config docs/results/slope.yaml --segments 2 4 --runs 3 \
+    --generations 60 --population 100 --seed 2014 --workers 2 --out docs/results/slope
+# 3. Never-stall (pilot G), each best replayed to 300 s.
 creepture-lab experiment --config docs/results/never-stall.yaml --segments 2 3 4 5 6 8 \
     --runs 3 --generations 150 --population 100 --seed 2014 --workers 2 --seconds 120 300 \
     --out docs/results/never-stall
-# 3. Gaits evolved on the slope, for the robustness table.
-creepture-lab experiment --config docs/results/slope.yaml --segments 2 4 6 --runs 3 \
+# 4. The slope at 6 segments.
+creepture-lab experiment --config docs/results/slope.yaml --segments 6 --runs 3 \
     --generations 60 --population 100 --seed 2014 --workers 2 --out docs/results/slope

@@ -128,6 +128,39 @@ def pilot_table() -> str:
     return "\n".join(lines)
 
 
+NEAR_LIMIT = np.radians(10.0)  # a joint this close to its stop is "at the limit"
+
+
+def limit_swings(best: Path) -> tuple[float, int, int]:
+    """A best replayed to 300 s on its own config: d300 / d60, and how many of its joints
+    swing from limit to limit in the first minute (within NEAR_LIMIT of both stops for at
+    least 2 % of the ticks each)."""
+    saved = cl.load_genome(best)
+    config = saved.config.with_overrides({"fitness.seconds": 300.0, "fitness.windows": 1})
+    ev = cl.simulate([saved.genome], config, times=(60.0, 300.0), record=True)[0]
+    assert ev.joint_angles is not None
+    limit = np.radians(config.body.joint_limit)
+    first = ev.joint_angles[: round(60.0 / config.world.step)]
+    low = (first < -limit + NEAR_LIMIT).mean(axis=0)
+    high = (first > limit - NEAR_LIMIT).mean(axis=0)
+    both = int((np.minimum(low, high) >= 0.02).sum())
+    return ev.distances[300.0] / ev.distances[60.0], both, first.shape[1]
+
+
+def limits_table() -> str:
+    """Does a gait keep going when its joints swing limit to limit (the stop resets the
+    posture every cycle), and stall when one swings inside its range (and may drift)?"""
+    lines = ["| pilot | segments | run | d300 / d60 | joints reaching both limits in 0-60 s |",
+             "|---|---:|---:|---:|---:|"]
+    for name, (_, exp) in NEVER_STALL_PILOTS.items():
+        for s, paths in bests(exp).items():
+            for path in paths:
+                ratio, both, joints = limit_swings(path)
+                run = path.parent.name.split("-")[1]
+                lines.append(f"| {name} | {s} | {run} | {ratio:.2f} | {both} of {joints} |")
+    return "\n".join(lines)
+
+
 @functools.cache  # the feedback and robustness tables replay the same bests
 def replay_at(best: Path, seconds: float, **overrides: object) -> float:
     saved = cl.load_genome(best)
@@ -158,13 +191,17 @@ def on_terrains(best: Path, terrain: str = "") -> dict[str, float]:
 
 
 def rough_pilot_table() -> str:
-    lines = ["| feedback | runs | on its rough ground | on unseen rough ground | on flat |",
-             "|---|---:|---|---|---|"]
-    for form in ("none", "events", "joint-position", "joint-angle"):
-        paths = sorted((HERE / "pilots" / f"rough2-{form}").glob("segments-*/run-*/replay.json"))
+    """Round 2 (one rough ground, seed 0) and round 3 (a new one each generation); "its
+    rough ground" is the one its best was measured on."""
+    lines = ["| round | feedback | runs | on its rough ground | on unseen rough ground | on flat |",
+             "|---:|---|---:|---|---|---|"]
+    for rnd, form in [(2, f) for f in ("none", "events", "joint-position", "joint-angle")] + \
+            [(3, "none"), (3, "events")]:
+        paths = sorted((HERE / "pilots" / f"rough{rnd}-{form}").glob(
+            "segments-*/run-*/replay.json"))
         rows = [on_terrains(p.with_name("best.yaml")) for p in paths]
         if rows:
-            lines.append(f"| {form} | {len(rows)} | " + " | ".join(
+            lines.append(f"| {rnd} | {form} | {len(rows)} | " + " | ".join(
                 ", ".join(f"{r[t]:.1f}" for r in rows) for t in rows[0]) + " |")
     return "\n".join(lines)
 
@@ -272,6 +309,7 @@ def main() -> None:
     print(within_rerun(data) + "\n")
     print("## Never-stall pilots\n\n" + pilot_table() + "\n")
     print("## Never stalls\n\n" + stall_table("never-stall") + "\n")
+    print("## Joints at their limits\n\n" + limits_table() + "\n")
     print("## Feedback pilots on rough ground\n\n" + rough_pilot_table() + "\n")
     feedback, fdata = feedback_table()
     print("## Feedback on rough ground\n\n" + feedback + "\n")

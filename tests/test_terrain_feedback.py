@@ -157,29 +157,40 @@ def _history(path):
         return [{k: v for k, v in row.items() if k != "wall_seconds"} for row in csv.DictReader(f)]
 
 
-def test_random_window_is_the_same_for_1_and_2_workers_and_after_a_resume(tmp_path):
-    config = tmp_path / "random.yaml"
-    config.write_text("fitness: {window: random, min_seconds: 5.0, seconds: 15.0}\n")
-    args = ("evolve", "--config", config, "--segments", 2, "--population", 16, "--elites", 4,
-            "--seed", 9)
-    for name, workers, generations in (("one", 1, 5), ("two", 2, 5), ("cut", 2, 3)):
-        proc = run_cli(*args, "--generations", generations, "--workers", workers,
+def _one_two_and_resumed(tmp_path, config_text, population, elites, seed, generations):
+    """Evolve a config on 1 worker, on 2, and on 2 cut short and resumed on 1: the three
+    histories, which must be one (returned once), and the first run's best and the resumed
+    run's best."""
+    config = tmp_path / "config.yaml"
+    config.write_text(config_text)
+    args = ("evolve", "--config", config, "--segments", 2, "--population", population,
+            "--elites", elites, "--seed", seed)
+    for name, workers, gens in (("one", 1, generations), ("two", 2, generations),
+                                ("cut", 2, generations - 2)):
+        proc = run_cli(*args, "--generations", gens, "--workers", workers,
                        "--out", tmp_path / name)
         assert proc.returncode == 0, proc.stderr
-    proc = run_cli("evolve", "--resume", tmp_path / "cut", "--generations", 5, "--workers", 1)
+    proc = run_cli("evolve", "--resume", tmp_path / "cut", "--generations", generations,
+                   "--workers", 1)
     assert proc.returncode == 0, proc.stderr
     one = _history(tmp_path / "one")
     assert one == _history(tmp_path / "two") == _history(tmp_path / "cut")
-    # every member is evaluated every generation: the window changes
-    assert [int(r["evaluations"]) for r in one] == [16, 32, 48, 64, 80]
     best, cut = (SavedGenome.from_yaml((tmp_path / name / "best.yaml").read_text())
                  for name in ("one", "cut"))
     assert best.genome == cut.genome and best.result == cut.result
-    assert best.config.fitness == cut.config.fitness  # the same drawn window
-    saved = LabConfig.from_yaml((tmp_path / "one" / "config.yaml").read_text())
-    assert saved.fitness.window == "random"
+    # the same drawn window and ground
+    assert (best.config.fitness, best.config.world) == (cut.config.fitness, cut.config.world)
     replay = run_cli("replay", tmp_path / "one" / "best.yaml")
-    assert "(identical)" in replay.stdout  # the best's own window is in its file
+    assert "(identical)" in replay.stdout  # what the best was measured on is in its file
+    return one, best, LabConfig.from_yaml((tmp_path / "one" / "config.yaml").read_text())
+
+
+def test_random_window_is_the_same_for_1_and_2_workers_and_after_a_resume(tmp_path):
+    one, best, saved = _one_two_and_resumed(
+        tmp_path, "fitness: {window: random, min_seconds: 5.0, seconds: 15.0}\n", 16, 4, 9, 5)
+    # every member is evaluated every generation: the window changes
+    assert [int(r["evaluations"]) for r in one] == [16, 32, 48, 64, 80]
+    assert saved.fitness.window == "random" and best.config.fitness.window == "fixed"
 
 
 def test_random_windows_differ_between_generations():
@@ -202,25 +213,11 @@ def test_random_windows_differ_between_generations():
 
 
 def test_drawn_terrain_is_the_same_for_1_and_2_workers_and_after_a_resume(tmp_path):
-    config = tmp_path / "drawn.yaml"
-    config.write_text("world: {terrain: rough, terrain_draw: random}\n"
-                      "fitness: {seconds: 10.0}\n")
-    args = ("evolve", "--config", config, "--segments", 2, "--population", 12, "--elites", 3,
-            "--seed", 4)
-    for name, workers, generations in (("one", 1, 4), ("two", 2, 4), ("cut", 2, 2)):
-        proc = run_cli(*args, "--generations", generations, "--workers", workers,
-                       "--out", tmp_path / name)
-        assert proc.returncode == 0, proc.stderr
-    proc = run_cli("evolve", "--resume", tmp_path / "cut", "--generations", 4, "--workers", 1)
-    assert proc.returncode == 0, proc.stderr
-    one = _history(tmp_path / "one")
-    assert one == _history(tmp_path / "two") == _history(tmp_path / "cut")
+    one, best, saved = _one_two_and_resumed(
+        tmp_path, "world: {terrain: rough, terrain_draw: random}\nfitness: {seconds: 10.0}\n",
+        12, 3, 4, 4)
     assert [int(r["evaluations"]) for r in one] == [12, 24, 36, 48]  # elites re-evaluated
-    best = SavedGenome.from_yaml((tmp_path / "one" / "best.yaml").read_text())
     assert best.config.world.terrain_draw == "fixed" and best.config.world.terrain_seed != 0
-    replay = run_cli("replay", tmp_path / "one" / "best.yaml")
-    assert "(identical)" in replay.stdout  # replayed on the ground it was measured on
-    saved = LabConfig.from_yaml((tmp_path / "one" / "config.yaml").read_text())
     assert saved.world.terrain_draw == "random"
 
 

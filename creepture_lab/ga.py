@@ -154,7 +154,7 @@ class GeneticAlgorithm:
                 self._breed()
             self.evaluation_config = self._draw_generation()
             if self.evaluation_config is not self.config:
-                self.cached[:] = False  # last generation's window was another one
+                self.cached[:] = False  # last generation's window or ground was another one
             self._asked = np.flatnonzero(~self.cached)
         return [Genome(self.weights[i], self.states[i]) for i in self._asked]
 

@@ -125,8 +125,9 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
 
 
 def generation_rates(lab, seconds: float) -> list[float]:
-    """Evaluations/s of each generation that ran within the next ``seconds``, or until three
-    have (its own evaluations over its own time: no quantisation at the window's edges)."""
+    """Evaluations/s of each generation that ran within the next ``seconds``, waiting on past
+    them until at least three have (its own evaluations over its own time: no quantisation
+    at the window's edges)."""
     start = len(lab.engine.evolution.history)
     end = time.monotonic() + seconds
     wait_until(lambda: time.monotonic() >= end and

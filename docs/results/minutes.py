@@ -7,17 +7,26 @@ joint's mean angle and swing, and the CPGs' rhythm (upward zero crossings per se
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import numpy as np
 
 import creepture_lab as cl
 
 
-def minutes(path: str, seconds: float = 300.0) -> None:
+def recorded(path: str | Path, seconds: float = 300.0) -> tuple[cl.LabConfig, cl.Evaluation]:
+    """A best replayed on its own config to ``seconds``, every tick recorded, with its
+    distance at every whole minute; and the config it ran under."""
     saved = cl.load_genome(path)
     config = saved.config.with_overrides({"fitness.seconds": seconds, "fitness.windows": 1})
     ev = cl.simulate([saved.genome], config, times=tuple(np.arange(60.0, seconds + 1, 60.0)),
                      record=True)[0]
+    assert ev.joint_angles is not None and ev.outputs is not None
+    return config, ev
+
+
+def minutes(path: str, seconds: float = 300.0) -> None:
+    config, ev = recorded(path, seconds)
     assert ev.joint_angles is not None and ev.outputs is not None
     per = round(60.0 / config.world.step)
     print(f"{path}\n| minute | distance | mean angle per joint (°) | swing per joint (°) "

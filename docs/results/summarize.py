@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from minutes import recorded  # this folder's minutes.py
 
 import creepture_lab as cl
 
@@ -135,9 +136,7 @@ def limit_swings(best: Path) -> tuple[float, int, int]:
     """A best replayed to 300 s on its own config: d300 / d60, and how many of its joints
     swing from limit to limit in the first minute (within NEAR_LIMIT of both stops for at
     least 2 % of the ticks each)."""
-    saved = cl.load_genome(best)
-    config = saved.config.with_overrides({"fitness.seconds": 300.0, "fitness.windows": 1})
-    ev = cl.simulate([saved.genome], config, times=(60.0, 300.0), record=True)[0]
+    config, ev = recorded(best)
     assert ev.joint_angles is not None
     limit = np.radians(config.body.joint_limit)
     first = ev.joint_angles[: round(60.0 / config.world.step)]

@@ -10,10 +10,17 @@ cpg:                    # Table 1: Matsuoka CPG constants (one CPG per joint)
   ue: 1.0               # tonic input ue
   m1: 700.0             # output gain of y1: Output = -m1*y1 + m2*y2 (rad/s of motor speed)
   m2: 700.0             # output gain of y2
-  feedback: none        # none (the paper) or contact: ground contact of each joint's circle
-                        # feeds its CPG, +k into the extensor and -k into the flexor
-  feedback_gain: 0.1    # k, the contact feedback's gain (a lone CPG stops oscillating
-                        # under steady contact for k above about 0.3)
+  feedback: none        # beyond the paper, sensory feedback into each joint's CPG (+k f
+                        # into the extensor, -k f into the flexor): none (the paper),
+                        # contact (a level while the joint's circle touches the ground),
+                        # contact_events (decaying pulses at touch-down and lift-off),
+                        # joint_angle (the angle less its slow average), joint_position
+  feedback_gain: 0.1    # k, the feedback's gain (steady contact stops a lone CPG for k
+                        # above about 0.3)
+  feedback_gains: shared  # shared (every CPG k) or evolved (CPG i gets k * w_ii, its
+                        # genome's self-weight: +k, -k or none, chosen by evolution)
+  feedback_tau: 0.1     # tau_f (s): decay of a contact event's pulse, or the averaging
+                        # time of joint_angle's washout
 
 ga:                     # Table 2: the genetic algorithm
   population: 100       # individuals per generation
@@ -54,6 +61,16 @@ world:                  # the world it lives in
   position_iterations: 3  # Box2D's position iterations (pymunk: joint passes at the start)
   ground_friction: 1.0  # friction of the ground
   ground_half_length: 1500.0  # the ground spans x in +-this
+  terrain: flat         # the ground ahead of and behind the starting pad: flat, slope,
+                        # steps or rough (beyond the paper)
+  slope_angle: 5.0      # slope: its angle (degrees, + is uphill)
+  stair_height: 0.5     # steps: height of each step (+ is up)
+  stair_spacing: 10.0   # steps: run of each step
+  rough_amplitude: 1.0  # rough: height of its highest bump
+  rough_wavelength: 8.0  # rough: typical bump length
+  terrain_seed: 0       # rough: seed of its bumps
+  terrain_draw: fixed   # fixed (evolve on terrain_seed) or random (each generation draws
+                        # its terrain seed, the same for all its members)
 
 fitness:                # eq. 6: fitness = distance - gamma * energy / num
   seconds: 20.0         # evaluation window (simulated seconds)
@@ -62,3 +79,12 @@ fitness:                # eq. 6: fitness = distance - gamma * energy / num
   energy: drive         # drive (sum of |y2 - y1|, as the original) or mechanical (|torque*speed|*dt)
   windows: 1            # split the window in this many parts; fitness = parts x the worst
                         # part's eq. 6, so a gait that stalls scores low (1: the paper)
+  window: fixed         # fixed (the paper) or random: each generation draws its window
+                        # in [min_seconds, seconds], the same for all its members
+  min_seconds: 20.0     # the shortest random window (s)
+  scale: 1.0            # factor on the fitness (a random window's generation sets it to
+                        # seconds / its window, so generations compare)
+  measure: eq6          # eq6 (the paper's), or a measure registered with
+                        # creepture_lab.register_fitness
+  plugin: ""            # module that registers that measure, imported wherever it is
+                        # evaluated (workers and cluster too); empty: none

@@ -19,6 +19,10 @@ reflexes do in Taga's and Kimura's models. The forms:
   washout, so it pulls against a slow drift of the joint too. A creature resting in its
   starting pose (every theta_i = 0) gets nothing; one held bent gets a steady bias.
 
+With ``feedback_gains: evolved`` CPG i's gain is k w_ii instead of k: the genome's self-weight,
+which eqs. 3-4 leave out of the coupling, is crossed and mutated like every weight, so
+evolution chooses per CPG an excitatory (+k), inhibitory (-k) or absent (0) reflex.
+
 References: G. Taga, Y. Yamaguchi, H. Shimizu (1991), "Self-organized control of bipedal
 locomotion by neural oscillators in unpredictable environment", Biol. Cybern. 65; H. Kimura,
 Y. Fukuoka, A. H. Cohen (2007), "Adaptive dynamic walking of a quadruped robot on natural
@@ -39,8 +43,15 @@ FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_position")
 class Feedback:
     """The feedback signal of a batch of CPG networks, tick by tick."""
 
-    def __init__(self, cpg: CPGConfig, dt: float, batch: int, num: int) -> None:
-        self.form, self.gain = cpg.feedback, cpg.feedback_gain
+    def __init__(self, cpg: CPGConfig, dt: float, weights: np.ndarray) -> None:
+        """``weights`` (batch, num, num): the creatures' w_ij, whose diagonal scales each
+        CPG's gain when ``cpg.feedback_gains`` is ``evolved``."""
+        batch, num, _ = weights.shape
+        self.form = cpg.feedback
+        self.gain: float | np.ndarray = cpg.feedback_gain
+        if cpg.feedback_gains == "evolved":
+            self.gain = cpg.feedback_gain * np.diagonal(weights, axis1=1, axis2=2).astype(
+                np.float64)
         self._decay = math.exp(-dt / cpg.feedback_tau)
         self._out = np.zeros((2, batch, num))
         self._memory: np.ndarray | None = None  # last contacts, or the angles' slow average

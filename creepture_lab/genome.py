@@ -25,7 +25,8 @@ RESULT_KEYS = ("fitness", "distance", "energy", "generation", "seed")
 
 @dataclass(eq=False)
 class Genome:
-    """``weights`` w_ij (num x num, in {-1, 0, 1}, diagonal unused) and ``initial_state``
+    """``weights`` w_ij (num x num, in {-1, 0, 1}; the diagonal is not a coupling, and only
+    scales feedback with ``cpg.feedback_gains: evolved``) and ``initial_state``
     (num x 4: u1(0), v1(0), u2(0), v2(0) of each CPG, in [-1, 1]); num = 2 * segments."""
 
     weights: np.ndarray

@@ -131,8 +131,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     world = physics.build(config, n)
     measures = _Measures(world.layout, physics.Terrain.of(config.world, world.layout),
                          fit.distance)
-    cpg = CPGBatch(np.stack([g.weights for g in genomes]),
-                   np.stack([g.initial_state for g in genomes]), config.cpg, dt)
+    weights = np.stack([g.weights for g in genomes])
+    cpg = CPGBatch(weights, np.stack([g.initial_state for g in genomes]), config.cpg, dt)
     world.step()  # the pre-step, motors at rest
     state = world.state()
     x0 = measures.x(state)
@@ -152,8 +152,7 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         frames[0] = state[..., :3]
         contacts[0] = measures.contacts(state)
         angles[0] = measures.joint_angles(state)
-    feedback = Feedback(config.cpg, dt, n, config.num) if config.cpg.feedback != "none" \
-        else None
+    feedback = Feedback(config.cpg, dt, weights) if config.cpg.feedback != "none" else None
     every_tick = keep or feedback is not None or mechanical
 
     for tick in range(1, total + 1):

@@ -1,7 +1,9 @@
+import dataclasses
 import math
 from importlib import resources
 
 import pytest
+import yaml
 
 from creepture_lab.config import PRESETS, LabConfig, field_info, load_config
 from creepture_lab.errors import ConfigError
@@ -32,7 +34,13 @@ def test_yaml_round_trip_is_exact():
 def test_shipped_example_config_is_the_defaults_and_annotated():
     text = resources.files("creepture_lab").joinpath("example_config.yaml").read_text()
     assert LabConfig.from_yaml(text) == LabConfig()
-    assert text.count("#") > 20  # every key explained
+    data = yaml.safe_load(text)
+    for section in dataclasses.fields(LabConfig):
+        keys = [f.name for f in dataclasses.fields(getattr(LabConfig(), section.name))]
+        assert list(data[section.name]) == keys  # every key, in the dataclass's order
+    for line in text.splitlines():
+        if line.startswith("  ") and not line.lstrip().startswith("#"):
+            assert "#" in line, line  # and explained
 
 
 def test_partial_config_keeps_other_defaults():

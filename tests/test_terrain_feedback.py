@@ -91,7 +91,7 @@ def _lone_cpg(form: str, gain: float, contacts: float, angle: float) -> float:
     cfg = LabConfig().with_overrides({"cpg.feedback": form, "cpg.feedback_gain": gain})
     net = CPGBatch(np.zeros((1, 2, 2)), np.array([[[0.5, 0, -0.2, 0.1], [0.1, 0.2, 0.3, -0.4]]]),
                    cfg.cpg, DT)
-    feedback = Feedback(cfg.cpg, DT, 1, 2) if form != "none" else None
+    feedback = Feedback(cfg.cpg, DT, np.zeros((1, 2, 2))) if form != "none" else None
     c, a = np.full((1, 2), contacts), np.full((1, 2), angle)
     out = np.empty(60 * 40)
     for k in range(len(out)):
@@ -150,6 +150,36 @@ def test_feedback_forms_change_a_gait_and_zero_gain_changes_nothing():
                                                  "cpg.feedback_gain": 1.0}))
         assert [r.fitness for r in zero] == plain
         assert [r.fitness for r in fed] != plain and all(r.valid for r in fed)
+
+
+def _with_diagonal(genome: Genome, diagonal) -> Genome:
+    weights = genome.weights.copy()
+    np.fill_diagonal(weights, diagonal)
+    return Genome(weights, genome.initial_state)
+
+
+def test_evolved_feedback_gains_are_the_genomes_self_weights_times_k():
+    """``feedback_gains: evolved``: CPG i's gain is k w_ii, so a diagonal of zeros is no
+    feedback, of ones the shared gain k, of minus ones -k, and a mixed diagonal gives each
+    CPG its own (checked against the same creatures in one batch and alone)."""
+    base = genomes(3, segments=2, seed=5)
+    cfg = LabConfig().with_overrides({"body.segments": 2, "cpg.feedback": "contact_events",
+                                      "cpg.feedback_gain": 0.5})
+    evolved = cfg.with_value("cpg.feedback_gains", "evolved")
+
+    def fitness(pool, config):
+        return [r.fitness for r in simulate(pool, config)]
+
+    plain = fitness(base, cfg.with_value("cpg.feedback", "none"))
+    assert fitness([_with_diagonal(g, 0) for g in base], evolved) == plain
+    assert fitness([_with_diagonal(g, 1) for g in base], evolved) == fitness(base, cfg)
+    assert fitness([_with_diagonal(g, -1) for g in base], evolved) == \
+        fitness(base, cfg.with_value("cpg.feedback_gain", -0.5))
+    mixed = [_with_diagonal(g, d) for g, d in zip(base, ([1, 0, 0, -1], [0, 1, 1, 0],
+                                                        [-1, -1, 1, 1]))]
+    together = fitness(mixed, evolved)
+    assert together == [fitness([g], evolved)[0] for g in mixed]
+    assert len(set(together) | set(plain)) == 6  # each mixed diagonal is a gait of its own
 
 
 def _history(path):

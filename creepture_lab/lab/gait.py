@@ -40,7 +40,8 @@ def angles(joint_angles: np.ndarray, dt: float) -> tuple[np.ndarray, list[np.nda
 def network_svg(genome: Genome, width: int = 340) -> str:
     """The CPG network: joints as nodes along the body (tail left, left/right joints of each
     segment above/below), an arrow from j to i for each weight w_ij = +1 (excitatory, green)
-    or -1 (inhibitory, red); the diagonal is unused."""
+    or -1 (inhibitory, red); the diagonal (the feedback gains' signs with
+    ``cpg.feedback_gains: evolved``) is not drawn."""
     num = genome.num
     segments = num // 2
     height = 150

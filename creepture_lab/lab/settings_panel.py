@@ -73,6 +73,7 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("cpg.feedback", "feedback", "dropdown"),
         Control("cpg.feedback_gain", "feedback gain", "slider", -5.0, 5.0, 0.05),
         Control("cpg.feedback_tau", "feedback tau (s)", "slider", 0.01, 5.0, 0.01),
+        Control("cpg.feedback_gains", "feedback per CPG", "dropdown"),
         Control("fitness.windows", "fitness windows", "number", 1, 12, 1),
         Control("fitness.window", "window kind", "dropdown"),
         Control("fitness.min_seconds", "shortest random window (s)", "slider", 1.0, 300.0,

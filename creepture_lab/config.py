@@ -62,10 +62,11 @@ class CPGConfig:
                             "touch-down and lift-off), joint_angle (a stretch reflex with a "
                             "washout), joint_position (one without)")
     feedback_gain: float = _num(0.1, -10.0, 10.0, "gain k of the feedback")
-    feedback_gains: str = _choice("shared", ("shared", "evolved"),
+    feedback_gains: str = _choice("shared", ("shared", "evolved", "evolved_from_zero"),
                                   "shared: every CPG's feedback has gain k; evolved: CPG i's "
                                   "has k * w_ii, its genome's otherwise unused self-weight, "
-                                  "so evolution turns feedback on (+-k) or off per CPG")
+                                  "so evolution turns feedback on (+-k) or off per CPG; "
+                                  "evolved_from_zero: the same, every w_ii 0 at the start")
     feedback_tau: float = _num(0.1, 0.0, 10.0, "decay time of a contact event's pulse (s)",
                                lo_open=True)
 

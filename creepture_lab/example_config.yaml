@@ -17,8 +17,9 @@ cpg:                    # Table 1: Matsuoka CPG constants (one CPG per joint)
                         # joint_angle (the angle less its slow average), joint_position
   feedback_gain: 0.1    # k, the feedback's gain (steady contact stops a lone CPG for k
                         # above about 0.3)
-  feedback_gains: shared  # shared (every CPG k) or evolved (CPG i gets k * w_ii, its
-                        # genome's self-weight: +k, -k or none, chosen by evolution)
+  feedback_gains: shared  # shared (every CPG k), evolved (CPG i gets k * w_ii, its
+                        # genome's self-weight: +k, -k or none, chosen by evolution) or
+                        # evolved_from_zero (the same, every w_ii 0 at the start)
   feedback_tau: 0.1     # tau_f (s): decay of a contact event's pulse, or the averaging
                         # time of joint_angle's washout
 

@@ -21,7 +21,9 @@ reflexes do in Taga's and Kimura's models. The forms:
 
 With ``feedback_gains: evolved`` CPG i's gain is k w_ii instead of k: the genome's self-weight,
 which eqs. 3-4 leave out of the coupling, is crossed and mutated like every weight, so
-evolution chooses per CPG an excitatory (+k), inhibitory (-k) or absent (0) reflex.
+evolution chooses per CPG an excitatory (+k), inhibitory (-k) or absent (0) reflex;
+``evolved_from_zero`` starts every w_ii at 0 (the GA's first population), so a reflex appears
+only where a mutation that brings it is selected.
 
 References: G. Taga, Y. Yamaguchi, H. Shimizu (1991), "Self-organized control of bipedal
 locomotion by neural oscillators in unpredictable environment", Biol. Cybern. 65; H. Kimura,
@@ -49,7 +51,7 @@ class Feedback:
         batch, num, _ = weights.shape
         self.form = cpg.feedback
         self.gain: float | np.ndarray = cpg.feedback_gain
-        if cpg.feedback_gains == "evolved":
+        if cpg.feedback_gains != "shared":
             self.gain = cpg.feedback_gain * np.diagonal(weights, axis1=1, axis2=2).astype(
                 np.float64)
         self._decay = math.exp(-dt / cpg.feedback_tau)

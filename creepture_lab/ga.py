@@ -207,9 +207,19 @@ class GeneticAlgorithm:
         steps = max(1, round(1.0 / grid))
         return self.rng.integers(1 - steps, steps, size=shape) / steps
 
+    def _random_weights(self, size: int, dtype: type = np.int8) -> np.ndarray:
+        """Weights uniform over {-1, 0, 1}, (size, num, num); with ``cpg.feedback_gains:
+        evolved_from_zero`` the self-weights (the feedback gains' signs) start at 0 (drawn
+        and then cleared, so the random stream is the one without feedback)."""
+        num = self.config.num
+        weights = self.rng.integers(-1, 2, size=(size, num, num), dtype=dtype)
+        if self.config.cpg.feedback_gains == "evolved_from_zero":
+            weights[:, np.arange(num), np.arange(num)] = 0
+        return weights
+
     def _random_population(self) -> None:
         size, num = self.config.ga.population, self.config.num
-        self.weights = self.rng.integers(-1, 2, size=(size, num, num), dtype=np.int8)
+        self.weights = self._random_weights(size)
         self.states = self._random_states((size, num, 4))
         self.fitness = np.full(size, -np.inf)
         self.extras = [None] * size
@@ -246,7 +256,8 @@ class GeneticAlgorithm:
         base[:keep, :nw] = self.weights[elites:elites + keep].reshape(keep, nw)
         base[:keep, nw:] = self.states[elites:elites + keep].reshape(keep, 4 * num)
         fresh = children - keep
-        base[keep:, :nw] = rng.integers(-1, 2, size=(fresh, nw))
+        # int64 draws, as ever: numpy's bounded integers use the stream per dtype
+        base[keep:, :nw] = self._random_weights(fresh, np.int64).reshape(fresh, nw)
         base[keep:, nw:] = self._random_states((fresh, 4 * num))
 
         partners = rng.integers(0, min(elites, old), size=children)

@@ -10,6 +10,7 @@ from conftest import run_cli
 from creepture_lab.config import LabConfig
 from creepture_lab.cpg import CPGBatch
 from creepture_lab.feedback import Feedback
+from creepture_lab.ga import GeneticAlgorithm
 from creepture_lab.genome import Genome, SavedGenome
 from creepture_lab.physics import Layout, Terrain
 from creepture_lab.simulation import simulate
@@ -180,6 +181,31 @@ def test_evolved_feedback_gains_are_the_genomes_self_weights_times_k():
     together = fitness(mixed, evolved)
     assert together == [fitness([g], evolved)[0] for g in mixed]
     assert len(set(together) | set(plain)) == 6  # each mixed diagonal is a gait of its own
+
+
+def test_feedback_evolved_from_zero_starts_as_the_run_without_feedback_then_grows_some():
+    """The first population is the one without feedback (same draws, self-weights cleared),
+    so its fitness is the same; mutation then switches feedback on in some CPGs."""
+    cfg = LabConfig().with_overrides({"body.segments": 2, "fitness.seconds": 5.0,
+                                      "ga.population": 16, "ga.elites": 4,
+                                      "ga.mutation_rate": 0.2, "ga.seed": 7,
+                                      "cpg.feedback": "contact_events",
+                                      "cpg.feedback_gain": 0.5})
+    grown = GeneticAlgorithm(cfg.with_value("cpg.feedback_gains", "evolved_from_zero"))
+    plain = GeneticAlgorithm(cfg.with_value("cpg.feedback", "none"))
+    first = grown.ask()
+    assert all((np.diag(g.weights) == 0).all() for g in first)
+    others = plain.ask()
+    off = ~np.eye(4, dtype=bool)
+    assert all((g.weights[off] == h.weights[off]).all() for g, h in zip(first, others))
+    fitness = [r.fitness for r in simulate(first, grown.config)]
+    assert fitness == [r.fitness for r in simulate(others, plain.config)]
+    grown.tell(fitness)
+    for _ in range(3):
+        genomes = grown.ask()
+        grown.tell([r.fitness for r in simulate(genomes, grown.config)])
+    switched_on = (np.diagonal(grown.weights, axis1=1, axis2=2) != 0).any(axis=1)
+    assert 0 < switched_on.sum() < len(switched_on)
 
 
 def _history(path):

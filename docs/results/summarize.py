@@ -189,19 +189,33 @@ def on_terrains(best: Path, terrain: str = "") -> dict[str, float]:
             "flat": replay_at(best, 60.0, **{"world.terrain": "flat"})}
 
 
+def reflexes(best: Path) -> int:
+    """How many of a best's CPGs get feedback: all with a shared gain, those with a nonzero
+    self-weight w_ii when the gain is evolved."""
+    saved = cl.load_genome(best)
+    if saved.config.cpg.feedback == "none":
+        return 0
+    if saved.config.cpg.feedback_gains == "shared":
+        return saved.genome.num
+    return int(np.count_nonzero(np.diag(saved.genome.weights)))
+
+
 def rough_pilot_table() -> str:
-    """Round 2 (one rough ground, seed 0) and round 3 (a new one each generation); "its
-    rough ground" is the one its best was measured on."""
-    lines = ["| round | feedback | runs | on its rough ground | on unseen rough ground | on flat |",
-             "|---:|---|---:|---|---|---|"]
+    """Round 2 (one rough ground, seed 0), round 3 (a new one each generation) and round 4
+    (round 2's events with the gain evolved per CPG, from a random start and from zero);
+    "its rough ground" is the one its best was measured on."""
+    lines = ["| round | feedback | runs | on its rough ground | on unseen rough ground | on flat "
+             "| CPGs with a reflex |", "|---:|---|---:|---|---|---|---|"]
     for rnd, form in [(2, f) for f in ("none", "events", "joint-position", "joint-angle")] + \
-            [(3, "none"), (3, "events")]:
-        paths = sorted((HERE / "pilots" / f"rough{rnd}-{form}").glob(
-            "segments-*/run-*/replay.json"))
-        rows = [on_terrains(p.with_name("best.yaml")) for p in paths]
+            [(3, "none"), (3, "events"), (4, "events-evolved"), (4, "events-from-zero")]:
+        paths = [p.with_name("best.yaml") for p in sorted(
+            (HERE / "pilots" / f"rough{rnd}-{form}").glob("segments-*/run-*/replay.json"))]
+        rows = [on_terrains(p) for p in paths]
         if rows:
+            num = cl.load_genome(paths[0]).genome.num
             lines.append(f"| {rnd} | {form} | {len(rows)} | " + " | ".join(
-                ", ".join(f"{r[t]:.1f}" for r in rows) for t in rows[0]) + " |")
+                ", ".join(f"{r[t]:.1f}" for r in rows) for t in rows[0]) + " | " +
+                ", ".join(f"{reflexes(p)} of {num}" for p in paths) + " |")
     return "\n".join(lines)
 
 

@@ -1,6 +1,7 @@
 """Issue 10's pieces: terrains in both engines, feedback forms, the random fitness window."""
 
 import csv
+import re
 from pathlib import Path
 
 import numpy as np
@@ -206,6 +207,25 @@ def test_feedback_evolved_from_zero_starts_as_the_run_without_feedback_then_grow
         grown.tell([r.fitness for r in simulate(genomes, grown.config)])
     switched_on = (np.diagonal(grown.weights, axis1=1, axis2=2) != 0).any(axis=1)
     assert 0 < switched_on.sum() < len(switched_on)
+
+
+def test_the_gait_panels_network_rings_the_cpgs_with_an_evolved_reflex():
+    from creepture_lab.lab.gait import network_svg, reflex_signs
+
+    genome = _with_diagonal(genomes(1, segments=2)[0], [1, 0, -1, 0])
+    cfg = LabConfig().with_overrides({"cpg.feedback": "contact_events",
+                                      "cpg.feedback_gains": "evolved"})
+    signs = reflex_signs(genome, cfg.cpg)
+    assert signs is not None and signs.tolist() == [1, 0, -1, 0]
+    svg = network_svg(genome, reflexes=signs)
+    rings = re.findall(r'<circle class="reflex" [^>]*stroke="(#[0-9a-f]+)"', svg)
+    assert rings == ["#2f9e44", "#e03131"] and "reflex (2 of 4)" in svg
+    flipped = reflex_signs(genome, cfg.with_value("cpg.feedback_gain", -0.5).cpg)
+    assert flipped is not None and flipped.tolist() == [-1, 0, 1, 0]  # k's sign too
+    for shared in (cfg.with_value("cpg.feedback_gains", "shared"),
+                   cfg.with_value("cpg.feedback", "none")):
+        assert reflex_signs(genome, shared.cpg) is None
+    assert 'class="reflex"' not in network_svg(genome)
 
 
 def _history(path):

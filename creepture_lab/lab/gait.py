@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from .. import Genome
+from ..config import CPGConfig
 
 POINTS = 400  # samples per chart line: enough to read, cheap to send
 
@@ -37,11 +38,18 @@ def angles(joint_angles: np.ndarray, dt: float) -> tuple[np.ndarray, list[np.nda
     return idx * dt, [np.degrees(joint_angles[idx, j]) for j in range(joint_angles.shape[1])]
 
 
-def network_svg(genome: Genome, width: int = 340) -> str:
+def reflex_signs(genome: Genome, cpg: CPGConfig) -> np.ndarray | None:
+    """Each CPG's feedback sign (+1, -1, 0) when its gain is evolved (k w_ii), else None."""
+    if cpg.feedback == "none" or cpg.feedback_gains == "shared":
+        return None
+    return np.sign(np.diag(genome.weights) * cpg.feedback_gain).astype(int)
+
+
+def network_svg(genome: Genome, width: int = 340, reflexes: np.ndarray | None = None) -> str:
     """The CPG network: joints as nodes along the body (tail left, left/right joints of each
     segment above/below), an arrow from j to i for each weight w_ij = +1 (excitatory, green)
-    or -1 (inhibitory, red); the diagonal (the feedback gains' signs with
-    ``cpg.feedback_gains: evolved``) is not drawn."""
+    or -1 (inhibitory, red). ``reflexes`` (from :func:`reflex_signs`) rings each CPG whose
+    feedback gain k w_ii is positive (green) or negative (red)."""
     num = genome.num
     segments = num // 2
     height = 150
@@ -74,6 +82,10 @@ def network_svg(genome: Genome, width: int = 340) -> str:
                          f'fill="none" stroke="{colour}" stroke-width="1.2" opacity="0.75" '
                          f'marker-end="url(#a{kind})"/>')
     for i, (x, y) in pos.items():
+        if reflexes is not None and reflexes[i]:
+            ring = "#2f9e44" if reflexes[i] > 0 else "#e03131"
+            parts.append(f'<circle class="reflex" cx="{x:.1f}" cy="{y:.1f}" r="11" '
+                         f'fill="none" stroke="{ring}" stroke-width="2"/>')
         parts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="8" fill="#3b3b46"/>'
                      f'<text x="{x:.1f}" y="{y + 3.5:.1f}" fill="white" '
                      f'text-anchor="middle">{i}</text>')
@@ -83,5 +95,9 @@ def network_svg(genome: Genome, width: int = 340) -> str:
                  f'<text x="4" y="12" fill="#2f9e44">{html.escape("→ +1")}</text>'
                  f'<text x="40" y="12" fill="#e03131">{html.escape("→ -1")}</text>'
                  '<text x="76" y="12" fill="#666">joints 2k: left, 2k+1: right</text>')
+    if reflexes is not None:
+        on = int(np.count_nonzero(reflexes))
+        parts.append(f'<text x="{width - 4}" y="12" fill="#666" text-anchor="end">'
+                     f'ringed: reflex ({on} of {num})</text>')
     parts.append("</svg>")
     return "".join(parts)

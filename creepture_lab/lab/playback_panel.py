@@ -227,7 +227,8 @@ class PlaybackPanel:
             self._place_cameras(rec)
             self._charts_for = None
             self._show_info(rec)
-            self.network.content = gait.network_svg(rec.genome)
+            self.network.content = gait.network_svg(
+                rec.genome, reflexes=gait.reflex_signs(rec.genome, rec.config.cpg))
             for callback in self.on_recording:
                 callback(rec)
         except Exception:  # never let playback take the page down

@@ -10,7 +10,8 @@ Layout under the output directory:
                           counts so far: a later command adds segment counts or runs, but
                           one with another seed or config is refused (its runs would not
                           belong in the same table)
-    runs.csv              one row per finished run (seed, distances, fitness), all segments
+    runs.csv              one row per finished run (seed, distances, fitness), all segments,
+                          rewritten as each run finishes (so a stopped experiment has them)
     table3.csv, table3.md, table3.png   the means and spreads beside the paper's Table 3
 """
 
@@ -69,8 +70,12 @@ def run_experiment(config: LabConfig, segments: Sequence[int], runs: int, seed: 
     rows = []
     for s in segments:
         for r in range(1, runs + 1):
-            rows.append(_one_run(config, s, r, run_seed(seed, s, r), evaluator,
-                                 out / f"segments-{s}" / f"run-{r}", log, times))
+            path = out / f"segments-{s}" / f"run-{r}"
+            fresh = not (path / "replay.json").exists()
+            rows.append(_one_run(config, s, r, run_seed(seed, s, r), evaluator, path, log,
+                                 times))
+            if fresh:  # an experiment stopped later still has the tables of what finished
+                write_tables(_finished_rows(out), out)
     write_tables(_finished_rows(out), out)
     return rows
 

@@ -1,11 +1,16 @@
 """The paper's experiment at a tiny size: table structure, replay agreement, resume."""
 
 import csv
+import io
 import json
 
+import pytest
 from conftest import run_cli
 
-from creepture_lab.experiment import PAPER_TABLE3, run_seed
+from creepture_lab.config import LabConfig
+from creepture_lab.errors import RunError
+from creepture_lab.evaluation import LocalEvaluator
+from creepture_lab.experiment import PAPER_TABLE3, run_experiment, run_seed
 
 ARGS = ["experiment", "--segments", "2", "--runs", "1", "--generations", "3",
         "--population", "10", "--elites", "3", "--seed", "9", "--workers", "1"]
@@ -69,3 +74,22 @@ def test_an_experiment_grows_by_segment_counts_and_refuses_another_config(tmp_pa
         assert refused.stderr.strip().splitlines() == \
             [f"error: {out} holds an experiment with {says}; give a new --out"]
     assert (out / "runs.csv").read_text() == before
+
+
+class StopsAtThreeSegments(LocalEvaluator):
+    """Fails the first evaluation of a 3-segment genome, as a stopped experiment would."""
+
+    def evaluate(self, genomes, config, progress=None):
+        if config.body.segments == 3:
+            raise RunError("stopped")
+        return super().evaluate(genomes, config, progress)
+
+
+def test_an_experiment_stopped_part_way_has_the_tables_of_the_runs_that_finished(tmp_path):
+    config = LabConfig().with_overrides({"ga.generations": 2, "ga.population": 8,
+                                         "ga.elites": 2})
+    with pytest.raises(RunError):
+        run_experiment(config, [2, 3], 1, 9, StopsAtThreeSegments(), tmp_path, io.StringIO())
+    with open(tmp_path / "runs.csv") as f:
+        assert [(r["segments"], r["run"]) for r in csv.DictReader(f)] == [("2", "1")]
+    assert "| 2 | 1 |" in (tmp_path / "table3.md").read_text()

@@ -5,13 +5,13 @@ from __future__ import annotations
 
 import csv
 import os
+import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, free_port, run_cli
+from conftest import ROOT, free_port, run_cli, wait_until
 
 pytest.importorskip("distributed")
 DASK = str(Path(sys.executable).parent / "dask")
@@ -19,6 +19,11 @@ RUN = ["--segments", "2", "--population", "30", "--elites", "8", "--generations"
        "--seed", "5"]
 
 
+
+
+def _listening(port: int) -> bool:
+    with socket.socket() as s:
+        return s.connect_ex(("127.0.0.1", port)) == 0
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +34,7 @@ def scheduler(tmp_path_factory):
                                "--no-dashboard"], cwd=ROOT, stdout=subprocess.DEVNULL,
                               stderr=open(log / "scheduler.log", "w"))]
     address = f"tcp://127.0.0.1:{port}"
-    time.sleep(2)
+    wait_until(lambda: _listening(port), 60, 0.1, "the scheduler to listen")
     for k in range(2):
         procs.append(subprocess.Popen(
             [DASK, "worker", address, "--nthreads", "1", "--nworkers", "1", "--no-dashboard",

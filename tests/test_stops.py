@@ -127,7 +127,8 @@ def test_experiment_and_bench_stop_on_signals(tmp_path):
     assert resumable(run) >= 2
     proc, err = start(tmp_path, "bench", "--segments", "2", "--population", "40",
                       "--repeats", "20", "--workers", "2")
-    time.sleep(4)  # inside the timed repeats
+    wait_until(lambda: "repeat 1/20" in err.read_text(), 120, 0.1,
+               "the first timed repeat")  # stopped inside the timed repeats
     assert "nothing to resume" in stop_and_check(proc, err, signal.SIGHUP)
 
 

@@ -8,8 +8,7 @@ import math
 
 import numpy as np
 
-from .. import Genome
-from ..config import CPGConfig
+from .. import CPGConfig, Genome
 
 POINTS = 400  # samples per chart line: enough to read, cheap to send
 

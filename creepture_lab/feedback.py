@@ -47,7 +47,7 @@ class Feedback:
 
     def __init__(self, cpg: CPGConfig, dt: float, weights: np.ndarray) -> None:
         """``weights`` (batch, num, num): the creatures' w_ij, whose diagonal scales each
-        CPG's gain when ``cpg.feedback_gains`` is ``evolved``."""
+        CPG's gain unless ``cpg.feedback_gains`` is ``shared``."""
         batch, num, _ = weights.shape
         self.form = cpg.feedback
         self.gain: float | np.ndarray = cpg.feedback_gain

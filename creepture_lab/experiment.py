@@ -67,7 +67,7 @@ def run_experiment(config: LabConfig, segments: Sequence[int], runs: int, seed: 
     write_atomic(out / "experiment.json", json.dumps(
         {"segments": sorted({*earlier, *segments}), "runs": runs, "seed": seed,
          "config": config.to_dict()}, indent=2))
-    rows = []
+    rows, fresh = [], False
     for s in segments:
         for r in range(1, runs + 1):
             path = out / f"segments-{s}" / f"run-{r}"
@@ -76,7 +76,8 @@ def run_experiment(config: LabConfig, segments: Sequence[int], runs: int, seed: 
                                  times))
             if fresh:  # an experiment stopped later still has the tables of what finished
                 write_tables(_finished_rows(out), out)
-    write_tables(_finished_rows(out), out)
+    if not fresh:  # (else the last run has just written them)
+        write_tables(_finished_rows(out), out)
     return rows
 
 

@@ -56,11 +56,12 @@ class CPGConfig:
     m1: float = _num(700.0, 0.0, 10_000.0, "output gain m1 of the extensor y1 (eq. 5)")
     m2: float = _num(700.0, 0.0, 10_000.0, "output gain m2 of the flexor y2 (eq. 5)")
     feedback: str = _choice("none", ("none", "contact", "contact_events", "joint_angle",
-                                     "joint_position"),
+                                     "joint_position", "contact_reset"),
                             "sensory feedback into the CPGs (beyond the paper): contact (a "
                             "level while a foot touches), contact_events (decaying pulses at "
                             "touch-down and lift-off), joint_angle (a stretch reflex with a "
-                            "washout), joint_position (one without)")
+                            "washout), joint_position (one without), contact_reset (a "
+                            "touch-down resets the CPG's phase)")
     feedback_gain: float = _num(0.1, -10.0, 10.0, "gain k of the feedback")
     feedback_gains: str = _choice("shared", ("shared", "evolved", "evolved_from_zero"),
                                   "shared: every CPG's feedback has gain k; evolved: CPG i's "
@@ -257,6 +258,10 @@ class LabConfig:
         if min(cpg.tau, cpg.tau_prime) < 2 * world.step:
             raise ConfigError(f"cpg.tau and cpg.tau_prime must be at least 2 * world.step = "
                               f"{2 * world.step:g} for Euler integration to stay stable")
+        if cpg.feedback == "contact_reset" and abs(cpg.feedback_gain) > 1.0:
+            raise ConfigError(f"cpg.feedback_gain must be in [-1, 1] for contact_reset (the "
+                              f"fraction of the way to the reset state); got "
+                              f"{cpg.feedback_gain!r}")
         if fit.seconds < world.step:
             raise ConfigError(f"fitness.seconds must be at least world.step = {world.step:g}")
         if not fit.measure:

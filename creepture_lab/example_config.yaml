@@ -15,8 +15,10 @@ cpg:                    # Table 1: Matsuoka CPG constants (one CPG per joint)
                         # contact (a level while the joint's circle touches the ground),
                         # contact_events (decaying pulses at touch-down and lift-off),
                         # joint_angle (the angle less its slow average), joint_position
+                        # (the angle), contact_reset (a touch-down moves the CPG's state
+                        # k of the way to its genome's start: a phase reset)
   feedback_gain: 0.1    # k, the feedback's gain (steady contact stops a lone CPG for k
-                        # above about 0.3)
+                        # above about 0.3; |k| <= 1 for contact_reset)
   feedback_gains: shared  # shared (every CPG k), evolved (CPG i gets k * w_ii, its
                         # genome's self-weight: +k, -k or none, chosen by evolution) or
                         # evolved_from_zero (the same, every w_ii 0 at the start)

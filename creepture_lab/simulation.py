@@ -152,7 +152,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         frames[0] = state[..., :3]
         contacts[0] = measures.contacts(state)
         angles[0] = measures.joint_angles(state)
-    feedback = Feedback(config.cpg, dt, weights) if config.cpg.feedback != "none" else None
+    feedback = (Feedback(config.cpg, dt, weights, cpg.state) if config.cpg.feedback != "none"
+                else None)
     every_tick = keep or feedback is not None or mechanical
 
     for tick in range(1, total + 1):

@@ -10,6 +10,7 @@ from conftest import run_cli
 
 from creepture_lab.config import LabConfig
 from creepture_lab.cpg import CPGBatch
+from creepture_lab.errors import ConfigError
 from creepture_lab.feedback import Feedback
 from creepture_lab.ga import GeneticAlgorithm
 from creepture_lab.genome import Genome, SavedGenome
@@ -93,7 +94,7 @@ def _lone_cpg(form: str, gain: float, contacts: float, angle: float) -> float:
     cfg = LabConfig().with_overrides({"cpg.feedback": form, "cpg.feedback_gain": gain})
     net = CPGBatch(np.zeros((1, 2, 2)), np.array([[[0.5, 0, -0.2, 0.1], [0.1, 0.2, 0.3, -0.4]]]),
                    cfg.cpg, DT)
-    feedback = Feedback(cfg.cpg, DT, np.zeros((1, 2, 2))) if form != "none" else None
+    feedback = Feedback(cfg.cpg, DT, np.zeros((1, 2, 2)), net.state) if form != "none" else None
     c, a = np.full((1, 2), contacts), np.full((1, 2), angle)
     out = np.empty(60 * 40)
     for k in range(len(out)):
@@ -137,6 +138,46 @@ def test_joint_position_feedback_pulls_joints_off_their_limits():
     assert at_limit("joint_position", -2.0) > 1.5 * free  # the wrong sign pushes them out
 
 
+@pytest.mark.parametrize("gain", (1.0, 0.5, -1.0))
+def test_the_phase_reset_leaves_a_resting_cpg_oscillating(gain):
+    free = _lone_cpg("none", 0.0, 1.0, 0.0)
+    assert _lone_cpg("contact_reset", gain, 1.0, 0.0) == free  # steady contact: no touch-down
+    assert _lone_cpg("contact_reset", gain, 0.0, 0.0) == free  # nor in the air
+
+
+def _reset_cpg(gain: float, every: int, ticks: int = 60 * 40) -> np.ndarray:
+    """A lone CPG whose foot touches down every ``every`` ticks (down for half of them)."""
+    cfg = LabConfig().with_overrides({"cpg.feedback": "contact_reset",
+                                      "cpg.feedback_gain": gain})
+    net = CPGBatch(np.zeros((1, 2, 2)), np.array([[[0.5, 0, -0.2, 0.1], [0.1, 0.2, 0.3, -0.4]]]),
+                   cfg.cpg, DT)
+    feedback = Feedback(cfg.cpg, DT, np.zeros((1, 2, 2)), net.state)
+    out = np.empty(ticks)
+    for k in range(ticks):
+        down = float((k % every) >= every // 2)
+        assert feedback(np.full((1, 2), down), None) is None  # a reset, not an input
+        out[k] = net.step()[0][0, 0]
+    return out
+
+
+def test_the_phase_reset_entrains_a_cpg_to_its_touch_downs():
+    free = _lone_cpg("none", 0.0, 1.0, 0.0)
+    every = 90  # 1.5 s between touch-downs, against a free period of about 1.8 s
+    assert abs(_period(_reset_cpg(1.0, every)[600:]) - every * DT) < 0.01
+    assert abs(_period(_reset_cpg(0.5, every)[600:]) - every * DT) < 0.01
+    assert _period(_reset_cpg(0.0, every)[600:]) == free  # k = 0: no reset at all
+    # At a touch-down k = 1 sets the genome's start (Output = -m1 y1 = -700 * 0.5), k = -1 its
+    # swap (the opposite phase: +m2 * 0.5)
+    first = every // 2  # the tick of the first touch-down
+    assert _reset_cpg(1.0, every, first + 1)[first] == -350.0
+    assert _reset_cpg(-1.0, every, first + 1)[first] == 350.0
+
+
+def test_the_phase_reset_takes_a_fraction_of_one_at_most():
+    with pytest.raises(ConfigError, match=r"feedback_gain must be in \[-1, 1\] for contact_reset"):
+        LabConfig().with_overrides({"cpg.feedback": "contact_reset", "cpg.feedback_gain": 1.5})
+
+
 def test_the_contact_level_biases_a_resting_cpg_until_it_stops():
     assert np.isnan(_lone_cpg("contact", 1.0, 1.0, 0.0))  # no more oscillation
 
@@ -145,7 +186,7 @@ def test_feedback_forms_change_a_gait_and_zero_gain_changes_nothing():
     pool = genomes(3, segments=2, seed=4)
     cfg = LabConfig().with_value("body.segments", 2)
     plain = [r.fitness for r in simulate(pool, cfg)]
-    for form in ("contact_events", "joint_angle", "joint_position"):
+    for form in ("contact_events", "joint_angle", "joint_position", "contact_reset"):
         zero = simulate(pool, cfg.with_overrides({"cpg.feedback": form,
                                                   "cpg.feedback_gain": 0.0}))
         fed = simulate(pool, cfg.with_overrides({"cpg.feedback": form,
@@ -160,12 +201,13 @@ def _with_diagonal(genome: Genome, diagonal) -> Genome:
     return Genome(weights, genome.initial_state)
 
 
-def test_evolved_feedback_gains_are_the_genomes_self_weights_times_k():
+@pytest.mark.parametrize("form", ("contact_events", "contact_reset"))
+def test_evolved_feedback_gains_are_the_genomes_self_weights_times_k(form):
     """``feedback_gains: evolved``: CPG i's gain is k w_ii, so a diagonal of zeros is no
     feedback, of ones the shared gain k, of minus ones -k, and a mixed diagonal gives each
     CPG its own (checked against the same creatures in one batch and alone)."""
     base = genomes(3, segments=2, seed=5)
-    cfg = LabConfig().with_overrides({"body.segments": 2, "cpg.feedback": "contact_events",
+    cfg = LabConfig().with_overrides({"body.segments": 2, "cpg.feedback": form,
                                       "cpg.feedback_gain": 0.5})
     evolved = cfg.with_value("cpg.feedback_gains", "evolved")
 

@@ -1,0 +1,33 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [-1, -1, 1, 0, 1, 0, 0, -1]
+- [-1, 0, 1, 0, 0, 1, 0, 1]
+- [1, 0, 0, -1, -1, 0, 0, -1]
+- [-1, -1, -1, 1, -1, 1, 0, 1]
+- [-1, -1, 1, -1, 1, -1, 0, 1]
+- [0, 1, 1, -1, 0, 0, 0, 1]
+- [-1, 0, 0, 0, 0, 0, 0, 0]
+- [1, 0, 0, 0, -1, -1, 0, 0]
+initial_state:
+- [0.13, -0.516, 0.953, -0.611]
+- [-0.768, -0.67, 0.336, -0.674]
+- [0.993, 0.618, -0.091, 0.065]
+- [-0.167, 0.854, -0.2, -0.18]
+- [-0.162, 0.413, 0.326, -0.939]
+- [0.299, 0.544, -0.837, 0.35]
+- [0.366, 0.818, 0.19, -0.083]
+- [0.306, -0.87, -0.386, 0.669]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: contact_reset, feedback_gain: 1.0,
+    feedback_gains: evolved, feedback_tau: 0.1}
+  ga: {population: 100, generations: 60, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 8922514844421172322}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: rough, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed}
+  fitness: {seconds: 60.0, gamma: 0.01, distance: head, energy: drive, windows: 3, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 7.259780044858935, distance: 19.98336410522461, energy: 6127.876879551462, generation: 4, seed: 8922514844421172322}

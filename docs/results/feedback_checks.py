@@ -1,7 +1,7 @@
 """Issue 10: three checks of why feedback does not pay on rough ground (docs/results.md).
 Run from the repository: python docs/results/feedback_checks.py
 
-1. The fourth pilot round's evolved-gain bests, replayed with their reflexes switched off
+1. The fourth and fifth pilot rounds' evolved-gain bests, replayed with their reflexes off
    (every w_ii = 0), and their CPGs' output swing without the body (no feedback).
 2. The rough-evolved 4-segment gaits (no feedback) replayed with contact events at small
    gains: how fragile a gait is to any input.
@@ -22,10 +22,10 @@ HERE = Path(__file__).parent
 
 
 def reflexes_off() -> None:
-    print("| run | reflexes | on its rough ground | on unseen rough | on flat "
+    print("| pilot, run | reflexes | on its rough ground | on unseen rough | on flat "
           "| CPG output swing, last 30 s |")
     print("|---:|---|---:|---:|---:|---|")
-    for best in sorted(HERE.glob("pilots/rough4-events-evolved/segments-*/run-*/best.yaml")):
+    for best in sorted(HERE.glob("pilots/rough[45]-*-evolved/segments-*/run-*/best.yaml")):
         saved = cl.load_genome(best)
         weights = saved.genome.weights.copy()
         kept = int(np.count_nonzero(np.diag(weights)))
@@ -40,7 +40,7 @@ def reflexes_off() -> None:
                                     ("switched off (no body: cpg.trace)", off, alone)):
                 row = on_terrains(path)
                 swing = np.ptp(out, axis=0)
-                print(f"| {best.parent.name[4:]} | {what} | " +
+                print(f"| {best.parents[2].name}, {best.parent.name[4:]} | {what} | " +
                       " | ".join(f"{v:.1f}" for v in row.values()) +
                       f" | {swing.min():.0f}-{swing.max():.0f} |")
         finally:

@@ -201,13 +201,15 @@ def reflexes(best: Path) -> int:
 
 
 def rough_pilot_table() -> str:
-    """Round 2 (one rough ground, seed 0), round 3 (a new one each generation) and round 4
-    (round 2's events with the gain evolved per CPG, from a random start and from zero);
-    "its rough ground" is the one its best was measured on."""
+    """Round 2 (one rough ground, seed 0), round 3 (a new one each generation), round 4
+    (round 2's events with the gain evolved per CPG, from a random start and from zero) and
+    round 5 (a phase reset, its gain evolved per CPG); "its rough ground" is the one its best
+    was measured on."""
     lines = ["| round | feedback | runs | on its rough ground | on unseen rough ground | on flat "
              "| CPGs with a reflex |", "|---:|---|---:|---|---|---|---|"]
     for rnd, form in [(2, f) for f in ("none", "events", "joint-position", "joint-angle")] + \
-            [(3, "none"), (3, "events"), (4, "events-evolved"), (4, "events-from-zero")]:
+            [(3, "none"), (3, "events"), (4, "events-evolved"), (4, "events-from-zero"),
+             (5, "reset-evolved")]:
         paths = [p.with_name("best.yaml") for p in sorted(
             (HERE / "pilots" / f"rough{rnd}-{form}").glob("segments-*/run-*/replay.json"))]
         rows = [on_terrains(p) for p in paths]

@@ -221,6 +221,29 @@ def rough_pilot_table() -> str:
     return "\n".join(lines)
 
 
+STEP_HEIGHTS = (1.5, 1.0, 2.0)  # the steps pilot's own height first
+
+
+def steps_pilot_table() -> str:
+    """The steps pilot's bests (steps 1.5 high every 10) replayed for 60 s on steps of each
+    height in STEP_HEIGHTS and on flat ground."""
+    lines = ["| feedback | runs | " + " | ".join(f"on steps {h:g} high" for h in STEP_HEIGHTS)
+             + " | on flat | CPGs with a reflex |", "|---|---:|" + "---|" * 5]
+    for form in ("none", "events-evolved"):
+        paths = [p.with_name("best.yaml") for p in sorted(
+            (HERE / "pilots" / f"steps-{form}").glob("segments-*/run-*/replay.json"))]
+        if not paths:
+            continue
+        num = cl.load_genome(paths[0]).genome.num
+        cells = [", ".join(f"{replay_at(p, 60.0, **{'world.stair_height': h}):.1f}"
+                           for p in paths) for h in STEP_HEIGHTS]
+        cells.append(", ".join(f"{replay_at(p, 60.0, **{'world.terrain': 'flat'}):.1f}"
+                               for p in paths))
+        lines.append(f"| {form} | {len(paths)} | " + " | ".join(cells) + " | " +
+                     ", ".join(f"{reflexes(p)} of {num}" for p in paths) + " |")
+    return "\n".join(lines)
+
+
 def feedback_table() -> tuple[str, dict]:
     """Rough terrain: with feedback against without, at 60 s on rough (its own and unseen)
     and on flat ground."""
@@ -326,6 +349,7 @@ def main() -> None:
     print("## Never stalls\n\n" + stall_table("never-stall") + "\n")
     print("## Joints at their limits\n\n" + limits_table() + "\n")
     print("## Feedback pilots on rough ground\n\n" + rough_pilot_table() + "\n")
+    print("## Steps pilot\n\n" + steps_pilot_table() + "\n")
     feedback, fdata = feedback_table()
     print("## Feedback on rough ground\n\n" + feedback + "\n")
     robust = robustness_table()

@@ -1,0 +1,33 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [-1, -1, -1, 0, 1, 0, -1, 0]
+- [0, 1, 0, 0, -1, 0, -1, -1]
+- [0, -1, 1, -1, 1, 1, -1, 0]
+- [-1, 0, 0, 1, 0, 1, 0, 0]
+- [-1, 1, 1, -1, 0, 1, 0, 1]
+- [-1, 0, 1, 0, 1, 1, 0, 0]
+- [0, -1, 0, 1, -1, 0, 1, 0]
+- [1, -1, 1, 1, -1, 1, 1, -1]
+initial_state:
+- [0.034, -0.446, 0.508, 0.037]
+- [0.577, 0.543, 0.407, 0.622]
+- [-0.999, -0.952, -0.131, -0.214]
+- [-0.316, 0.983, -0.34, -0.61]
+- [-0.825, 0.472, 0.239, 0.673]
+- [0.14, -0.841, -0.753, -0.377]
+- [0.709, 0.744, 0.953, 0.085]
+- [-0.102, 0.116, 0.726, 0.904]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 60, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 4868251178854234535}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: steps, slope_angle: 5.0, stair_height: 1.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed}
+  fitness: {seconds: 60.0, gamma: 0.01, distance: head, energy: drive, windows: 3, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 11.942625684623776, distance: 24.704975128173828, energy: 5254.037706286047, generation: 6, seed: 4868251178854234535}

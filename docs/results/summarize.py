@@ -112,20 +112,26 @@ NEVER_STALL_PILOTS = {  # name: (what it is, where its runs are)
     "E": ("A on Box2D with the `original` preset", "pilots/never-stall-E"),
     "G": ("E with a 120 s window, worst of 4 parts", "never-stall"),
     "H": ("E with the worst of 6 parts (10 s each)", "pilots/never-stall-H"),
+    "K": ("G with a 300 s window, worst of 10 parts", "pilots/never-stall-K"),
 }
 
 
 def pilot_table() -> str:
-    """Every never-stall pilot's runs: its 60 s distance and d300 / d60, run by run."""
-    lines = ["| pilot | what | segments | d60 (each run) | d300 / d60 (each run) |",
-             "|---|---|---:|---|---|"]
+    """Every never-stall pilot's runs: its 60 s distance, d300 / d60 and (where replayed that
+    far) d600 / d60, run by run."""
+    lines = ["| pilot | what | segments | d60 (each run) | d300 / d60 (each run) "
+             "| d600 / d60 |", "|---|---|---:|---|---|---|"]
     for name, (what, exp) in NEVER_STALL_PILOTS.items():
         for s, group in by_segments(runs(exp)).items():
             if exp == "never-stall" and s != 2:
                 continue  # G's pilot is the full runs' 2 segments
             d60 = ", ".join(f"{r['d60']:.1f}" for r in group)
             ratios = ", ".join(f"{r['d300'] / r['d60']:.2f}" for r in group if "d300" in r)
-            lines.append(f"| {name} | {what} | {s} | {d60} | {ratios} |")
+            # nan: the best was no longer valid at 600 s; both here (checked) walked off
+            # the ground's end at x = 1500 (model.md), which only a gait that kept going can
+            far = ", ".join("off the ground's end" if np.isnan(r["d600"]) else
+                            f"{r['d600'] / r['d60']:.2f}" for r in group if "d600" in r)
+            lines.append(f"| {name} | {what} | {s} | {d60} | {ratios} | {far or '–'} |")
     return "\n".join(lines)
 
 
@@ -298,6 +304,7 @@ def distance_curves(path: Path) -> None:
                 "never-stall (G: box2d `original`, 120 s, worst of 4)": "never-stall",
                 "pilot A: pymunk `paper`, 60 s, worst of 3": "pilots/never-stall-A-2014",
                 "pilot E: box2d `original`, 60 s, worst of 3": "pilots/never-stall-E",
+                "pilot K: box2d `original`, 300 s, worst of 10": "pilots/never-stall-K",
                 "rough terrain, feedback (replayed on flat)": "rough/feedback",
                 "rough terrain, no feedback (replayed on flat)": "rough/plain"}
     variants = {k: v for k, v in variants.items() if bests(v)}

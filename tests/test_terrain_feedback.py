@@ -90,11 +90,17 @@ def _period(out: np.ndarray) -> float:
     return float(np.diff(t)[2:].mean())
 
 
-def _lone_cpg(form: str, gain: float, contacts: float, angle: float) -> float:
+def _lone_network(form: str, gain: float) -> tuple[CPGBatch, Feedback | None]:
+    """Two uncoupled CPGs (the first is the one watched) and their feedback, if any."""
     cfg = LabConfig().with_overrides({"cpg.feedback": form, "cpg.feedback_gain": gain})
     net = CPGBatch(np.zeros((1, 2, 2)), np.array([[[0.5, 0, -0.2, 0.1], [0.1, 0.2, 0.3, -0.4]]]),
                    cfg.cpg, DT)
     feedback = Feedback(cfg.cpg, DT, np.zeros((1, 2, 2)), net.state) if form != "none" else None
+    return net, feedback
+
+
+def _lone_cpg(form: str, gain: float, contacts: float, angle: float) -> float:
+    net, feedback = _lone_network(form, gain)
     c, a = np.full((1, 2), contacts), np.full((1, 2), angle)
     out = np.empty(60 * 40)
     for k in range(len(out)):
@@ -147,11 +153,8 @@ def test_the_phase_reset_leaves_a_resting_cpg_oscillating(gain):
 
 def _reset_cpg(gain: float, every: int, ticks: int = 60 * 40) -> np.ndarray:
     """A lone CPG whose foot touches down every ``every`` ticks (down for half of them)."""
-    cfg = LabConfig().with_overrides({"cpg.feedback": "contact_reset",
-                                      "cpg.feedback_gain": gain})
-    net = CPGBatch(np.zeros((1, 2, 2)), np.array([[[0.5, 0, -0.2, 0.1], [0.1, 0.2, 0.3, -0.4]]]),
-                   cfg.cpg, DT)
-    feedback = Feedback(cfg.cpg, DT, np.zeros((1, 2, 2)), net.state)
+    net, feedback = _lone_network("contact_reset", gain)
+    assert feedback is not None
     out = np.empty(ticks)
     for k in range(ticks):
         down = float((k % every) >= every // 2)

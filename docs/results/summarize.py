@@ -216,8 +216,7 @@ def rough_pilot_table() -> str:
     for rnd, form in [(2, f) for f in ("none", "events", "joint-position", "joint-angle")] + \
             [(3, "none"), (3, "events"), (4, "events-evolved"), (4, "events-from-zero"),
              (5, "reset-evolved")]:
-        paths = [p.with_name("best.yaml") for p in sorted(
-            (HERE / "pilots" / f"rough{rnd}-{form}").glob("segments-*/run-*/replay.json"))]
+        paths = [p for group in bests(f"pilots/rough{rnd}-{form}").values() for p in group]
         rows = [on_terrains(p) for p in paths]
         if rows:
             num = cl.load_genome(paths[0]).genome.num
@@ -236,8 +235,7 @@ def steps_pilot_table() -> str:
     lines = ["| feedback | runs | " + " | ".join(f"on steps {h:g} high" for h in STEP_HEIGHTS)
              + " | on flat | CPGs with a reflex |", "|---|---:|" + "---|" * 5]
     for form in ("none", "events-evolved"):
-        paths = [p.with_name("best.yaml") for p in sorted(
-            (HERE / "pilots" / f"steps-{form}").glob("segments-*/run-*/replay.json"))]
+        paths = [p for group in bests(f"pilots/steps-{form}").values() for p in group]
         if not paths:
             continue
         num = cl.load_genome(paths[0]).genome.num

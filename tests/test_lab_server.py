@@ -102,12 +102,14 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
         for key, value in HOSTILE:
             handle = lab.lab.settings.handles[key]
             client.send_value(handle._impl.uuid, value)
-        time.sleep(2.0)
+        # one notification per refusal that reaches the lab (viser drops the values it
+        # cannot cast to the control's type, without a word)
+        wait_until(lambda: client.texts().count("Setting refused") >= 8, 60,
+                   what="the refusals")
         assert lab.engine.pending_config() == before
         for key, _ in HOSTILE:
             section, name = key.split(".")
             assert lab.lab.settings.handles[key].value == getattr(getattr(before, section), name)
-        assert client.texts().count("Setting refused") >= 8  # one notification per refusal
         # playback controls: a length of a billion seconds, a NaN scrub, an unknown speed
         pb = lab.lab.playback
         for handle, value in ((pb.length, "1000000000 s"), (pb.scrubber, float("nan")),
@@ -115,11 +117,11 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
                               (lab.lab.population.member, "#1000"),
                               (lab.lab.settings.preset, "mine")):
             client.send_value(handle._impl.uuid, value)
-        time.sleep(1.5)
+        wait_until(lambda: client.texts().count("Value refused") >= 4, 60,
+                   what="the playback refusals")
         assert pb.length.value == "20 s" and pb.speed.value == "1x"
         assert pb.playback.speed == 1.0 and pb.show_k.value == 4
         assert pb.show_mode.value == "best so far"
-        assert client.texts().count("Value refused") >= 4
     finally:
         client.close()
 

@@ -1,0 +1,41 @@
+format: creepture-genome/2
+segments: 6
+weights:
+- [0, 1, 0, 0, -1, -1, -1, -1, -1, 0, 1, 1]
+- [1, -1, 1, -1, 1, 0, -1, 1, 1, 0, -1, 0]
+- [0, 0, 0, 0, 0, 0, 1, 0, 1, -1, -1, 0]
+- [1, 0, 1, 1, 1, 0, 1, -1, -1, 1, 0, 1]
+- [-1, 0, 0, -1, -1, 0, 1, 1, -1, 1, 1, -1]
+- [0, 1, 1, 1, 1, -1, 1, 0, -1, -1, 0, 1]
+- [-1, 1, 0, 0, 0, 0, -1, -1, 1, -1, -1, -1]
+- [0, -1, 0, -1, -1, -1, 1, 1, -1, 1, -1, -1]
+- [1, -1, 0, 0, 0, 1, -1, 0, -1, 1, 0, 1]
+- [-1, -1, -1, -1, 1, 1, -1, 0, -1, 0, 1, -1]
+- [0, 0, 0, -1, 1, 1, 1, 0, 0, -1, 1, 0]
+- [1, -1, 0, 0, 1, 1, 1, 1, 1, 1, 1, -1]
+initial_state:
+- [-0.628, 0.12, 0.022, 0.138]
+- [-0.173, 0.823, -0.076, 0.824]
+- [0.7, 0.117, -0.782, -0.04]
+- [-0.062, 0.83061, -0.836, -0.57]
+- [-0.057, -0.224, 0.468, -0.247]
+- [0.79386, 0.9292, -0.642, 0.253]
+- [0.698, 0.836, -0.809, 0.526]
+- [0.867, 0.42, -0.732, 0.231]
+- [0.722, 0.244, 0.135, 0.121]
+- [0.417, -0.191, 0.837, 0.545]
+- [-0.958, -0.75, 0.87417, 0.089]
+- [-0.415, -0.206, 0.425, 0.285]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 60, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 3954735775278399938}
+  body: {engine: box2d, segments: 6, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: slope, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed}
+  fitness: {seconds: 60.0, gamma: 0.01, distance: head, energy: drive, windows: 3, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 27.84848562511783, distance: 41.526275634765625, energy: 8069.239506731584, generation: 60, seed: 3954735775278399938}

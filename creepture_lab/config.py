@@ -22,6 +22,8 @@ from .yamlio import dump_yaml, load_yaml, read_text
 
 MAX_SEGMENTS = 64
 TERRAINS = ("flat", "slope", "steps", "rough")
+FEEDBACK_FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_position",
+                  "contact_reset")  # feedback.py's forms
 MAX_POPULATION = 10_000
 
 
@@ -55,8 +57,7 @@ class CPGConfig:
     ue: float = _num(1.0, -100.0, 100.0, "tonic input ue")
     m1: float = _num(700.0, 0.0, 10_000.0, "output gain m1 of the extensor y1 (eq. 5)")
     m2: float = _num(700.0, 0.0, 10_000.0, "output gain m2 of the flexor y2 (eq. 5)")
-    feedback: str = _choice("none", ("none", "contact", "contact_events", "joint_angle",
-                                     "joint_position", "contact_reset"),
+    feedback: str = _choice("none", FEEDBACK_FORMS,
                             "sensory feedback into the CPGs (beyond the paper): contact (a "
                             "level while a foot touches), contact_events (decaying pulses at "
                             "touch-down and lift-off), joint_angle (a stretch reflex with a "

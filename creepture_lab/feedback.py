@@ -49,9 +49,6 @@ import numpy as np
 
 from .config import CPGConfig
 
-FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_position",
-         "contact_reset")
-
 
 class Feedback:
     """The feedback signal of a batch of CPG networks, tick by tick."""

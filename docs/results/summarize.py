@@ -248,14 +248,28 @@ def steps_pilot_table() -> str:
     return "\n".join(lines)
 
 
-def feedback_table() -> tuple[str, dict]:
+def continued(experiment: str, generations: int) -> dict[int, list[Path]]:
+    """Like bests(), for runs continued with ``evolve --resume``: those whose history has
+    reached ``generations``."""
+    out: dict[int, list[Path]] = {}
+    for history in sorted((HERE / experiment).glob("segments-*/run-*/history.csv")):
+        last = history.read_text().rstrip().rsplit("\n", 1)[-1].split(",")[0]
+        if last.isdigit() and int(last) >= generations:
+            out.setdefault(int(history.parent.parent.name.split("-")[1]), []).append(
+                history.with_name("best.yaml"))
+    return out
+
+
+def feedback_table(plain: dict[int, list[Path]] | None = None,
+                   fed: dict[int, list[Path]] | None = None) -> tuple[str, dict]:
     """Rough terrain: with feedback against without, at 60 s on rough (its own and unseen)
-    and on flat ground."""
+    and on flat ground (by default the comparison's runs, 60 generations)."""
     terrains = ("rough", "unseen rough", "flat")
     lines = ["| segments | " + " | ".join(f"on {t}: no feedback | feedback | change"
                                          for t in terrains) + " |", "|---:" * 10 + "|"]
     data: dict = {}
-    plain, fed = bests("rough/plain"), bests("rough/feedback")
+    plain = bests("rough/plain") if plain is None else plain
+    fed = bests("rough/feedback") if fed is None else fed
     for s in sorted(set(plain) & set(fed)):
         if len(plain[s]) != len(fed[s]):
             continue  # a segment count still running
@@ -352,11 +366,15 @@ def main() -> None:
     print(within_rerun(data) + "\n")
     print("## Never-stall pilots\n\n" + pilot_table() + "\n")
     print("## Never stalls\n\n" + stall_table("never-stall") + "\n")
+    print("## Never stalls, K's full runs\n\n" + stall_table("pilots/never-stall-K") + "\n")
     print("## Joints at their limits\n\n" + limits_table() + "\n")
     print("## Feedback pilots on rough ground\n\n" + rough_pilot_table() + "\n")
     print("## Steps pilot\n\n" + steps_pilot_table() + "\n")
     feedback, fdata = feedback_table()
     print("## Feedback on rough ground\n\n" + feedback + "\n")
+    longer, _ = feedback_table(continued("rough-120/plain", 120),
+                               continued("rough-120/feedback", 120))
+    print("## Feedback on rough ground, 120 generations\n\n" + longer + "\n")
     robust = robustness_table()
     print("## Robustness\n\n" + robust + "\n")
     (HERE / "robustness.md").write_text(robust + "\n")

@@ -316,7 +316,8 @@ def distance_curves(path: Path) -> None:
                 "never-stall (G: box2d `original`, 120 s, worst of 4)": "never-stall",
                 "pilot A: pymunk `paper`, 60 s, worst of 3": "pilots/never-stall-A-2014",
                 "pilot E: box2d `original`, 60 s, worst of 3": "pilots/never-stall-E",
-                "pilot K: box2d `original`, 300 s, worst of 10": "pilots/never-stall-K",
+                "K (pilot, then full runs): box2d `original`, 300 s, worst of 10":
+                    "pilots/never-stall-K",
                 "rough terrain, feedback (replayed on flat)": "rough/feedback",
                 "rough terrain, no feedback (replayed on flat)": "rough/plain"}
     variants = {k: v for k, v in variants.items() if bests(v)}

@@ -92,14 +92,25 @@ def within_rerun(data: dict) -> str:
     return "\n".join(out)
 
 
+def ratios(group: list[dict[str, float]], key: str) -> str:
+    """Each run's distance at ``key`` over its 60 s distance, where it was replayed that far.
+    nan: the best was no longer valid then; every such case here (checked) walked off the
+    ground's end at x = 1500 (model.md), which only a gait that kept going can."""
+    return ", ".join("off the ground's end" if np.isnan(r[key]) else
+                     f"{r[key] / r['d60']:.2f}" for r in group if key in r)
+
+
 def stall_table(experiment: str) -> str:
-    lines = ["| segments | runs | 20 s | 60 s | 120 s | 300 s | d300 / d60 (each run) |",
-             "|---:|---:|---:|---:|---:|---:|---|"]
-    for s, group in by_segments(runs(experiment)).items():
-        ratios = ", ".join(f"{r['d300'] / r['d60']:.2f}" for r in group if "d300" in r)
+    rows = runs(experiment)
+    far = any("d600" in r for r in rows)  # a d600 / d60 column where replayed that far
+    lines = ["| segments | runs | 20 s | 60 s | 120 s | 300 s | d300 / d60 (each run) |"
+             + (" d600 / d60 (each run) |" if far else ""),
+             "|---:|---:|---:|---:|---:|---:|---|" + ("---|" if far else "")]
+    for s, group in by_segments(rows).items():
         lines.append(f"| {s} | {len(group)} | " + " | ".join(
             cell([r[f"d{t}"] for r in group]) if all(f"d{t}" in r for r in group) else "–"
-            for t in ("20", "60", "120", "300")) + f" | {ratios} |")
+            for t in ("20", "60", "120", "300")) + f" | {ratios(group, 'd300')} |"
+            + (f" {ratios(group, 'd600')} |" if far else ""))
     return "\n".join(lines)
 
 
@@ -126,12 +137,8 @@ def pilot_table() -> str:
             if exp == "never-stall" and s != 2:
                 continue  # G's pilot is the full runs' 2 segments
             d60 = ", ".join(f"{r['d60']:.1f}" for r in group)
-            ratios = ", ".join(f"{r['d300'] / r['d60']:.2f}" for r in group if "d300" in r)
-            # nan: the best was no longer valid at 600 s; both here (checked) walked off
-            # the ground's end at x = 1500 (model.md), which only a gait that kept going can
-            far = ", ".join("off the ground's end" if np.isnan(r["d600"]) else
-                            f"{r['d600'] / r['d60']:.2f}" for r in group if "d600" in r)
-            lines.append(f"| {name} | {what} | {s} | {d60} | {ratios} | {far or '–'} |")
+            lines.append(f"| {name} | {what} | {s} | {d60} | {ratios(group, 'd300')} | "
+                         f"{ratios(group, 'd600') or '–'} |")
     return "\n".join(lines)
 
 
@@ -173,12 +180,18 @@ def replay_at(best: Path, seconds: float, **overrides: object) -> float:
     return cl.simulate([saved.genome], config, times=(seconds,))[0].distances[seconds]
 
 
-def bests(experiment: str) -> dict[int, list[Path]]:
+def by_segment_count(bests: list[Path]) -> dict[int, list[Path]]:
+    """Best genomes grouped by their run's segments-S folder."""
     out: dict[int, list[Path]] = {}
-    for done in sorted((HERE / experiment).glob("segments-*/run-*/replay.json")):
-        path = done.with_name("best.yaml")  # finished runs only: replay.json comes last
+    for path in sorted(bests):
         out.setdefault(int(path.parent.parent.name.split("-")[1]), []).append(path)
     return out
+
+
+def bests(experiment: str) -> dict[int, list[Path]]:
+    """The finished runs' best genomes (replay.json is the last thing a run writes)."""
+    return by_segment_count([done.with_name("best.yaml") for done in
+                             (HERE / experiment).glob("segments-*/run-*/replay.json")])
 
 
 UNSEEN = (1, 2, 3, 4, 5)  # rough ground the gaits never saw: other terrain seeds
@@ -251,13 +264,13 @@ def steps_pilot_table() -> str:
 def continued(experiment: str, generations: int) -> dict[int, list[Path]]:
     """Like bests(), for runs continued with ``evolve --resume``: those whose history has
     reached ``generations``."""
-    out: dict[int, list[Path]] = {}
-    for history in sorted((HERE / experiment).glob("segments-*/run-*/history.csv")):
+    def reached(history: Path) -> bool:
         last = history.read_text().rstrip().rsplit("\n", 1)[-1].split(",")[0]
-        if last.isdigit() and int(last) >= generations:
-            out.setdefault(int(history.parent.parent.name.split("-")[1]), []).append(
-                history.with_name("best.yaml"))
-    return out
+        return last.isdigit() and int(last) >= generations
+
+    return by_segment_count([h.with_name("best.yaml") for h in
+                             (HERE / experiment).glob("segments-*/run-*/history.csv")
+                             if reached(h)])
 
 
 def feedback_table(plain: dict[int, list[Path]] | None = None,

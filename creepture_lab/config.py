@@ -24,6 +24,7 @@ MAX_SEGMENTS = 64
 TERRAINS = ("flat", "slope", "steps", "rough")
 FEEDBACK_FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_position",
                   "contact_reset")  # feedback.py's forms
+DRIVES = ("speed", "servo")  # how Output_i drives a joint's motor (simulation.py)
 MAX_POPULATION = 10_000
 
 
@@ -121,6 +122,15 @@ class BodyConfig:
     first_beam_friction: float = _num(1.0, 0.0, 100.0, "friction of the tail's beam (the "
                                       "original left it at Box2D's default, 0.2)")
     density: float = _num(1.0, 0.0, 1000.0, "density of every shape", lo_open=True)
+    drive: str = _choice("speed", DRIVES,
+                         "how Output_i drives joint i: speed (the paper's: motor speed = "
+                         "Output_i) or servo (a target angle, theta* = limit tanh(Output_i / "
+                         "servo_span), motor speed = servo_gain (theta* - theta))")
+    servo_gain: float = _num(10.0, 0.0, 1000.0, "servo drive: motor speed per radian of "
+                             "error (1/s)", lo_open=True)
+    servo_span: float = _num(150.0, 0.0, 10_000.0, "servo drive: the Output_i (rad/s) at "
+                             "which the target is tanh(1) = 76 % of the joint limit",
+                             lo_open=True)
 
 
 @dataclass(frozen=True)

@@ -56,6 +56,11 @@ body:                   # the creature as the original program built it (model.m
   friction: 1.0         # friction of the creature's parts (mixed as sqrt(f1 * f2))
   first_beam_friction: 1.0  # the tail's beam (the original left it at Box2D's 0.2)
   density: 1.0          # density of every shape
+  drive: speed          # speed: motor speed = Output_i (the paper's); servo (beyond the
+                        # paper): target theta* = limit tanh(Output_i / servo_span), and
+                        # motor speed = servo_gain (theta* - theta), which undoes a drift
+  servo_gain: 10.0      # servo: motor speed per radian off the target (1/s)
+  servo_span: 150.0     # servo: the Output_i at which the target is 76 % of the limit
 
 world:                  # the world it lives in
   gravity: -9.8         # gravity along y

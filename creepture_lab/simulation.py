@@ -11,13 +11,14 @@ whatever batch, position or process computed it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import physics
-from .config import LabConfig
+from .config import BodyConfig, LabConfig
 from .cpg import CPGBatch
 from .errors import GenomeError
 from .feedback import Feedback
@@ -88,6 +89,19 @@ class _Measures:
         return np.asarray(state[:, self.feet, SPIN] - state[:, self.beams, SPIN])
 
 
+def servo_rates(output: np.ndarray, angles: np.ndarray, body: BodyConfig) -> np.ndarray:
+    """The servo drive's motor speeds (``body.drive: servo``, beyond the paper): joint i is
+    driven towards a target angle that follows its CPG's output,
+
+        theta*_i = theta_max tanh(Output_i / servo_span),  speed_i = k_s (theta*_i - theta_i)
+
+    so, unlike the paper's speed drive (speed_i = Output_i, nearly always torque-limited),
+    a joint that drifts from its posture is pulled back: the restoring force a speed-driven
+    joint lacks (docs/results.md, "Why a gait slows")."""
+    target = math.radians(body.joint_limit) * np.tanh(output / body.servo_span)
+    return np.asarray(body.servo_gain * (target - angles))
+
+
 def broken(state: np.ndarray, ground: np.ndarray | float = 0.0) -> list[str]:
     """Per creature, why its physics is not believable any more, or '': ``ground`` is the
     ground's height under each body (sinking below it is not believable either)."""
@@ -154,7 +168,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         angles[0] = measures.joint_angles(state)
     feedback = (Feedback(config.cpg, dt, weights, cpg.state) if config.cpg.feedback != "none"
                 else None)
-    every_tick = keep or feedback is not None or mechanical
+    servo = config.body.drive == "servo"
+    every_tick = keep or feedback is not None or mechanical or servo
 
     for tick in range(1, total + 1):
         signal = None
@@ -164,7 +179,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         output, drive = cpg.step(signal)
         if tick <= fit_ticks:
             drive_sum += drive
-        world.set_rates(output)
+        world.set_rates(servo_rates(output, measures.joint_angles(state), config.body)
+                        if servo else output)
         world.step()
         if not (every_tick or tick in checks):
             continue

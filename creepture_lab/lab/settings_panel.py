@@ -85,6 +85,9 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("body.motor_torque", "motor torque", "slider", 0.0, 5000.0, 10.0),
         Control("body.friction", "friction", "slider", 0.0, 3.0, 0.05),
         Control("body.first_beam_friction", "first beam friction", "slider", 0.0, 3.0, 0.05),
+        Control("body.drive", "joint drive", "dropdown"),
+        Control("body.servo_gain", "servo gain (1/s)", "slider", 0.5, 100.0, 0.5),
+        Control("body.servo_span", "servo span", "slider", 10.0, 1000.0, 10.0),
     )),
     ("World and terrain", (
         Control("world.gravity", "gravity", "slider", -30.0, 0.0, 0.1),

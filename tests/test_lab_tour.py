@@ -228,3 +228,23 @@ def test_the_engine_dropdown_waits_for_a_reset_then_the_run_is_on_box2d(page, la
     assert saved.config.body.engine == "box2d"
     replay = json.loads(run_cli("replay", run_dir(lab) / "best.yaml", "--json").stdout)
     assert replay["fitness"] == saved.result["fitness"]
+
+
+def test_the_joint_drive_dropdown_puts_the_next_generations_on_servo_joints(page, lab):
+    tab(page, "Settings")
+    if not input_for(page, "joint drive").is_visible():
+        page.get_by_text("Body", exact=True).first.click()  # open the folder
+    choose(page, "joint drive", "servo")
+    page.mouse.move(5, 5)  # no tooltip over the dropdown in the screenshot
+    best = run_dir(lab) / "best.yaml"
+    # a new drive drops every cached fitness, so the next generation's best is a servo one
+    wait_until(lambda: best.exists() and
+               SavedGenome.from_yaml(best.read_text()).config.body.drive == "servo", 120,
+               what="a best measured with servo joints")
+    page.screenshot(path=ARTIFACTS / "tour-servo.png")
+    saved = SavedGenome.from_yaml(best.read_text())
+    assert "drive: servo" in (run_dir(lab) / "config.yaml").read_text()
+    servo = simulate([saved.genome], saved.config)[0]
+    assert servo.fitness == saved.result["fitness"]
+    speed = simulate([saved.genome], saved.config.with_value("body.drive", "speed"))[0]
+    assert speed.distance != servo.distance

@@ -144,7 +144,7 @@ class SettingsPanel:
         info = field_info(c.key)
         when = "Needs a Reset (new population)." if info["reset"] else \
             "Applies from the next generation."
-        hint = f"{info['doc'][0].upper()}{info['doc'][1:]}; paper: {info['default']!r}. {when}"
+        hint = f"{info['doc'][0].upper()}{info['doc'][1:]}; default: {info['default']!r}. {when}"
         handle: Any
         if c.kind == "dropdown":
             choices = info["choices"] if "choices" in info else \

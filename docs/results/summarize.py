@@ -124,6 +124,8 @@ NEVER_STALL_PILOTS = {  # name: (what it is, where its runs are)
     "G": ("E with a 120 s window, worst of 4 parts", "never-stall"),
     "H": ("E with the worst of 6 parts (10 s each)", "pilots/never-stall-H"),
     "K": ("G with a 300 s window, worst of 10 parts", "pilots/never-stall-K"),
+    "S": ("G with the servo drive (gain 10, span 150)", "pilots/never-stall-S"),
+    "T": ("S with span 300", "pilots/never-stall-T"),
 }
 
 
@@ -331,6 +333,7 @@ def distance_curves(path: Path) -> None:
                 "pilot E: box2d `original`, 60 s, worst of 3": "pilots/never-stall-E",
                 "K (pilot, then full runs): box2d `original`, 300 s, worst of 10":
                     "pilots/never-stall-K",
+                "S (pilot, then full runs): G with the servo drive": "pilots/never-stall-S",
                 "rough terrain, feedback (replayed on flat)": "rough/feedback",
                 "rough terrain, no feedback (replayed on flat)": "rough/plain"}
     variants = {k: v for k, v in variants.items() if bests(v)}
@@ -381,6 +384,7 @@ def main() -> None:
     print("## Never-stall pilots\n\n" + pilot_table() + "\n")
     print("## Never stalls\n\n" + stall_table("never-stall") + "\n")
     print("## Never stalls, K's full runs\n\n" + stall_table("pilots/never-stall-K") + "\n")
+    print("## Never stalls, S's full runs\n\n" + stall_table("pilots/never-stall-S") + "\n")
     print("## Joints at their limits\n\n" + limits_table() + "\n")
     print("## Feedback pilots on rough ground\n\n" + rough_pilot_table() + "\n")
     print("## Steps pilot\n\n" + steps_pilot_table() + "\n")
@@ -389,6 +393,12 @@ def main() -> None:
     longer, _ = feedback_table(continued("rough-120/plain", 120),
                                continued("rough-120/feedback", 120))
     print("## Feedback on rough ground, 120 generations\n\n" + longer + "\n")
+    plain = bests("rough/plain")
+    servo = bests("pilots/rough-servo")
+    on_rough, _ = feedback_table({s: plain[s] for s in servo if s in plain}, servo)
+    print("## The servo drive on rough ground (\"feedback\": servo)\n\n" + on_rough + "\n")
+    events, _ = feedback_table(servo, bests("pilots/rough-servo-events"))
+    print("## Contact events on the servo drive, rough ground\n\n" + events + "\n")
     robust = robustness_table()
     print("## Robustness\n\n" + robust + "\n")
     (HERE / "robustness.md").write_text(robust + "\n")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Pilot S's full runs (G's fitness with the servo drive: docs/results.md), in the pilot's
 # own directory, whose 2-segment runs are the pilot (the same seeds: --seed 2014). Resumable:
-# rerunning skips finished runs and continues the one in progress. About 7 hours here.
+# rerunning skips finished runs and continues the one in progress. About G's cost: G's 18
+# runs took about 5.5 hours here.
 # (This session started it as `--segments 3 4 5 6 8 --workers 1` beside the pilot's last
 # run: the same runs, since a run's seed depends only on --seed, its segments and its number.)
 set -euo pipefail

@@ -393,9 +393,8 @@ def main() -> None:
     longer, _ = feedback_table(continued("rough-120/plain", 120),
                                continued("rough-120/feedback", 120))
     print("## Feedback on rough ground, 120 generations\n\n" + longer + "\n")
-    plain = bests("rough/plain")
     servo = bests("pilots/rough-servo")
-    on_rough, _ = feedback_table({s: plain[s] for s in servo if s in plain}, servo)
+    on_rough, _ = feedback_table(fed=servo)  # against the comparison's runs without feedback
     print("## The servo drive on rough ground (\"feedback\": servo)\n\n" + on_rough + "\n")
     events, _ = feedback_table(servo, bests("pilots/rough-servo-events"))
     print("## Contact events on the servo drive, rough ground\n\n" + events + "\n")

@@ -66,7 +66,7 @@ def contact_changes() -> None:
     print("\n| gait | contact changes per second, per joint |")
     print("|---|---|")
     for name in ("rough/plain/segments-4/run-1", "rough/feedback/segments-4/run-1",
-                 "never-stall/segments-2/run-1"):
+                 "pilots/never-stall-G/segments-2/run-1"):
         saved = cl.load_genome(HERE / name / "best.yaml")
         contacts = np.asarray(cl.simulate([saved.genome], saved.config,
                                           record=True)[0].contacts)

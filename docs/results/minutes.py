@@ -1,7 +1,7 @@
 """A best genome replayed to 300 s on flat ground, minute by minute: how far it went, each
 joint's mean angle and swing, and the CPGs' rhythm (upward zero crossings per second).
 
-    python docs/results/minutes.py docs/results/never-stall/segments-2/run-2/best.yaml
+    python docs/results/minutes.py docs/results/pilots/never-stall-G/segments-2/run-2/best.yaml
 """
 
 from __future__ import annotations

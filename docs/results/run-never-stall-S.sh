@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Pilot S's full runs (G's fitness with the servo drive: docs/results.md), in the pilot's
-# own directory, whose 2-segment runs are the pilot (the same seeds: --seed 2014). Resumable:
+# The never-stall runs: pilot S's full runs (G's fitness with the servo drive:
+# docs/results.md), whose 2-segment runs are the pilot (the same seeds: --seed 2014); made
+# in docs/results/pilots/never-stall-S, moved here when all 18 had run. Resumable:
 # rerunning skips finished runs and continues the one in progress. About G's cost: G's 18
 # runs took about 5.5 hours here.
 # (This session started it as `--segments 3 4 5 6 8 --workers 1` beside the pilot's last
@@ -9,4 +10,4 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 creepture-lab experiment --config docs/results/pilots/never-stall-S.yaml \
     --segments 2 3 4 5 6 8 --runs 3 --generations 150 --population 100 --seed 2014 \
-    --workers 2 --seconds 120 300 600 --out docs/results/pilots/never-stall-S
+    --workers 2 --seconds 120 300 600 --out docs/results/never-stall

@@ -121,12 +121,17 @@ NEVER_STALL_PILOTS = {  # name: (what it is, where its runs are)
     "C": ("pymunk `paper`, a 30-90 s window drawn per generation", "pilots/never-stall-C"),
     "D": ("A with joint-position feedback, k = 1", "pilots/never-stall-D"),
     "E": ("A on Box2D with the `original` preset", "pilots/never-stall-E"),
-    "G": ("E with a 120 s window, worst of 4 parts", "never-stall"),
+    "G": ("E with a 120 s window, worst of 4 parts", "pilots/never-stall-G"),
     "H": ("E with the worst of 6 parts (10 s each)", "pilots/never-stall-H"),
     "K": ("G with a 300 s window, worst of 10 parts", "pilots/never-stall-K"),
-    "S": ("G with the servo drive (gain 10, span 150)", "pilots/never-stall-S"),
+    "S": ("G with the servo drive (gain 10, span 150)", "never-stall"),
     "T": ("S with span 300", "pilots/never-stall-T"),
+    "U": ("S with span 100", "pilots/never-stall-U"),
+    "V": ("S with gain 20", "pilots/never-stall-V"),
 }
+
+
+FULL_RUNS = ("pilots/never-stall-G", "never-stall")  # pilots whose full runs have a table
 
 
 def pilot_table() -> str:
@@ -136,8 +141,8 @@ def pilot_table() -> str:
              "| d600 / d60 |", "|---|---|---:|---|---|---|"]
     for name, (what, exp) in NEVER_STALL_PILOTS.items():
         for s, group in by_segments(runs(exp)).items():
-            if exp == "never-stall" and s != 2:
-                continue  # G's pilot is the full runs' 2 segments
+            if exp in FULL_RUNS and s != 2:
+                continue  # G's and S's pilots are their full runs' 2 segments
             d60 = ", ".join(f"{r['d60']:.1f}" for r in group)
             lines.append(f"| {name} | {what} | {s} | {d60} | {ratios(group, 'd300')} | "
                          f"{ratios(group, 'd600') or '–'} |")
@@ -302,7 +307,8 @@ def feedback_table(plain: dict[int, list[Path]] | None = None,
 
 def robustness_table() -> str:
     """Gaits evolved on each terrain, replayed on each terrain (mean distance at 60 s)."""
-    evolved = {"flat (never-stall)": "never-stall", "rough": "rough/plain",
+    evolved = {"flat (never-stall: S)": "never-stall",
+               "flat (G)": "pilots/never-stall-G", "rough": "rough/plain",
                "rough, with feedback": "rough/feedback", "slope": "slope"}
     lines = ["| evolved on | segments | on flat | on rough (seed 0) | on unseen rough "
              "(seeds 1-5) | on slope (5°) |", "|---|---:|---:|---:|---:|---:|"]
@@ -328,12 +334,13 @@ def distance_curves(path: Path) -> None:
 
     variants = {"paper's settings, pymunk (20 s window)": "pymunk-paper",
                 "`original` preset, box2d (20 s window)": "box2d-original",
-                "never-stall (G: box2d `original`, 120 s, worst of 4)": "never-stall",
+                "G (pilot, then full runs): box2d `original`, 120 s, worst of 4":
+                    "pilots/never-stall-G",
                 "pilot A: pymunk `paper`, 60 s, worst of 3": "pilots/never-stall-A-2014",
                 "pilot E: box2d `original`, 60 s, worst of 3": "pilots/never-stall-E",
                 "K (pilot, then full runs): box2d `original`, 300 s, worst of 10":
                     "pilots/never-stall-K",
-                "S (pilot, then full runs): G with the servo drive": "pilots/never-stall-S",
+                "never-stall (S: G with the servo drive)": "never-stall",
                 "rough terrain, feedback (replayed on flat)": "rough/feedback",
                 "rough terrain, no feedback (replayed on flat)": "rough/plain"}
     variants = {k: v for k, v in variants.items() if bests(v)}
@@ -382,9 +389,9 @@ def main() -> None:
     print("## Fidelity: Table 3\n\n" + fidelity + "\n")
     print(within_rerun(data) + "\n")
     print("## Never-stall pilots\n\n" + pilot_table() + "\n")
-    print("## Never stalls\n\n" + stall_table("never-stall") + "\n")
+    print("## Never stalls (S)\n\n" + stall_table("never-stall") + "\n")
+    print("## Never stalls, G's full runs\n\n" + stall_table("pilots/never-stall-G") + "\n")
     print("## Never stalls, K's full runs\n\n" + stall_table("pilots/never-stall-K") + "\n")
-    print("## Never stalls, S's full runs\n\n" + stall_table("pilots/never-stall-S") + "\n")
     print("## Joints at their limits\n\n" + limits_table() + "\n")
     print("## Feedback pilots on rough ground\n\n" + rough_pilot_table() + "\n")
     print("## Steps pilot\n\n" + steps_pilot_table() + "\n")

@@ -2,6 +2,7 @@
 # Issue 10's never-stall pilots, fourth round: the servo drive (body.drive: servo) with G's
 # fitness (120 s, worst of 4 parts), at two spans (S: 150, T: 300), on G's 2-segment seeds
 # (G's d300 / d60 4.97, 3.06 and 4.81), each best replayed to 600 s. S and T run side by side.
+# S's runs, with its full runs (run-never-stall-S.sh), are now in docs/results/never-stall.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 for pilot in S T; do

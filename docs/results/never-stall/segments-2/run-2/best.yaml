@@ -1,24 +1,26 @@
 format: creepture-genome/2
 segments: 2
 weights:
-- [1, -1, -1, 1]
-- [1, 0, 0, -1]
-- [0, 0, 0, -1]
-- [-1, 1, 1, 0]
+- [0, 1, -1, 1]
+- [0, 1, 1, -1]
+- [-1, -1, -1, 0]
+- [0, 1, -1, 1]
 initial_state:
-- [-0.47974999999999995, -0.888, 0.467, -0.187]
-- [-0.909, -0.6651052, 0.643, -0.935]
-- [0.597, 0.243, 0.482, 0.613]
-- [0.441, 0.34947, -0.43531, -0.745]
+- [0.121, -0.063, 0.874, -0.489]
+- [-0.28, 0.1636767, 0.077, 0.916]
+- [-0.625, 0.75141, 0.292, 0.801]
+- [0.768, 0.129, 0.46763000000000005, -0.803]
 config:
-  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
   ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
     points: 2, mutation: original, state_grid: 0.001, seed: 8218537851032194538}
   body: {engine: box2d, segments: 2, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
-    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: servo, servo_gain: 10.0, servo_span: 150.0}
   world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
     terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
-    terrain_seed: 0}
+    terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 120.0, gamma: 0.01, distance: head, energy: drive, windows: 4, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-result: {fitness: 344.50822025334793, distance: 368.60629749298096, energy: 5539.971390060062, generation: 106, seed: 8218537851032194538}
+result: {fitness: 288.11848777217307, distance: 323.7054491043091, energy: 5486.916584440862, generation: 55, seed: 8218537851032194538}

@@ -1,28 +1,30 @@
 format: creepture-genome/2
 segments: 3
 weights:
-- [0, 0, 0, 0, 1, -1]
-- [-1, 0, 1, 0, -1, 0]
-- [-1, -1, -1, 1, -1, 1]
-- [0, -1, 0, -1, 1, 1]
+- [0, 0, -1, 1, -1, -1]
+- [0, 0, 1, -1, -1, -1]
+- [-1, 0, 1, 1, 1, 1]
+- [1, -1, -1, -1, 0, 1]
 - [0, -1, -1, -1, 0, 0]
-- [1, -1, 1, 1, 1, 0]
+- [1, -1, 1, 1, 1, -1]
 initial_state:
-- [-0.451, 0.635, 0.56, 0.102]
-- [-0.778, -0.272, 0.737, -0.23364]
-- [-0.214, -0.83556, -0.419169168, 0.17028]
-- [0.919, -0.666, 0.585, 0.143]
-- [0.779, 0.357, -0.631, -0.013]
-- [-0.272, 0.848, -0.5484300000000001, -0.444]
+- [-0.157, 0.635, 0.7306199999999999, 0.987]
+- [-0.903, -0.272, 0.218, -0.86557]
+- [0.721, -0.775, 0.797, 0.281]
+- [0.615, 0.625, 0.652, 0.158]
+- [0.562, 0.582, -0.631, -0.8157599999999999]
+- [-0.631, -0.738, -0.158, -0.444]
 config:
-  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
   ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
     points: 2, mutation: original, state_grid: 0.001, seed: 3256900100695934074}
   body: {engine: box2d, segments: 3, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
-    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: servo, servo_gain: 10.0, servo_span: 150.0}
   world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
     terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 120.0, gamma: 0.01, distance: head, energy: drive, windows: 4, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-result: {fitness: 275.27265890689387, distance: 304.44188117980957, energy: 8550.373529009317, generation: 130, seed: 3256900100695934074}
+result: {fitness: 371.71954852012044, distance: 400.58152961730957, energy: 8274.012148368334, generation: 105, seed: 3256900100695934074}

@@ -1,28 +1,30 @@
 format: creepture-genome/2
 segments: 3
 weights:
-- [0, -1, 1, -1, 1, -1]
-- [0, -1, 1, -1, -1, 1]
-- [1, -1, -1, 1, -1, 0]
-- [0, -1, -1, 1, 1, 1]
-- [0, 0, -1, -1, -1, -1]
-- [1, -1, 0, 0, 1, 0]
+- [1, 1, -1, 1, -1, 0]
+- [0, 0, 1, -1, -1, 0]
+- [-1, -1, 0, 1, 1, 1]
+- [1, 0, -1, 0, 1, 1]
+- [1, 0, 0, -1, 0, -1]
+- [0, -1, 0, 1, 1, 1]
 initial_state:
-- [0.708, -0.065, 0.689, 0.521]
-- [0.17371999999999999, -0.114, 0.954, 0.241]
-- [-0.125, -0.498, -0.12827, -0.052469999999999996]
-- [0.943, 0.39402000000000004, 0.908, -0.524]
-- [-0.967, 0.208, -0.796, 0.10395]
-- [0.165, -0.714, -0.124, -0.58]
+- [0.4, -0.399, -0.459, 0.141]
+- [0.156, 0.41, -0.94839, -0.89496]
+- [0.337, 0.16, 0.07499249999999999, 0.932]
+- [-0.274, -0.38214000000000004, 0.47, -0.367]
+- [-0.965, -0.421, -0.81477, 0.427]
+- [-0.417, -0.207, -0.496, -0.52]
 config:
-  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
   ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
     points: 2, mutation: original, state_grid: 0.001, seed: 1146155497846456982}
   body: {engine: box2d, segments: 3, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
-    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: servo, servo_gain: 10.0, servo_span: 150.0}
   world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
     terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 120.0, gamma: 0.01, distance: head, energy: drive, windows: 4, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-result: {fitness: 216.4790485877594, distance: 288.3382740020752, energy: 8263.225275685005, generation: 78, seed: 1146155497846456982}
+result: {fitness: 378.0130911973507, distance: 424.5096912384033, energy: 8369.784800754704, generation: 145, seed: 1146155497846456982}

@@ -1,36 +1,38 @@
 format: creepture-genome/2
 segments: 5
 weights:
-- [0, -1, -1, 1, 1, -1, -1, -1, 1, -1]
-- [1, 1, 0, 0, -1, -1, -1, 1, 0, -1]
-- [1, -1, 1, -1, 1, -1, 1, 0, 1, 1]
-- [0, 0, -1, 0, -1, 1, -1, -1, -1, -1]
-- [1, 1, -1, 0, 1, 1, 1, 0, -1, 0]
-- [-1, -1, 0, 0, 0, -1, 1, 1, -1, -1]
-- [0, 1, 1, -1, -1, -1, 1, 0, -1, 0]
-- [1, 0, -1, 1, -1, -1, -1, 0, 1, -1]
-- [-1, -1, 1, 1, 1, -1, -1, -1, 1, 0]
-- [0, -1, 0, 0, 0, -1, 0, 1, 1, -1]
+- [-1, -1, 1, 0, 1, -1, -1, 0, 1, -1]
+- [0, 1, 0, 1, 0, -1, 0, 0, 1, 0]
+- [1, 1, -1, 1, 0, -1, 0, 1, 1, 1]
+- [-1, 0, 0, 1, 0, -1, -1, 0, 1, 0]
+- [-1, -1, -1, 0, 1, 1, 0, 0, 0, -1]
+- [0, 0, -1, -1, -1, 0, 1, 0, -1, 1]
+- [1, 1, 0, -1, -1, 1, 0, 0, 0, 1]
+- [0, 1, -1, 0, -1, -1, -1, 0, 1, 1]
+- [0, 0, 1, -1, 1, -1, -1, 0, -1, -1]
+- [1, 0, 0, 1, -1, -1, -1, 0, 0, 1]
 initial_state:
-- [-0.029, -0.436, -0.313, 0.576]
-- [-0.7251799999999999, -0.959, 0.427, 0.116]
-- [-0.37, 0.549, -0.081, -0.917]
-- [-0.173, 0.3126519, 0.485, -0.491]
-- [0.858, 0.046, 0.379, -0.671]
-- [-0.202, -0.856, 0.801, 0.635]
-- [0.74349, -0.88, 0.629, -0.283]
-- [0.748, -0.825, -0.148, -0.589]
-- [-0.099, -0.692, 0.967, 0.858]
-- [0.74349, -0.085, -0.582, 0.173]
+- [-0.35696429999999996, 0.968, 0.208, 0.278]
+- [-0.73629, 0.996, 0.012, 0.504]
+- [0.515, 0.30096, 0.174, 0.222]
+- [-0.672, 0.5555, 0.199, -0.061746300000000004]
+- [-0.203, 0.273, 0.145, 0.695]
+- [0.983, -0.592, -0.897, 0.543]
+- [0.463, -0.217, 0.635, 0.31]
+- [-0.808, 0.97, -0.976, 0.885]
+- [0.47974999999999995, -0.271, 0.181, -0.782]
+- [-0.31581, -0.48, -0.75, 0.167]
 config:
-  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
   ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
     points: 2, mutation: original, state_grid: 0.001, seed: 4331931061779238879}
   body: {engine: box2d, segments: 5, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
-    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: servo, servo_gain: 10.0, servo_span: 150.0}
   world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
     terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 120.0, gamma: 0.01, distance: head, energy: drive, windows: 4, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-result: {fitness: 181.32292683327128, distance: 220.26564025878906, energy: 13625.947959122514, generation: 143, seed: 4331931061779238879}
+result: {fitness: 282.05338204656476, distance: 316.5686492919922, energy: 13741.380132685747, generation: 103, seed: 4331931061779238879}

@@ -1,0 +1,32 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [1, -1, -1, 0, 0, 1, 1, 0]
+- [1, 0, -1, 1, 1, 1, 0, -1]
+- [-1, 0, 0, 1, -1, -1, -1, 0]
+- [1, 0, 0, 0, 1, 0, -1, 0]
+- [1, 0, -1, 0, 1, 1, -1, 1]
+- [1, -1, -1, -1, 0, -1, 1, -1]
+- [-1, 0, 1, -1, -1, -1, 1, 0]
+- [1, -1, -1, -1, -1, 0, 1, 1]
+initial_state:
+- [-0.198, -0.382, 0.81, -0.661]
+- [0.65, 0.497, 0.358, -0.329]
+- [-0.149, 0.588, 0.324, 0.198]
+- [-0.362, 0.527, -0.905, -0.143]
+- [-0.24, 0.41184, 0.089, 0.6589341]
+- [-0.181, -0.44339, -0.2401245, 0.635]
+- [-0.852, -0.785, -0.49203, 0.126]
+- [-0.712, -0.062, 0.248, -0.164]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 560139479038078612}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed}
+  fitness: {seconds: 120.0, gamma: 0.01, distance: head, energy: drive, windows: 4, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 225.39804678026667, distance: 255.26857376098633, energy: 11254.138035744863, generation: 138, seed: 560139479038078612}

@@ -1,0 +1,32 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [1, -1, 1, 0, 0, 1, -1, 1]
+- [-1, 1, -1, 1, 1, 0, -1, 1]
+- [1, 0, 0, 1, -1, -1, 0, -1]
+- [1, 1, -1, 1, 1, 1, -1, 0]
+- [1, 0, -1, -1, 1, 1, -1, 1]
+- [0, 0, 0, -1, -1, 1, 1, 1]
+- [0, 0, 1, 1, -1, 0, -1, -1]
+- [1, 0, 0, 0, -1, 1, 1, -1]
+initial_state:
+- [-0.80396, 0.34, 0.34542, 0.51813]
+- [0.122, -0.385, -0.4, -0.485]
+- [-0.405, -0.288, -0.179, 0.182]
+- [-0.9137700000000001, 0.69, 0.158, 0.437]
+- [-0.61, -0.088, 0.376, 0.767]
+- [0.511, -0.956, -0.589, 0.6161]
+- [0.75636, 0.625, -0.396, 0.451]
+- [-0.439, -0.28, 0.478, 0.739]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_tau: 0.1}
+  ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 7160645893321386302}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed}
+  fitness: {seconds: 120.0, gamma: 0.01, distance: head, energy: drive, windows: 4, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 225.28990382387184, distance: 249.58366775512695, energy: 11147.491238449413, generation: 112, seed: 7160645893321386302}

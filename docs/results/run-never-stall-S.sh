@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The never-stall runs: pilot S's full runs (G's fitness with the servo drive:
 # docs/results.md), whose 2-segment runs are the pilot (the same seeds: --seed 2014); made
-# in docs/results/pilots/never-stall-S, moved here when all 18 had run. Resumable:
-# rerunning skips finished runs and continues the one in progress. About G's cost: G's 18
-# runs took about 5.5 hours here.
-# (This session started it as `--segments 3 4 5 6 8 --workers 1` beside the pilot's last
+# in docs/results/pilots/never-stall-S, moved to docs/results/never-stall when all 18 had
+# run. Resumable: rerunning skips finished runs and continues the one in progress. S's 18
+# runs took about 5 hours here over two sessions (G's: about 5.5).
+# (The first session started it as `--segments 3 4 5 6 8 --workers 1` beside the pilot's last
 # run: the same runs, since a run's seed depends only on --seed, its segments and its number.)
 set -euo pipefail
 cd "$(dirname "$0")/../.."

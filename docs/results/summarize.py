@@ -128,6 +128,8 @@ NEVER_STALL_PILOTS = {  # name: (what it is, where its runs are)
     "T": ("S with span 300", "pilots/never-stall-T"),
     "U": ("S with span 100", "pilots/never-stall-U"),
     "V": ("S with gain 20", "pilots/never-stall-V"),
+    "W": ("S with mutation rate 0.05", "pilots/never-stall-W"),
+    "X": ("W with the paper's state mutation (+-0.1)", "pilots/never-stall-X"),
 }
 
 
@@ -400,6 +402,9 @@ def main() -> None:
     longer, _ = feedback_table(continued("rough-120/plain", 120),
                                continued("rough-120/feedback", 120))
     print("## Feedback on rough ground, 120 generations\n\n" + longer + "\n")
+    longer, _ = feedback_table(continued("rough-120/plain", 120),
+                               continued("rough-120/servo", 120))
+    print("## The servo drive on rough ground, 120 generations\n\n" + longer + "\n")
     servo = bests("pilots/rough-servo")
     on_rough, _ = feedback_table(fed=servo)  # against the comparison's runs without feedback
     print("## The servo drive on rough ground (\"feedback\": servo)\n\n" + on_rough + "\n")

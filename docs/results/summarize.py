@@ -408,6 +408,8 @@ def main() -> None:
     servo = bests("pilots/rough-servo")
     on_rough, _ = feedback_table(fed=servo)  # against the comparison's runs without feedback
     print("## The servo drive on rough ground (\"feedback\": servo)\n\n" + on_rough + "\n")
+    searched, _ = feedback_table(bests("pilots/rough-plain-X"), bests("pilots/rough-servo-X"))
+    print("## The servo drive on rough ground, X's search\n\n" + searched + "\n")
     events, _ = feedback_table(servo, bests("pilots/rough-servo-events"))
     print("## Contact events on the servo drive, rough ground\n\n" + events + "\n")
     robust = robustness_table()

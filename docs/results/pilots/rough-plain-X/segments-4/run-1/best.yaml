@@ -1,0 +1,34 @@
+format: creepture-genome/2
+segments: 4
+weights:
+- [1, 1, 0, -1, 1, 1, 1, 0]
+- [0, 1, 0, -1, 1, -1, -1, -1]
+- [-1, 0, 1, 0, 1, -1, 0, 0]
+- [1, 0, 1, 0, 1, 1, -1, -1]
+- [1, -1, 1, 0, 1, 1, -1, 1]
+- [0, -1, -1, 0, -1, -1, 0, 0]
+- [-1, 0, 0, -1, -1, -1, 1, 0]
+- [1, 1, -1, -1, -1, 1, 1, -1]
+initial_state:
+- [-0.7260183569500416, 0.377, -0.04, -0.043448389416544705]
+- [-0.955, 0.312, -0.7556773227246177, -0.369]
+- [0.6986728855524769, -0.8516031669306084, -0.3482651565948195, -0.439]
+- [-0.6, 0.46962642333546895, -0.2953725642605364, -0.5153560141284813]
+- [-0.317, 0.416, -0.204, -0.5421363815828373]
+- [-0.5439271163015039, 0.47030422833425356, 0.36986197276999994, -0.89]
+- [-0.852, 0.063, -0.977, 0.4449903264979531]
+- [-0.6327709004539327, 0.5146413834450253, -0.18998253091587128, -0.5027315152163382]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 60, elites: 30, crossover_rate: 0.7, mutation_rate: 0.05, mutation_range: 0.1, crossover: original,
+    points: 2, mutation: paper, state_grid: 0.001, seed: 560139479038078612}
+  body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: speed, servo_gain: 10.0, servo_span: 150.0}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: rough, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed}
+  fitness: {seconds: 60.0, gamma: 0.01, distance: head, energy: drive, windows: 3, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: ''}
+result: {fitness: 56.78390524121116, distance: 68.3114128112793, energy: 5555.764059495591, generation: 60, seed: 560139479038078612}

@@ -130,6 +130,9 @@ NEVER_STALL_PILOTS = {  # name: (what it is, where its runs are)
     "V": ("S with gain 20", "pilots/never-stall-V"),
     "W": ("S with mutation rate 0.05", "pilots/never-stall-W"),
     "X": ("W with the paper's state mutation (+-0.1)", "pilots/never-stall-X"),
+    "Y": ("X with the paper's two-point crossover", "pilots/never-stall-Y"),
+    "S (seed 2015)": ("S on three more seeds", "pilots/never-stall-S-2015"),
+    "X (seed 2015)": ("X on the same three", "pilots/never-stall-X-2015"),
 }
 
 

@@ -13,6 +13,7 @@ import statistics
 from pathlib import Path
 
 import numpy as np
+from summarize import UNSEEN  # this folder's summarize.py: the unseen terrain seeds
 
 import creepture_lab as cl
 
@@ -38,7 +39,7 @@ def main() -> None:
             saved = cl.load_genome(best)
             flat = per_second(saved, **{"world.terrain": "flat"})
             pace = float(flat.mean())
-            rough = [per_second(saved, **{"world.terrain_seed": k}) for k in range(6)]
+            rough = [per_second(saved, **{"world.terrain_seed": k}) for k in (0, *UNSEEN)]
             held = [int((r < HELD).sum()) for r in rough]
             moving = [float(r[r >= HELD].mean()) if (r >= HELD).any()
                       else 0.0 for r in rough]

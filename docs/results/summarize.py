@@ -402,11 +402,10 @@ def main() -> None:
     print("## Steps pilot\n\n" + steps_pilot_table() + "\n")
     feedback, fdata = feedback_table()
     print("## Feedback on rough ground\n\n" + feedback + "\n")
-    longer, _ = feedback_table(continued("rough-120/plain", 120),
-                               continued("rough-120/feedback", 120))
+    plain_120 = continued("rough-120/plain", 120)
+    longer, _ = feedback_table(plain_120, continued("rough-120/feedback", 120))
     print("## Feedback on rough ground, 120 generations\n\n" + longer + "\n")
-    longer, _ = feedback_table(continued("rough-120/plain", 120),
-                               continued("rough-120/servo", 120))
+    longer, _ = feedback_table(plain_120, continued("rough-120/servo", 120))
     print("## The servo drive on rough ground, 120 generations\n\n" + longer + "\n")
     servo = bests("pilots/rough-servo")
     on_rough, _ = feedback_table(fed=servo)  # against the comparison's runs without feedback

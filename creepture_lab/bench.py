@@ -7,10 +7,17 @@ is the median of ``repeats`` timed samples, each ``passes`` evaluations of the p
 (long enough that scheduler jitter averages out), interleaved in one process run so that
 the machine's noise hits all of them alike. ``floor_speedup`` runs the floor itself on N
 processes at once: the ceiling this machine puts on any parallel speedup of the physics.
+
+``breakdown_ms`` splits one worker's evaluation into the phases of the tick loop
+(``simulation.PhaseTimer``: building the worlds, pymunk's settle passes, the CPG, motor
+writes, the engine's steps, pose and contact reads, blow-up checks and fitness) plus
+``transfer`` (pickling a chunk's genomes and results both ways, what a worker adds), beside
+the floor; ``worker_busy`` is the share of the N-worker wall time the workers computed.
 """
 
 from __future__ import annotations
 
+import pickle
 import statistics
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -20,8 +27,17 @@ import numpy as np
 
 from . import physics
 from .config import LabConfig
-from .evaluation import Evaluator, LocalEvaluator, ProcessEvaluator, make_evaluator, worker_pool
+from .evaluation import (
+    Evaluator,
+    LocalEvaluator,
+    ProcessEvaluator,
+    chunk_slices,
+    make_evaluator,
+    pack,
+    worker_pool,
+)
 from .genome import Genome
+from .simulation import PhaseTimer, simulate
 
 PASSES = 3
 
@@ -58,6 +74,8 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
 
     times: dict[str, list[float]] = {"one": [], "many": [], "floor": [], "floor_n": [],
                                      "dask": []}
+    busy: list[float] = []
+    phases: list[dict[str, float]] = []
     evaluators: list[tuple[str, Evaluator]] = []
     with LocalEvaluator() as one, ProcessEvaluator(workers) as many, \
             worker_pool(workers) as floor_pool, \
@@ -73,9 +91,13 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
                 start = time.perf_counter()
                 for _ in range(PASSES):
                     results = evaluator.evaluate(genomes, config)
-                times[name].append((time.perf_counter() - start) / PASSES)
+                wall = time.perf_counter() - start
+                times[name].append(wall / PASSES)
+                if evaluator is many:  # the last pass: how much of it the workers computed
+                    busy.append(sum(many.busy.values()) / (workers * wall / PASSES))
                 if [x.fitness for x in results] != [x.fitness for x in reference]:
                     raise AssertionError(f"{name}: results differ between repeats")
+            phases.append(_breakdown(genomes, config))
             times["floor"].append(sum(_floor_seconds(config, population)
                                       for _ in range(PASSES)) / PASSES)
             times["floor_n"].append(sum(_floor_parallel(config, population, floor_pool, workers)
@@ -87,10 +109,32 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
     one_s, many_s, floor_s, floor_n_s = (statistics.median(times[k])
                                          for k in ("one", "many", "floor", "floor_n"))
     e1, en, ef = population / one_s, population / many_s, population / floor_s
-    return {"evals_per_s_1": e1, "evals_per_s_n": en, "workers": workers,
+    breakdown = {k: statistics.median(p[k] for p in phases) for k in phases[0]}
+    return {"breakdown_ms": breakdown, "floor_ms": 1000 * floor_s / population,
+            "worker_busy": statistics.median(busy),
+            "evals_per_s_1": e1, "evals_per_s_n": en, "workers": workers,
             "floor_evals_per_s": ef, "overhead_ratio": ef / e1, "speedup": en / e1,
             "floor_evals_per_s_n": population / floor_n_s, "floor_speedup": floor_s / floor_n_s,
             **({"scheduler": scheduler, "evals_per_s_dask": population / statistics.median(
                 times["dask"])} if scheduler else {}),
             "engine": engine, "segments": segments, "population": population, "seconds": seconds,
             "repeats": repeats, "passes": PASSES, "ms_per_eval_1": 1000 * one_s / population}
+
+
+def _breakdown(genomes: list[Genome], config: LabConfig) -> dict[str, float]:
+    """ms per evaluation in each phase of one worker's evaluation (as ``LocalEvaluator``
+    chunks it), and in pickling its chunks both ways."""
+    timer = PhaseTimer()
+    transfer = 0.0
+    for part in chunk_slices(len(genomes), 1):
+        start = time.perf_counter()
+        args = pickle.loads(pickle.dumps(pack(genomes[part])))
+        transfer += time.perf_counter() - start
+        results = simulate(genomes[part], config, timer=timer)
+        start = time.perf_counter()
+        pickle.loads(pickle.dumps(results))
+        transfer += time.perf_counter() - start
+        del args
+    ms = {k: 1000 * v / len(genomes) for k, v in timer.seconds.items()}
+    ms["transfer"] = 1000 * transfer / len(genomes)
+    return ms

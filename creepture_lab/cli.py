@@ -207,6 +207,16 @@ def _bench(args: argparse.Namespace) -> int:
               f"{report['floor_evals_per_s']:.1f} evals/s "
               f"(overhead ratio {report['overhead_ratio']:.3f})"
               + (f"; Dask {report['evals_per_s_dask']:.1f} evals/s" if args.scheduler else ""))
+        print(f"floor speedup on {report['workers']} processes {report['floor_speedup']:.2f}; "
+              f"workers busy {100 * report['worker_busy']:.0f} % of the wall time")
+        print("ms per evaluation, one worker:")
+        parts = {**report["breakdown_ms"]}
+        width = max(map(len, parts)) + 2
+        for name, ms in parts.items():
+            print(f"  {name:<{width}}{ms:8.3f}")
+        print(f"  {'sum':<{width}}{sum(parts.values()):8.3f}   "
+              f"(the evaluation: {report['ms_per_eval_1']:.3f}; the floor: "
+              f"{report['floor_ms']:.3f})")
     return 0
 
 
@@ -216,7 +226,7 @@ def _serve(args: argparse.Namespace) -> int:
     config = config_from(args.config, {"body.engine": args.engine})
     _RESUME_HINT[:] = [f"start the lab again with --out {args.out} to continue its newest run"]
     return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
-                 scheduler=args.scheduler, start=args.start,
+                 scheduler=args.scheduler, start=args.start, fps=args.fps,
                  on_stop=lambda hint: _RESUME_HINT.__setitem__(slice(None), [hint]))
 
 
@@ -292,6 +302,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--workers", type=_workers)
     s.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
     s.add_argument("--start", action="store_true", help="start evolving at once")
+    s.add_argument("--fps", type=_bounded("--fps", 5, 60), default=30,
+                   help="playback frame-rate cap (default 30; also on the Playback tab): "
+                   "every frame is rendered by every open page")
     s.set_defaults(func=_serve)
     return p
 

@@ -1,9 +1,9 @@
 """Evaluators: where simulations run. In this process, in a pool of worker processes, or (see
 ``cluster``) on a Dask cluster; all behind one small interface, all giving identical results.
 
-Work is cut into chunks of up to ``MAX_CHUNK`` genomes: big enough that the vectorised CPG
-and the per-task overhead are amortised, shrinking towards the end so that the workers finish
-together. A chunk is simulated as one batch (``simulation.simulate``).
+Work is cut into equal chunks, one per worker up to ``MAX_CHUNK`` genomes each, so that the
+vectorised CPG, the settle passes and the per-task overhead are paid as few times as
+possible. A chunk is simulated as one batch (``simulation.simulate``).
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ import logging
 import math
 import multiprocessing
 import os
+import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import (
@@ -24,6 +25,7 @@ from concurrent.futures import (
     wait,
 )
 from concurrent.futures.process import BrokenProcessPool
+from typing import Self
 
 import numpy as np
 
@@ -36,8 +38,7 @@ from .simulation import Evaluation, simulate
 
 log = logging.getLogger(__name__)
 
-MAX_CHUNK = 32
-MIN_CHUNK = 2
+MAX_CHUNK = 128  # genomes a batch: past this their worlds outgrow the caches
 CLOSED_POLL = 0.1  # s: how often a wait for chunks checks that the evaluator is still open
 MAX_RETRIES = 2  # a lone genome that kills its worker this many times is marked invalid
 
@@ -45,20 +46,19 @@ Progress = Callable[[int, int], None]  # (evaluations done, evaluations asked)
 
 
 def chunk_slices(n: int, workers: int) -> list[slice]:
-    """Split n evaluations into chunks that shrink towards the end (guided scheduling):
-    big chunks amortise the per-task cost, small last ones keep every worker busy to the end.
-    With one worker, equal chunks of at most MAX_CHUNK."""
-    if workers == 1:
-        count = math.ceil(n / MAX_CHUNK)
-        bounds = [round(k * n / count) for k in range(count + 1)]
-        return [slice(a, b) for a, b in itertools.pairwise(bounds)]
-    out, start = [], 0
-    while start < n:
-        left = n - start
-        size = min(MAX_CHUNK, max(MIN_CHUNK, math.ceil(left / (2 * workers))), left)
-        out.append(slice(start, start + size))
-        start += size
-    return out
+    """Split n evaluations into as few equal chunks as keep every worker busy: one per
+    worker, more only past ``MAX_CHUNK`` genomes, in multiples of the worker count. A chunk's
+    fixed costs (the CPG's numpy calls each tick, pymunk's settle passes) are paid once per
+    chunk, and every evaluation runs the same number of ticks, so equal chunks finish
+    together (docs/benchmarks.md measures the alternatives)."""
+    if n <= 0:
+        return []
+    count = math.ceil(n / MAX_CHUNK)
+    if workers > 1:
+        count = workers * math.ceil(count / workers)
+    count = min(count, n)
+    bounds = [round(k * n / count) for k in range(count + 1)]
+    return [slice(a, b) for a, b in itertools.pairwise(bounds)]
 
 
 def pack(genomes: Sequence[Genome]) -> tuple[np.ndarray, np.ndarray]:
@@ -66,11 +66,21 @@ def pack(genomes: Sequence[Genome]) -> tuple[np.ndarray, np.ndarray]:
     return (np.stack([g.weights for g in genomes]), np.stack([g.initial_state for g in genomes]))
 
 
+class ChunkResult(list[Evaluation]):
+    """A chunk's evaluations, with which process computed them and how long it was busy."""
+
+    pid: int = 0
+    busy: float = 0.0  # s of wall time in the worker, unpacking to results
+
+
 def evaluate_packed(weights: np.ndarray, states: np.ndarray, config: LabConfig,
-                    times: Sequence[float] = ()) -> list[Evaluation]:
+                    times: Sequence[float] = ()) -> ChunkResult:
     """The task a worker runs: one chunk, simulated as one batch."""
+    start = time.perf_counter()
     genomes = [Genome(w, s) for w, s in zip(weights, states)]
-    return simulate(genomes, config, times)
+    out = ChunkResult(simulate(genomes, config, times))
+    out.pid, out.busy = os.getpid(), time.perf_counter() - start
+    return out
 
 
 def crashed(reason: str) -> Evaluation:
@@ -127,11 +137,14 @@ class Evaluator:
                  progress: Progress | None = None) -> list[Evaluation]:
         raise NotImplementedError
 
+    def warm(self) -> None:
+        """Start whatever evaluating needs (worker processes) ahead of the first call."""
+
     def close(self, now: bool = False) -> None:
         """Release workers; the evaluator cannot be used afterwards. ``now``: do not wait
         for the chunks being evaluated (a stop)."""
 
-    def __enter__(self) -> Evaluator:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, kind: type[BaseException] | None, *exc: object) -> None:
@@ -164,13 +177,26 @@ class ProcessEvaluator(Evaluator):
         self.workers = max(1, workers or os.cpu_count() or 1)
         self._pool: ProcessPoolExecutor | None = None
         self._closed = False
+        self._pool_lock = threading.Lock()  # warm() may race the first evaluate()
+        self.busy: dict[int, float] = {}  # per worker pid: s busy in the last evaluate()
 
     def _executor(self) -> ProcessPoolExecutor:
-        if self._closed:
-            raise EvaluatorClosed()
-        if self._pool is None:
-            self._pool = worker_pool(self.workers)
-        return self._pool
+        with self._pool_lock:
+            if self._closed:
+                raise EvaluatorClosed()
+            if self._pool is None:
+                self._pool = worker_pool(self.workers)
+            return self._pool
+
+    def warm(self) -> None:
+        """Start every worker process (each answers once), so that the first generation
+        costs only its evaluations. Harmless if the evaluator is closed meanwhile."""
+        try:
+            pool = self._executor()
+            for fut in [pool.submit(os.getpid) for _ in range(self.workers)]:
+                fut.result()
+        except (EvaluatorClosed, BrokenProcessPool, CancelledError, RuntimeError):
+            pass
 
     def worker_pids(self) -> list[int]:
         """Process ids of the current workers (for monitoring and fault tests)."""
@@ -187,6 +213,7 @@ class ProcessEvaluator(Evaluator):
         failures: dict[tuple[int, int], int] = {}
         done = 0
         succeeded, breaks = 0, 0
+        self.busy = {}
         while batch or suspects:
             if not batch:
                 batch = [suspects.pop(0)]
@@ -229,6 +256,8 @@ class ProcessEvaluator(Evaluator):
                         suspects += [slice(i, i + 1) for i in range(part.start, part.stop)]
                     continue
                 results[part] = out
+                if isinstance(out, ChunkResult):
+                    self.busy[out.pid] = self.busy.get(out.pid, 0.0) + out.busy
                 done += len(out)
                 succeeded += len(out)
                 if progress:

@@ -12,6 +12,7 @@ whatever batch, position or process computed it.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -47,6 +48,30 @@ class Evaluation:
     outputs: np.ndarray | None = None  # (ticks, num): Output_i, if recorded
     contacts: np.ndarray | None = None  # (ticks + 1, num): joint i's circle on the ground
     joint_angles: np.ndarray | None = None  # (ticks + 1, num): circle - beam angle (rad)
+
+
+class PhaseTimer:
+    """Wall time of each phase of ``simulate``'s tick loop, summed over calls: what ``bench``
+    breaks an evaluation down into. ``settle`` is the pymunk engine's Box2D-style position
+    passes over the first ticks; ``physics`` the engine's own steps without them."""
+
+    PHASES = ("build", "settle", "cpg", "motors", "physics", "reads", "checks")
+
+    def __init__(self) -> None:
+        self.seconds = dict.fromkeys(self.PHASES, 0.0)
+        self._last = time.perf_counter()
+
+    def start(self) -> None:
+        self._last = time.perf_counter()
+
+    def lap(self, phase: str) -> None:
+        now = time.perf_counter()
+        self.seconds[phase] += now - self._last
+        self._last = now
+
+
+def _no_lap(phase: str) -> None:
+    pass
 
 
 def ticks_for(seconds: float, step: float) -> int:
@@ -118,12 +143,16 @@ def broken(state: np.ndarray, ground: np.ndarray | float = 0.0) -> list[str]:
 
 
 def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float] = (),
-             record: bool = False) -> list[Evaluation]:
+             record: bool = False, timer: PhaseTimer | None = None) -> list[Evaluation]:
     """Evaluate ``genomes`` under ``config``: fitness over the fitness window, plus the
     distance at each of ``times`` (s), and optionally every body's pose, the CPG outputs,
-    the feet's contacts and the joint angles at every tick."""
+    the feet's contacts and the joint angles at every tick. ``timer`` adds up the time
+    each phase of the loop takes."""
     if not genomes:
         return []
+    if timer is not None:
+        timer.start()
+    lap = timer.lap if timer is not None else _no_lap
     for g in genomes:
         if g.num != config.num:
             raise GenomeError(f"genome has {g.segments} segments but the config has "
@@ -147,7 +176,9 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
                          fit.distance)
     weights = np.stack([g.weights for g in genomes])
     cpg = CPGBatch(weights, np.stack([g.initial_state for g in genomes]), config.cpg, dt)
+    lap("build")
     world.step()  # the pre-step, motors at rest
+    lap("physics")
     state = world.state()
     x0 = measures.x(state)
     drive_sum = np.zeros((n, config.num))
@@ -179,9 +210,12 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         output, drive = cpg.step(signal)
         if tick <= fit_ticks:
             drive_sum += drive
-        world.set_rates(servo_rates(output, measures.joint_angles(state), config.body)
-                        if servo else output)
+        rates = servo_rates(output, measures.joint_angles(state), config.body) if servo else output
+        lap("cpg")
+        world.set_rates(rates)
+        lap("motors")
         world.step()
+        lap("physics")
         if not (every_tick or tick in checks):
             continue
         state = world.state()
@@ -194,6 +228,7 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
             frames[tick] = state[..., :3]
             contacts[tick] = measures.contacts(state)
             angles[tick] = measures.joint_angles(state)
+        lap("reads")
         if tick in checks:
             reasons = measures.broken(state)
             for b in np.flatnonzero(alive).tolist():
@@ -203,6 +238,7 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
             if tick in stop_set:
                 at_tick[:, tick] = np.where(alive, measures.x(state) - x0, np.nan)
                 energy_at[:, tick] = mech_sum if mechanical else drive_sum.sum(axis=1)
+            lap("checks")
 
     results = []
     for b in range(n):
@@ -238,4 +274,9 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
             res.contacts = contacts[:last, b] > 0.5
             res.joint_angles = angles[:last, b].copy()
         results.append(res)
+    lap("checks")
+    if timer is not None:  # the engine's own account of its settle passes
+        settle = float(getattr(world, "settle_seconds", 0.0))
+        timer.seconds["settle"] += settle
+        timer.seconds["physics"] -= settle
     return results

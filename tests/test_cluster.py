@@ -56,7 +56,7 @@ def fitness_columns(out: Path) -> list[list[str]]:
         return [row[:6] for row in csv.reader(f)]
 
 
-@pytest.mark.parametrize("engine", ("pymunk", "box2d"))
+@pytest.mark.parametrize("engine", ("pymunk", pytest.param("box2d", marks=pytest.mark.slow)))
 def test_evolve_on_a_dask_cluster_matches_the_process_pool(scheduler, tmp_path, engine):
     if engine == "box2d":
         pytest.importorskip("Box2D")

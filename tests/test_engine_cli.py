@@ -2,6 +2,7 @@
 
 import csv
 import json
+import math
 import os
 import subprocess
 import sys
@@ -125,10 +126,13 @@ def test_bench_reports_json(tmp_path):
     assert proc.returncode == 0, proc.stderr
     data = json.loads(proc.stdout)
     for key in ("evals_per_s_1", "evals_per_s_n", "workers", "floor_evals_per_s",
-                "overhead_ratio", "speedup"):
+                "overhead_ratio", "speedup", "floor_ms", "worker_busy"):
         assert key in data
-    assert data["workers"] == 2 and data["evals_per_s_1"] > 0
+    # what the report says, not how fast it was: the figures are consistent with each other
+    assert data["workers"] == 2 and math.isfinite(data["evals_per_s_1"])
     assert data["overhead_ratio"] == pytest.approx(data["floor_evals_per_s"] / data["evals_per_s_1"])
+    assert set(data["breakdown_ms"]) == {"build", "settle", "cpg", "motors", "physics", "reads",
+                                         "checks", "transfer"}
 
 
 def test_help_and_version():

@@ -54,6 +54,7 @@ def test_custom_fitness(tmp_path):
     assert saved.config.fitness.plugin == "custom_fitness"
 
 
+@pytest.mark.slow  # a LocalCluster of its own; test_cluster.py covers Dask in the default run
 def test_dask_local():
     pytest.importorskip("dask.distributed")
     text = run_example("dask_local.py")

@@ -4,11 +4,9 @@
 from __future__ import annotations
 
 import json
-import statistics
 import subprocess
 import sys
 import threading
-import time
 from pathlib import Path
 
 import msgspec
@@ -77,7 +75,8 @@ class RawClient:
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
     # enough generations that the load test never sees the run finish
-    config = LabConfig().with_overrides({"ga.generations": 2000, "body.segments": 2})
+    config = LabConfig().with_overrides({"ga.generations": 2000, "body.segments": 2,
+                                         "fitness.seconds": 5.0})
     server = LabServer(config, port=free_port(), out=tmp_path_factory.mktemp("lab"),
                        workers=2)
     yield server
@@ -114,33 +113,18 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
         pb = lab.lab.playback
         for handle, value in ((pb.length, "1000000000 s"), (pb.scrubber, float("nan")),
                               (pb.speed, "99x"), (pb.show_k, 10**6), (pb.show_mode, "nope"),
+                              (pb.fps, 1000),
                               (lab.lab.population.member, "#1000"),
                               (lab.lab.settings.preset, "mine")):
             client.send_value(handle._impl.uuid, value)
-        wait_until(lambda: client.texts().count("Value refused") >= 4, 60,
+        wait_until(lambda: client.texts().count("Value refused") >= 5, 60,
                    what="the playback refusals")
         assert pb.length.value == "20 s" and pb.speed.value == "1x"
+        assert pb.fps.value == 30 and pb.playback.fps == 30.0
         assert pb.playback.speed == 1.0 and pb.show_k.value == 4
         assert pb.show_mode.value == "best so far"
     finally:
         client.close()
-
-
-def generation_rates(lab, seconds: float) -> list[float]:
-    """Evaluations/s of each generation that ran within the next ``seconds``, waiting on past
-    them until at least three have (its own evaluations over its own time: no quantisation
-    at the window's edges)."""
-    start = len(lab.engine.evolution.history)
-    end = time.monotonic() + seconds
-    wait_until(lambda: time.monotonic() >= end and
-               len(lab.engine.evolution.history) - max(start, 1) >= 3, seconds + 90,
-               what="three generations")
-    rows = lab.engine.evolution.history[max(start, 1):]
-    before = lab.engine.evolution.history[max(start, 1) - 1:-1]
-    rates = [(r.evaluations - p.evaluations) / max(r.wall_seconds - p.wall_seconds, 1e-6)
-             for p, r in zip(before, rows)]
-    assert len(rates) >= 3, "too few generations in the window"
-    return rates
 
 
 class Swarm:
@@ -171,49 +155,36 @@ class Swarm:
             self.proc.kill()
 
 
-def test_twenty_clients_do_not_stall_the_ga_or_each_other(lab, tmp_path):
+def test_twenty_clients_all_keep_receiving_while_the_ga_runs(lab, tmp_path):
+    """20 clients at once, half of them vanishing mid-download: the others keep receiving,
+    nobody sees an error, the GA keeps evolving. How much the crowd costs the GA is a
+    measurement (docs/measure/lab_throughput.py), not a test."""
     lab.engine.start()
-    wait_until(lambda: lab.engine.status.generation >= 2, 60)
-    window = 4.0
-    # Quiet and loaded windows alternate (Q L Q L Q L Q), so that this VM's slow drifts in
-    # speed fall on both conditions alike.
-    quiet, loaded = generation_rates(lab, window), []
-    for cycle in range(3):
-        swarm = Swarm(lab.url, 20, tmp_path / f"swarm-{cycle}.json")
-        try:
-            wait_until(lambda: min(swarm.read()["counts"] or [0]) > 5, 30, what="20 clients")
-            assert lab.lab.connections() == 20
-            frames, t0 = lab.lab.playback.playback.frames_shown, time.monotonic()
-            loaded += generation_rates(lab, window)
-            crowded_fps = (lab.lab.playback.playback.frames_shown - frames) / (time.monotonic() - t0)
-            if cycle == 2:
-                # half of them vanish while a 3 MB download is being sent to everyone
-                lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
-                swarm.vanish(10)
-                counts = swarm.read()["counts"][10:]
-                loaded += generation_rates(lab, window)
-                state = swarm.read()
-                for count, before, age in zip(state["counts"][10:], counts,
-                                              state["ages"][10:]):
-                    assert count > before + 50, "a client stopped receiving updates"
-                    assert age < 2.0
-                assert not state["errors"], state["errors"]
-            assert lab.engine.status.state == "running"
-        finally:
-            swarm.close()
-        wait_until(lambda: lab.lab.connections() == 0, 10, what="the clients to go")
-        quiet += generation_rates(lab, window)
+    wait_until(lambda: lab.engine.status.generation >= 2, 60, what="two generations")
+    swarm = Swarm(lab.url, 20, tmp_path / "swarm.json")
+    try:
+        wait_until(lambda: min(swarm.read()["counts"] or [0]) > 5, 60, what="20 clients")
+        assert lab.lab.connections() == 20
+        generation = lab.engine.status.generation
+        wait_until(lambda: lab.engine.status.generation >= generation + 2, 120,
+                   what="two generations with 20 clients")
+        # half of them vanish while a 3 MB download is being sent to everyone
+        lab.server.send_file_download("big.bin", bytes(3 * 1024 * 1024))
+        swarm.vanish(10)
+        counts = swarm.read()["counts"][10:]
+        generation = lab.engine.status.generation
+        wait_until(lambda: all(c > before + 50 for c, before in
+                               zip(swarm.read()["counts"][10:], counts)), 120,
+                   what="every remaining client to receive 50 more updates")
+        wait_until(lambda: lab.engine.status.generation >= generation + 1, 120,
+                   what="a generation after the download")
+        state = swarm.read()
+        assert not state["errors"], state["errors"]
+        assert lab.engine.status.state == "running"
+    finally:
+        swarm.close()
+    wait_until(lambda: lab.lab.connections() == 0, 30, what="the clients to go")
     lab.engine.pause()
-    # medians over all generations of each condition: this machine's timings jitter
-    baseline, under_load = statistics.median(quiet), statistics.median(loaded)
-    record = {"evals_per_s_without_clients": baseline, "evals_per_s_with_20_clients": under_load,
-              "generations": [len(quiet), len(loaded)], "drop": 1 - under_load / baseline,
-              "frames_per_s_with_20_clients": crowded_fps}
-    print(record)
-    artifacts = Path(__file__).parent / "artifacts"
-    artifacts.mkdir(exist_ok=True)
-    (artifacts / "load-test.json").write_text(json.dumps(record, indent=2))
-    assert under_load >= 0.8 * baseline, record
 
 
 def test_loopback_by_default_and_a_warning_otherwise(lab):

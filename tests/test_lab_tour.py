@@ -1,6 +1,6 @@
 """The lab as a lab, in headless Chromium: runs compared, the whole population, diversity,
 ancestry, steering by hand, the gait, and the second physics engine. One small fast lab
-(2 segments, population 100) for the module; assertions go through the run directory or the
+(2 segments, population 40, a 5 s window) for the module; assertions go through the run directory or the
 engine where they can; screenshots to tests/artifacts/ (the README's tour uses them)."""
 
 from __future__ import annotations
@@ -15,9 +15,13 @@ from test_lab_browser import (
     ARGS,
     ARTIFACTS,
     CHROMIUM,
+    TEST_FPS,
+    beam_pixels,
+    canvas_png,
     chart_png,
     dismiss_webgl_notice,
     input_for,
+    playing,
     tab,
 )
 
@@ -31,7 +35,10 @@ pytestmark = pytest.mark.browser
 playwright_api = pytest.importorskip("playwright.sync_api")
 pytest.importorskip("Box2D")
 
-CONFIG = LabConfig().with_overrides({"body.segments": 2, "ga.generations": 2000})
+POPULATION = 40
+CONFIG = LabConfig().with_overrides({"body.segments": 2, "ga.generations": 2000,
+                                     "ga.population": POPULATION, "ga.elites": 12,
+                                     "fitness.seconds": 5.0})
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +50,8 @@ def lab(tmp_path_factory):
     proc = run_cli("evolve", "--segments", 2, "--population", 30, "--elites", 8,
                    "--generations", 6, "--seed", 4, "--workers", 1, "--out", out / "by-evolve")
     assert proc.returncode == 0, proc.stderr
-    server = LabServer(CONFIG, host="127.0.0.1", port=free_port(), out=out, workers=2)
+    server = LabServer(CONFIG, host="127.0.0.1", port=free_port(), out=out, workers=2,
+                       fps=TEST_FPS)
     yield server
     server.close()
 
@@ -59,6 +67,7 @@ def page(lab, tmp_path_factory):
         page.goto(lab.url)
         page.get_by_text(re.compile(r"generation\s+0\s*/\s*2000")).wait_for(timeout=60_000)
         dismiss_webgl_notice(page)
+        playing(lab, False)  # each test that needs it moving turns it on
         page.get_by_role("button", name="Start", exact=True).click()
         wait_until(lambda: lab.engine.status.generation >= 8, 240, what="8 generations")
         yield page
@@ -137,7 +146,6 @@ def test_two_runs_overlaid_in_one_chart_with_a_legend(page, lab):
         chart.get_by_text(f"{name} fitness").first.wait_for(timeout=30_000)
         chart.get_by_text(f"{name} distance").first.wait_for(timeout=30_000)
     assert {r.name for r in lab.lab.runs.ticked()} == {"by-evolve", "run-001"}
-    page.wait_for_timeout(1500)
     page.screenshot(path=ARTIFACTS / "tour-runs.png")
 
 
@@ -145,14 +153,15 @@ def test_the_whole_population_is_in_the_scene(page, lab):
     tab(page, "Population")
     page.get_by_role("button", name="Show the whole population", exact=True).click()
     scene = lab.lab.scene
-    wait_until(lambda: scene.grid and scene.count == 100, 120, what="the population view")
+    wait_until(lambda: scene.grid and scene.count == POPULATION, 120, what="the population view")
     # count creatures in the scene: one instance per beam, per circle, per marker
-    assert len(scene.beams.batched_positions) == 100 * 2
-    assert len(scene.circles.batched_positions) == 100 * 4
-    assert len(scene._lane_labels) == 100
+    assert len(scene.beams.batched_positions) == POPULATION * 2
+    assert len(scene.circles.batched_positions) == POPULATION * 4
+    assert len(scene._lane_labels) == POPULATION
     pop = lab.engine.snapshot().population
-    assert pop is not None and len(pop.fitness) == 100
-    page.wait_for_timeout(2000)
+    assert pop is not None and len(pop.fitness) == POPULATION
+    wait_until(lambda: beam_pixels(canvas_png(page)) > 50, 60, 0.5,
+               "the population drawn")
     page.screenshot(path=ARTIFACTS / "tour-population.png")
     # Back to one creature, set from the server: a software-rendered page drawing 100
     # creatures takes most of a minute to answer clicks (the dropdown is tested elsewhere).
@@ -206,7 +215,7 @@ def test_both_engines_side_by_side(page, lab):
     assert lab.lab.scene.count == 2 and not lab.lab.scene.grid
     assert rec.frames.shape[0] == 2 and not np.array_equal(rec.frames[0], rec.frames[1])
     page.get_by_text(re.compile(r"box2d.*fitness")).first.wait_for(timeout=30_000)
-    page.wait_for_timeout(3000)
+    wait_until(lambda: beam_pixels(canvas_png(page)) > 100, 60, 0.5, "both creatures drawn")
     page.screenshot(path=ARTIFACTS / "tour-engines.png")
 
 

@@ -18,6 +18,7 @@ from .. import LabEngine
 from . import assets
 from .common import Notifier
 from .files_panel import FilesPanel
+from .playback import FPS
 from .playback_panel import PlaybackPanel
 from .population_panel import PopulationPanel
 from .run_panel import RunPanel
@@ -29,7 +30,7 @@ log = logging.getLogger(__name__)
 
 
 class Lab:
-    def __init__(self, server: viser.ViserServer, engine: LabEngine) -> None:
+    def __init__(self, server: viser.ViserServer, engine: LabEngine, fps: float = FPS) -> None:
         self.server, self.engine = server, engine
         notify = Notifier(server)
         server.gui.configure_theme(titlebar_content=assets.titlebar(), control_width="large",
@@ -48,7 +49,7 @@ class Lab:
             self.settings = SettingsPanel(gui, engine, notify)
         with tabs.add_tab("Playback", viser.Icon.MOVIE):
             self.playback = PlaybackPanel(gui, self.scene, engine, notify, self.connections,
-                                          server.get_clients)
+                                          server.get_clients, fps)
         with tabs.add_tab("Population", viser.Icon.USERS):
             self.population = PopulationPanel(gui, self.scene, engine, self.playback, notify)
         with tabs.add_tab("Runs", viser.Icon.CHART_DOTS):

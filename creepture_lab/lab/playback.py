@@ -2,7 +2,10 @@
 
 A ``Recording`` is computed in the simulator process (a new best can arrive at any time) and
 swapped in whole; the clock thread only indexes frames and hands them to the scene, at
-``frame_rate`` frames a second of wall time, whatever the playback speed.
+``frame_rate`` frames a second of wall time, whatever the playback speed. Every frame sent is
+a frame each open page must render (in software on a machine without a GPU, on the cores
+the GA uses), so the rate is capped (``Playback.fps``, the Playback tab's "Frame rate cap")
+and nothing is sent while playback is paused.
 """
 
 from __future__ import annotations
@@ -18,16 +21,17 @@ import numpy as np
 from .. import Genome, LabConfig, simulate
 from .scene import CreatureScene
 
-FPS = 40            # playback frames per wall-clock second with a few viewers
+FPS = 30            # playback frames per wall-clock second with a few viewers (the default cap)
+MAX_FPS = 60        # the cap's ceiling: browsers draw at most about this often
 FRAME_BUDGET = 160  # frames x connections per second: viser encodes every frame per client
 MIN_FPS = 10        # however crowded, playback keeps moving
 TIMES = (20.0, 40.0, 60.0)
 
 
-def frame_rate(connections: int) -> float:
-    """Frames per second for this many open connections: 40 up to 4, then a shared budget
-    (32 fps for 5, 10 fps from 16), so 20 viewers cost the GA's cores what 4 do."""
-    return float(min(FPS, max(MIN_FPS, FRAME_BUDGET / max(connections, 1))))
+def frame_rate(connections: int, cap: float = FPS) -> float:
+    """Frames per second for this many open connections: ``cap`` for a few, then a shared
+    budget (32 fps for 5, 10 fps from 16), so 20 viewers cost the GA's cores what 5 do."""
+    return float(min(cap, max(MIN_FPS, FRAME_BUDGET / max(connections, 1))))
 
 
 @dataclass(frozen=True)
@@ -95,8 +99,9 @@ class Playback:
     """The clock: play/pause, speed, scrubbing, follow; runs in its own thread."""
 
     def __init__(self, scene: CreatureScene, on_tick: Callable[[float, Recording], None],
-                 viewers: Callable[[], int] = lambda: 1) -> None:
+                 viewers: Callable[[], int] = lambda: 1, fps: float = FPS) -> None:
         self.scene = scene
+        self.fps = fps
         self.viewers = viewers
         self.on_tick = on_tick
         self.recording: Recording | None = None
@@ -153,7 +158,7 @@ class Playback:
     def _loop(self) -> None:
         last = deadline = time.perf_counter()
         while not self._stop.is_set():
-            period = 1.0 / frame_rate(self.viewers())
+            period = 1.0 / frame_rate(self.viewers(), self.fps)
             now = time.perf_counter()
             wall, last = now - last, now
             if self.playing and self.recording is not None:

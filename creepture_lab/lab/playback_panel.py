@@ -44,7 +44,7 @@ from .common import (
     scale,
     whole_in,
 )
-from .playback import Playback, Recording, record
+from .playback import FPS, MAX_FPS, Playback, Recording, record
 from .scene import CAMERA_LOOK_AT, CAMERA_POSITION, CreatureScene
 
 log = logging.getLogger(__name__)
@@ -70,7 +70,7 @@ def footfall_series(j: int) -> up.Series:
 
 class PlaybackPanel:
     def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabEngine,
-                 notify: Notify, connections: Any, clients: Any) -> None:
+                 notify: Notify, connections: Any, clients: Any, fps: float = FPS) -> None:
         self.engine, self._notify, self._connections = engine, notify, connections
         self._server_clients = clients
         self._chosen: tuple[Genome, LabConfig, str] | None = None
@@ -100,6 +100,9 @@ class PlaybackPanel:
         self.length = gui.add_dropdown("Replay length", LENGTHS, initial_value="20 s")
         self.scrubber = gui.add_slider("Time (s)", 0.0, 20.0, 0.05, 0.0)
         self.follow = gui.add_checkbox("Camera follows", True)
+        self.fps = gui.add_slider("Frame rate cap", 5, MAX_FPS, 5, int(fps),
+                                  hint="Frames a second sent to each page: each is one more "
+                                  "frame every open page renders, on the GA's cores")
         self.info = gui.add_markdown("")
         self.cpg_plot = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="Output")),
@@ -121,10 +124,11 @@ class PlaybackPanel:
                   (self.length, lambda v: v in LENGTHS), (self.speed, lambda v: v in SPEEDS),
                   (self.scrubber, lambda v: number_in(v, 0.0, 300.0)),
                   (self.playing, lambda v: isinstance(v, bool)),
-                  (self.follow, lambda v: isinstance(v, bool))]
+                  (self.follow, lambda v: isinstance(v, bool)),
+                  (self.fps, lambda v: number_in(v, 5, MAX_FPS))]
         for handle, ok in checks:
             guarded(handle, ok, notify, self._control(handle))
-        self.playback = Playback(scene, self._on_tick, connections)
+        self.playback = Playback(scene, self._on_tick, connections, fps=float(self.fps.value))
         self.playback.start()
         self.refresh()
 
@@ -137,6 +141,8 @@ class PlaybackPanel:
                 self.playback.playing = handle.value
             elif handle is self.follow:
                 self.playback.follow = handle.value
+            elif handle is self.fps:
+                self.playback.fps = float(handle.value)
             elif handle is self.scrubber:
                 self.playback.seek(handle.value)
             else:  # what to show, or for how long: re-simulate
@@ -223,9 +229,9 @@ class PlaybackPanel:
             if ticket != self._ticket:
                 return  # a newer request is on its way
             self.scrubber.max = rec.seconds
+            self._charts_for = None  # before show(), whose first frame draws the charts
             self.playback.show(rec)
             self._place_cameras(rec)
-            self._charts_for = None
             self._show_info(rec)
             self.network.content = gait.network_svg(
                 rec.genome, reflexes=gait.reflex_signs(rec.genome, rec.config.cpg))

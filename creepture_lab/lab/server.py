@@ -13,6 +13,7 @@ import viser
 from .. import CreeptureError, LabConfig, LabEngine, make_evaluator
 from . import guard
 from .app import Lab
+from .playback import FPS
 
 log = logging.getLogger(__name__)
 
@@ -22,7 +23,7 @@ class LabServer:
 
     def __init__(self, config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
                  out: str | Path = "runs/lab", workers: int | None = None,
-                 scheduler: str | None = None) -> None:
+                 scheduler: str | None = None, fps: float = FPS) -> None:
         evaluator = make_evaluator(workers, scheduler)
         try:
             self.engine = LabEngine(config, evaluator, out)
@@ -37,8 +38,11 @@ class LabServer:
             raise CreeptureError(f"cannot listen on {host}:{port}: {exc.strerror}") from None
         self.hostile_log = guard.RateLimitedLog()
         guard.install(self.server, self.hostile_log)
-        self.lab = Lab(self.server, self.engine)
+        self.lab = Lab(self.server, self.engine, fps)
         self.engine.start_thread()
+        # Start the worker processes now, not at Start: the first generation then costs
+        # only its own evaluations.
+        threading.Thread(target=evaluator.warm, name="creepture-warm", daemon=True).start()
         self.url = f"http://{host}:{self.server.get_port()}"
 
     def close(self) -> None:
@@ -58,14 +62,14 @@ def host_warning(host: str) -> str | None:
 def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
           out: str | Path = "runs/lab", workers: int | None = None,
           scheduler: str | None = None, start: bool = False,
-          on_stop: Callable[[str], None] | None = None) -> int:
+          on_stop: Callable[[str], None] | None = None, fps: float = FPS) -> int:
     """Run the lab until stopped; ``on_stop`` gets one line saying how to continue."""
     warning = host_warning(host)
     if warning:
         print(warning, file=sys.stderr)
     if not 0 <= port <= 65535:
         raise CreeptureError(f"--port must be in [0, 65535]; got {port}")
-    lab = LabServer(config, host, port, out, workers, scheduler)
+    lab = LabServer(config, host, port, out, workers, scheduler, fps)
     ev = lab.engine.evolution
     how = f"continuing {ev.out} at generation {ev.generation}" if lab.engine.resumed \
         else f"run directory {ev.out}"

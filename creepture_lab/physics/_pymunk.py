@@ -131,6 +131,7 @@ class PymunkCreatures:
         self._running = [c.pointer for c in self._creatures]
         self._alive = np.ones(count, dtype=bool)
         self._steps = 0
+        self.settle_seconds = 0.0  # spent in _settle (bench's breakdown)
         mass, inertia = mass_properties(layout)
         self._solver = JointSolver(layout, 1.0 / mass, 1.0 / inertia, world.position_iterations)
         motors = [m for c in self._creatures for m in c.motors if m is not None]
@@ -138,6 +139,7 @@ class PymunkCreatures:
         self._body_ptrs = [b._body for c in self._creatures for b in c.bodies]
         self._rates = _fields(self._motor_ptrs, _rate_offsets())
         self._poses = _fields(self._body_ptrs, _body_offsets())
+        self._moves = _fields(self._body_ptrs, _translation_offsets())
         self._state = np.zeros((count, len(layout.bodies), 6))
         if self._rates is not None:
             self._check_rates()
@@ -158,7 +160,9 @@ class PymunkCreatures:
             step(space, dt)
         self._steps += 1
         if self._steps <= SETTLE_STEPS:
+            start = time.perf_counter()
             self._settle()
+            self.settle_seconds += time.perf_counter() - start
             if self._steps == SETTLE_STEPS:
                 for c in self._creatures:
                     c.end_settling()
@@ -187,13 +191,24 @@ class PymunkCreatures:
         s = self.state()[rows].transpose(2, 1, 0)  # (fields, bodies, creatures)
         x, y, a = s[0].copy(), s[1].copy(), s[2].copy()
         self._solver.solve(x, y, a)
-        x, y, a = x.T, y.T, a.T
+        moved = np.stack([x.T, y.T, a.T], axis=-1)  # (creatures, bodies, 3)
+        if self._poses is not None and self._moves is not None:
+            # Straight into cpBody's p, a and its transform's translation: what
+            # cpBodySetPosition / SetAngle store (the centre of gravity is the body's
+            # origin, so the translation is p). The transform's rotation is left to
+            # cpSpaceStep, which recomputes it from a before anything reads it.
+            n = len(self.layout.bodies)
+            cells = self._poses.index.reshape(self.count, n, 6)[rows][:, :, :3]
+            self._poses.view[cells] = moved
+            shift = self._moves.index.reshape(self.count, n, 2)[rows]
+            self._moves.view[shift] = moved[:, :, :2]
+            return
         set_position, set_angle = lib.cpBodySetPosition, lib.cpBodySetAngle
         n = len(self.layout.bodies)
         for r, row in enumerate(rows.tolist()):
             for k, ptr in enumerate(self._body_ptrs[row * n:(row + 1) * n]):
-                set_position(ptr, (float(x[r, k]), float(y[r, k])))
-                set_angle(ptr, float(a[r, k]))
+                set_position(ptr, (float(moved[r, k, 0]), float(moved[r, k, 1])))
+                set_angle(ptr, float(moved[r, k, 2]))
 
     def _read_slow(self) -> np.ndarray:
         out = np.empty((len(self._body_ptrs), 6))
@@ -252,10 +267,19 @@ def _body_offsets() -> list[int] | None:
             lambda v: lib.cpBodySetVelocity(ptr, (0.5, v)),
             lambda v: lib.cpBodySetAngularVelocity(ptr, v),
         ]
-        # The first match is the field itself (cpBody keeps p and a before its transform).
-        found = [_structs.find_offsets(addr, s, np.float64)[:1] for s in setters]
+        # The first match is the field itself (cpBody keeps p and a before its transform);
+        # a position's second is its transform's translation (tx, ty).
+        found = [_structs.find_offsets(addr, s, np.float64) for s in setters]
         _OFFSETS["body"] = [f[0] for f in found] if all(found) else None
+        moves = found[0][1:2] + found[1][1:2]
+        _OFFSETS["translation"] = moves if _OFFSETS["body"] and len(moves) == 2 else None
     return _OFFSETS["body"]
+
+
+def _translation_offsets() -> list[int] | None:
+    """Offsets of cpBody's transform.tx and .ty (where cpBodyGetPosition reads)."""
+    _body_offsets()
+    return _OFFSETS["translation"]
 
 
 def build(layout: Layout, world: WorldConfig, count: int) -> PymunkCreatures:

@@ -43,8 +43,6 @@ def find_offsets(address: int, setter: Callable[[float], None], dtype: type[np.g
     return found
 
 
-
-
 def read_field(address: int, offset: int, dtype: type[np.generic]) -> float:
     return float(ctypes.cast(address + offset, ctypes.POINTER(_CTYPES[dtype]))[0])
 
@@ -69,18 +67,18 @@ class StructFields:
         if span > MAX_SPAN or ((cells - base) % item).any():
             raise ValueError("structs too scattered to view as one array")
         buffer = (ctypes.c_char * span).from_address(base)
-        self._view: np.ndarray = np.frombuffer(memoryview(buffer), dtype=self.dtype)
-        self._index = (cells - base) // item     # (structs, fields)
+        self.view: np.ndarray = np.frombuffer(memoryview(buffer), dtype=self.dtype)
+        self.index = (cells - base) // item      # (structs, fields): cells of the view
 
     def gather(self) -> np.ndarray:
-        return np.asarray(self._view[self._index])
+        return np.asarray(self.view[self.index])
 
     def gather_field(self, field: int) -> np.ndarray:
-        return np.asarray(self._view[self._index[:, field]])
+        return np.asarray(self.view[self.index[:, field]])
 
     def scatter(self, field: int, values: np.ndarray) -> None:
-        self._view[self._index[:, field]] = values
+        self.view[self.index[:, field]] = values
 
     def scatter_all(self, values: np.ndarray) -> None:
         """``values`` (structs, fields)."""
-        self._view[self._index] = values
+        self.view[self.index] = values

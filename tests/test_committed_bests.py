@@ -1,0 +1,71 @@
+"""Every best genome committed under docs/results replays to the fitness stored with it, bit
+for bit: what makes a speed-up of the engine safe to land. One per experiment folder in the
+default run; all of them with ``-m slow``.
+
+55 of the 230 replay differently on this kind of machine than on the one that made them
+(docs/results/replay-machine-dependent.json says why: CPU-chosen BLAS and SIMD kernels in
+the CPG); each of those must replay to the stored fitness or to what it replays to here."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from pathlib import Path
+
+import json
+
+import pytest
+from conftest import ROOT
+
+from creepture_lab.genome import SavedGenome
+from creepture_lab.simulation import simulate
+
+RESULTS = ROOT / "docs" / "results"
+BESTS = sorted(RESULTS.rglob("best.yaml"))
+MACHINE_DEPENDENT = json.loads((RESULTS / "replay-machine-dependent.json").read_text())
+
+
+def _folder(path: Path) -> str:
+    return path.relative_to(RESULTS).parts[0]
+
+
+def _one_per_folder() -> list[Path]:
+    seen: dict[str, Path] = {}
+    for path in BESTS:
+        seen.setdefault(_folder(path), path)
+    return list(seen.values())
+
+
+def _replay(paths: list[Path]) -> list[tuple[str, float, float]]:
+    """(path, stored fitness, replayed fitness), genomes of one config simulated as a batch."""
+    by_config = defaultdict(list)
+    for path in paths:
+        saved = SavedGenome.from_yaml(path.read_text())
+        if saved.config.body.engine == "box2d":
+            pytest.importorskip("Box2D")
+        by_config[saved.config].append((path, saved))
+    out = []
+    for config, items in by_config.items():
+        results = simulate([s.genome for _, s in items], config)
+        out += [(str(p.relative_to(ROOT)), s.result["fitness"], r.fitness)
+                for (p, s), r in zip(items, results)]
+    return out
+
+
+def _wrong(rows: list[tuple[str, float, float]]) -> list[tuple[str, float, float]]:
+    here = MACHINE_DEPENDENT["replayed"]
+    return [(p, s, r) for p, s, r in rows if r != s and r != here.get(p)]
+
+
+def test_one_best_per_experiment_folder_replays_to_its_stored_fitness():
+    paths = _one_per_folder()
+    assert len(paths) >= 5  # box2d-original, box2d-paper, pymunk-paper, never-stall, rough...
+    rows = _replay(paths)
+    assert not _wrong(rows), _wrong(rows)
+    assert sum(r == s for _, s, r in rows) >= len(rows) - 2
+
+
+@pytest.mark.slow
+def test_every_committed_best_replays_to_its_stored_fitness():
+    rows = _replay(BESTS)
+    assert len(rows) == len(BESTS) >= 230
+    assert not _wrong(rows), _wrong(rows)[:5]

@@ -8,10 +8,9 @@ the CPG); each of those must replay to the stored fitness or to what it replays 
 
 from __future__ import annotations
 
+import json
 from collections import defaultdict
 from pathlib import Path
-
-import json
 
 import pytest
 from conftest import ROOT

@@ -2,7 +2,7 @@
 each engine's physics floor, for 2, 4, 6 and 8 segments (``creepture-lab bench``'s figures,
 population 100), as a table and a plot.
 
-    python docs/measure/cost_by_segments.py [--repeats 3] [--out results/cost_by_segments.json]
+    python docs/measure/cost_by_segments.py [--repeats 3] [--population 100] [--out FILE.json]
 """
 
 from __future__ import annotations
@@ -21,13 +21,15 @@ ENGINES = ("pymunk", "box2d")
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--population", type=int, default=100)
     ap.add_argument("--out", default=str(HERE / "results" / "cost_by_segments.json"))
     ap.add_argument("--plot", default=str(HERE.parent / "images" / "cost-by-segments.png"))
     args = ap.parse_args()
     rows = []
     for segments in SEGMENTS:
         for engine in ENGINES:  # engines interleaved, so drifts fall on both alike
-            r = run_bench(segments=segments, engine=engine, repeats=args.repeats, workers=2)
+            r = run_bench(segments=segments, engine=engine, repeats=args.repeats, workers=2,
+                          population=args.population)
             rows.append({"engine": engine, "segments": segments,
                          "ms_per_eval_1": r["ms_per_eval_1"], "floor_ms": r["floor_ms"],
                          "overhead_ratio": r["overhead_ratio"],

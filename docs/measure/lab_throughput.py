@@ -49,8 +49,11 @@ def wait(predicate, timeout: float, what: str) -> None:
 
 def rate(lab: LabServer, seconds: float) -> float:
     """Evaluations per second of the generations that finish within the next ``seconds``
-    (each generation's own evaluations over its own time), at least two of them."""
+    (each generation's own evaluations over its own time), at least two of them, after the
+    one under way (it began under the previous condition)."""
     history = lab.engine.evolution.history
+    first = len(history) + 1  # the generation under way started before the change
+    wait(lambda: len(history) >= first, 300, "the generation under way")
     start = len(history)
     end = time.monotonic() + seconds
     wait(lambda: time.monotonic() >= end and len(history) - start >= 2, seconds + 300,

@@ -20,7 +20,7 @@ from creepture_lab.config import LabConfig
 from creepture_lab.evaluation import LocalEvaluator, ProcessEvaluator, evaluate_packed
 from creepture_lab.genome import Genome
 
-RUN = ["--segments", "4", "--population", "40", "--elites", "8", "--generations", "7",
+RUN = ["--segments", "2", "--population", "40", "--elites", "8", "--generations", "7",
        "--seed", "11", "--workers", "2"]
 
 
@@ -87,7 +87,7 @@ def test_sigkill_mid_generation_then_resume(tmp_path, reference):
     proc = start(["evolve", *RUN, "--out", out])
     checkpoints_seen(out, 2)
     before = mtime(out / "checkpoint.npz")
-    time.sleep(0.04)  # inside the next generation's evaluations (about 0.15 s each)
+    time.sleep(0.04)  # inside the next generation's evaluations (about 0.2 s each)
     assert mtime(out / "checkpoint.npz") == before
     kill_all(proc)
     assert len(fitness_columns(out)) == 1 + 2

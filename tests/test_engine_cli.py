@@ -180,6 +180,7 @@ def test_binary_config_and_missing_files(tmp_path):
     (["evolve", "--segments", "two", "--out", "X"], "invalid int value"),
     (["evolve"], "needs --out"),
     (["replay", "g.yaml", "--seconds", "nan"], "a time must be in"),
+    (["serve", "--fps", "1000"], "--fps must be in [5, 60]"),
     (["frobnicate"], "invalid choice"),
 ])
 def test_bad_flags_are_one_line_exit_2(args, fragment):

@@ -119,6 +119,13 @@ def stop_pool(pool: ProcessPoolExecutor, grace: float = 1.0) -> None:
             if p.is_alive():
                 p.kill()
                 p.join(1.0)
+    # Let the pool's manager thread finish (it closes its wake-up pipe): CPython 3.11's exit
+    # hook wakes every pool's thread unlocked, and racing one that is closing its pipe prints
+    # "OSError: Bad file descriptor" with a traceback as the process exits.
+    manager = getattr(pool, "_executor_manager_thread", None)
+    if manager is not None and manager is not threading.current_thread():
+        with contextlib.suppress(Exception):
+            manager.join(grace + 1.0)
 
 
 class EvaluatorClosed(RunError):

@@ -128,13 +128,12 @@ def _breakdown(genomes: list[Genome], config: LabConfig) -> dict[str, float]:
     transfer = 0.0
     for part in chunk_slices(len(genomes), 1):
         start = time.perf_counter()
-        args = pickle.loads(pickle.dumps(pack(genomes[part])))
+        pickle.loads(pickle.dumps(pack(genomes[part])))
         transfer += time.perf_counter() - start
         results = simulate(genomes[part], config, timer=timer)
         start = time.perf_counter()
         pickle.loads(pickle.dumps(results))
         transfer += time.perf_counter() - start
-        del args
     ms = {k: 1000 * v / len(genomes) for k, v in timer.seconds.items()}
     ms["transfer"] = 1000 * transfer / len(genomes)
     return ms

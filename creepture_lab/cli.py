@@ -210,7 +210,7 @@ def _bench(args: argparse.Namespace) -> int:
         print(f"floor speedup on {report['workers']} processes {report['floor_speedup']:.2f}; "
               f"workers busy {100 * report['worker_busy']:.0f} % of the wall time")
         print("ms per evaluation, one worker:")
-        parts = {**report["breakdown_ms"]}
+        parts = report["breakdown_ms"]
         width = max(map(len, parts)) + 2
         for name, ms in parts.items():
             print(f"  {name:<{width}}{ms:8.3f}")

@@ -192,19 +192,18 @@ class PymunkCreatures:
         x, y, a = s[0].copy(), s[1].copy(), s[2].copy()
         self._solver.solve(x, y, a)
         moved = np.stack([x.T, y.T, a.T], axis=-1)  # (creatures, bodies, 3)
+        n = len(self.layout.bodies)
         if self._poses is not None and self._moves is not None:
             # Straight into cpBody's p, a and its transform's translation: what
             # cpBodySetPosition / SetAngle store (the centre of gravity is the body's
             # origin, so the translation is p). The transform's rotation is left to
             # cpSpaceStep, which recomputes it from a before anything reads it.
-            n = len(self.layout.bodies)
             cells = self._poses.index.reshape(self.count, n, 6)[rows][:, :, :3]
             self._poses.view[cells] = moved
             shift = self._moves.index.reshape(self.count, n, 2)[rows]
             self._moves.view[shift] = moved[:, :, :2]
             return
         set_position, set_angle = lib.cpBodySetPosition, lib.cpBodySetAngle
-        n = len(self.layout.bodies)
         for r, row in enumerate(rows.tolist()):
             for k, ptr in enumerate(self._body_ptrs[row * n:(row + 1) * n]):
                 set_position(ptr, (float(moved[r, k, 0]), float(moved[r, k, 1])))

@@ -122,7 +122,7 @@ def servo_rates(output: np.ndarray, angles: np.ndarray, body: BodyConfig) -> np.
 
     so, unlike the paper's speed drive (speed_i = Output_i, nearly always torque-limited),
     a joint that drifts from its posture is pulled back: the restoring force a speed-driven
-    joint lacks (docs/results.md, "Why a gait slows")."""
+    joint lacks (docs/notebook.md, "Why a gait slows")."""
     target = math.radians(body.joint_limit) * np.tanh(output / body.servo_span)
     return np.asarray(body.servo_gain * (target - angles))
 

@@ -1,7 +1,7 @@
 """The pymunk engine: the original's body in chipmunk, calibrated to track Box2D.
 
 What makes pymunk behave like the original's Box2D (each measured on box2d-reference.json,
-see docs/results.md):
+see docs/notebook.md):
 
 - Constraints are added in the order Box2D's island solver visits them, and within a hinge
   motor, limit, point (b2RevoluteJoint's order). A weld is a pivot plus a gear joint.

@@ -1,4 +1,4 @@
-"""Issue 10: three checks of why feedback does not pay on rough ground (docs/results.md).
+"""Issue 10: three checks of why feedback does not pay on rough ground (docs/notebook.md).
 Run from the repository: python docs/results/feedback_checks.py
 
 1. The fourth and fifth pilot rounds' evolved-gain bests, replayed with their reflexes off

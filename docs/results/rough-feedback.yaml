@@ -1,5 +1,5 @@
 # Rough ground with feedback: rough-plain.yaml plus contact events (touch-down and lift-off
-# pulses, k = 0.3, tau_f = 0.1 s), the pilots' choice (docs/results.md): of the three forms
+# pulses, k = 0.3, tau_f = 0.1 s), the pilots' choice (docs/notebook.md): of the three forms
 # it lost least on rough ground the gaits had not seen
 fitness: {seconds: 60.0, windows: 3}
 world: {terrain: rough, rough_amplitude: 1.0, rough_wavelength: 8.0}

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 10's full runs (resumable: rerunning skips finished runs and continues the one in
-# progress). The variants were chosen by the pilots (docs/results/pilots/, docs/results.md).
+# progress). The variants were chosen by the pilots (docs/results/pilots/, docs/notebook.md).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 # 1. Rough ground, without feedback and with it: 3 runs each, paired per segment count.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Pilot K's full runs (a 300 s window, worst of 10 parts: docs/results.md), in the pilot's
+# Pilot K's full runs (a 300 s window, worst of 10 parts: docs/notebook.md), in the pilot's
 # own directory, whose 2-segment runs are the pilot (the same seeds: --seed 2014). Resumable:
 # rerunning skips finished runs and continues the one in progress. About 14 hours here.
 set -euo pipefail

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The never-stall runs: pilot S's full runs (G's fitness with the servo drive:
-# docs/results.md), whose 2-segment runs are the pilot (the same seeds: --seed 2014); made
+# docs/notebook.md), whose 2-segment runs are the pilot (the same seeds: --seed 2014); made
 # in docs/results/pilots/never-stall-S, moved to docs/results/never-stall when all 18 had
 # run. Resumable: rerunning skips finished runs and continues the one in progress. S's 18
 # runs took about 5 hours here over two sessions (G's: about 5.5).

@@ -6,7 +6,7 @@
 # took 10 to 14 minutes a run here with two workers alone (X's 3- and 4-segment runs 6 to
 # 10). Run 2026-12-15 for 3 and 4 segments, after X led S in five of six 2-segment seed
 # pairs, and stopped there: its 4-segment run 1 stalls (d300 / d60 2.88), so by the rule
-# set down before it ran (docs/results.md) S's stay the never-stall runs.
+# set down before it ran (docs/notebook.md) S's stay the never-stall runs.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 creepture-lab experiment --config docs/results/pilots/never-stall-X.yaml \

@@ -1,4 +1,4 @@
-"""Build the tables and figures of docs/results.md from the experiments under docs/results/.
+"""Build the tables and figures of docs/notebook.md from the experiments under docs/results/.
 
     python docs/results/summarize.py
 

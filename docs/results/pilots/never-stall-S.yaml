@@ -1,6 +1,6 @@
 # Pilot S: G (Box2D, the `original` preset, a 120 s window, worst of 4 parts) with the servo
 # drive (body.drive: servo, beyond the paper): each joint pulled towards the angle its CPG's
-# output names, so a drift of posture (docs/results.md, "Why a gait slows") is undone
+# output names, so a drift of posture (docs/notebook.md, "Why a gait slows") is undone
 fitness: {seconds: 120.0, windows: 4}
 cpg: {m1: 720.0, m2: 720.0}
 body: {engine: box2d, first_beam_friction: 0.2, drive: servo, servo_gain: 10.0,

@@ -3,7 +3,7 @@
 # segments (the sixth round ran 2), on the rough comparison's seeds and setup
 # (docs/results/rough/plain/segments-4 and -6 are its pairs: the same command without the
 # servo). Why: S's flat-ground gaits of 4 and 6 segments went further on unseen rough ground
-# than the rough comparison's gaits evolved there (docs/results.md, Robustness).
+# than the rough comparison's gaits evolved there (docs/notebook.md, Robustness).
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 creepture-lab experiment --config docs/results/pilots/rough-servo.yaml --segments 4 6 \

@@ -117,7 +117,18 @@ def dismiss_webgl_notice(page, timeout: float = 10_000):
         notice.wait_for(timeout=timeout)
     except playwright_api.TimeoutError:
         return  # a hardware-rendered page shows none
-    notice.locator("xpath=ancestor::*[.//button][1]//button").first.click()
+    close = notice.locator("xpath=ancestor::*[.//button][1]//button").first
+
+    def closed() -> bool:
+        # on a loaded machine the notice can be re-rendered while a click waits for it to
+        # be stable: click again until it is gone
+        try:
+            close.click(timeout=10_000)
+        except playwright_api.Error:
+            pass
+        return not notice.is_visible()
+
+    wait_until(closed, 90, what="the WebGL notice to close")
 
 
 def tab(page, name):

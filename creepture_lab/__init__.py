@@ -19,6 +19,7 @@ follow eqs. 1-5 with Table 1's ``tau, tau', beta, w0, ue, m1, m2``; fitness is e
 
 __version__ = "0.2.0"
 
+from .animation import render, render_gif
 from .bench import run_bench
 from .config import (
                      MAX_POPULATION,
@@ -110,6 +111,8 @@ __all__ = [
     "read_records",
     "read_steering",
     "register_fitness",
+    "render",
+    "render_gif",
     "replay_distances",
     "reset_keys",
     "resolve_measure",

@@ -220,6 +220,24 @@ def _bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _render(args: argparse.Namespace) -> int:
+    from . import render
+
+    path = Path(args.genome)
+    saved = load_genome(path / "best.yaml" if path.is_dir() else path)
+    if saved.legacy:
+        print(f"note: {args.genome} was written by creepture-lab 0.1 for its earlier body "
+              "model; rendering it under the paper preset", file=sys.stderr)
+    config = saved.config
+    if args.engine:
+        config = config.with_value("body.engine", args.engine)
+    _RESUME_HINT[:] = ["render keeps no state: nothing to resume"]
+    out = render(saved.genome, config, args.out, seconds=args.seconds, fps=args.fps,
+                 speed=args.speed, width=args.width, height=args.height)
+    print(f"wrote {out} ({out.stat().st_size / 1024:.0f} KB)")
+    return 0
+
+
 def _serve(args: argparse.Namespace) -> int:
     from .lab.server import serve
 
@@ -292,6 +310,21 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--engine", choices=ENGINES, default="pymunk")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_bench)
+
+    g = sub.add_parser("render", help="an animation of a saved genome's gait (GIF, or video "
+                       "with the [video] extra)")
+    g.add_argument("genome", help="genome YAML (e.g. a run's best.yaml), or a run directory")
+    g.add_argument("--out", required=True, help="file to write; its suffix picks the format: "
+                   ".gif, or .mp4/.webm (needs the [video] extra)")
+    g.add_argument("--engine", choices=ENGINES, help="physics engine (default: the genome's "
+                   "config's)")
+    g.add_argument("--seconds", type=float, default=6.0, help="simulated seconds (default 6)")
+    g.add_argument("--fps", type=float, default=15.0, help="frames a second (default 15)")
+    g.add_argument("--speed", type=float, default=1.0,
+                   help="playback speed, 2 = twice real time (default 1)")
+    g.add_argument("--width", type=int, default=480, help="pixels (default 480)")
+    g.add_argument("--height", type=int, default=200, help="pixels (default 200)")
+    g.set_defaults(func=_render)
 
     s = sub.add_parser("serve", help="start the browser lab")
     s.add_argument("--host", default="127.0.0.1")

@@ -24,6 +24,7 @@ GROUPS = [
     ("The model: CPGs, physics, simulation", ["CPGBatch", "trace", "ENGINES", "TERRAINS",
                                               "check_engine",
                                               "Layout", "Terrain", "simulate", "Evaluation"]),
+    ("A gait to share", ["render", "render_gif"]),
     ("Your own fitness", ["register_fitness", "fitness_measures", "resolve_measure", "Trial"]),
     ("The search", ["GeneticAlgorithm", "Lineage", "diversity"]),
     ("Evaluation across processes or a cluster",

@@ -352,6 +352,22 @@ def test_exported_html_plays_from_disk(page, lab, browser, tmp_path):
     offline.close()
 
 
+def test_animation_download_is_a_gif_of_the_shown_creature(page, lab, tmp_path):
+    rec = wait_until(lambda: lab.lab.playback.playback.recording, 120, what="a recording")
+    tab(page, "Files")
+    with page.expect_download(timeout=120_000) as info:
+        page.get_by_role("button", name="Download animation (GIF)").click()
+    assert info.value.suggested_filename == "creepture-gait.gif"
+    path = tmp_path / "gait.gif"
+    info.value.save_as(path)
+    gif = Image.open(path)
+    assert gif.format == "GIF" and gif.size == (480, 200)
+    assert gif.n_frames == round(min(12.0, rec.seconds) * 15 / 2)  # 12 s at 2x, 15 frames/s
+    # The creature is drawn: the beams' orange.
+    beam = np.abs(np.asarray(gif.convert("RGB")).astype(int) - (240, 140, 40)).sum(axis=2)
+    assert (beam < 40).sum() > 100
+
+
 def test_a_new_tab_shows_the_current_run(lab, browser):
     other = browser.new_page()
     other.goto(lab.url)

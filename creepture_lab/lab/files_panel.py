@@ -1,6 +1,6 @@
-"""The Files tab: the best genome, the history, the config and the playback as a page that
-plays from disk, to download; a genome to replay or a config to load, to upload. Uploads are
-parsed in memory and never written anywhere."""
+"""The Files tab: the best genome, the history, the config, the playback as a page that
+plays from disk and the shown creature's gait as a GIF, to download; a genome to replay or a
+config to load, to upload. Uploads are parsed in memory and never written anywhere."""
 
 from __future__ import annotations
 
@@ -8,11 +8,13 @@ from typing import Any
 
 import viser
 
-from .. import CreeptureError, LabConfig, LabEngine, SavedGenome, history_csv
+from .. import CreeptureError, LabConfig, LabEngine, SavedGenome, history_csv, render_gif
 from .common import Notify
 from .export import playback_html
 from .playback_panel import PlaybackPanel
 from .settings_panel import SettingsPanel
+
+GIF_SECONDS, GIF_SPEED = 12.0, 2.0  # the animation: the first 12 s at twice real time
 
 
 class FilesPanel:
@@ -27,6 +29,9 @@ class FilesPanel:
         gui.add_button("Download config YAML", icon=viser.Icon.SETTINGS).on_click(
             self._config)
         gui.add_button("Export playback HTML", icon=viser.Icon.MOVIE).on_click(self._html)
+        gui.add_button("Download animation (GIF)", icon=viser.Icon.GIF,
+                       hint="The creature shown in playback (the first lane): its first "
+                       f"{GIF_SECONDS:g} s at {GIF_SPEED:g}x").on_click(self._gif)
         up_genome = gui.add_upload_button("Upload genome", icon=viser.Icon.UPLOAD,
                                           hint="A genome YAML to replay (under its own config)")
         up_config = gui.add_upload_button("Upload config", icon=viser.Icon.UPLOAD,
@@ -66,6 +71,21 @@ class FilesPanel:
             if note is not None:
                 note.remove()
         self._send(event.client, "creepture-playback.html", html.encode())
+
+    def _gif(self, event: viser.GuiEvent) -> None:
+        rec = self.playback.playback.recording
+        if rec is None:
+            self._notify(event.client, "Nothing to export", "Start the run first.")
+            return
+        note = self._notify(event.client, "Exporting", "Drawing the animation...",
+                            loading=True)
+        try:  # the recording's own poses: nothing is simulated again
+            gif = render_gif(rec.genome, rec.config, seconds=min(GIF_SECONDS, rec.seconds),
+                             speed=GIF_SPEED, poses=rec.frames[0])
+        finally:
+            if note is not None:
+                note.remove()
+        self._send(event.client, "creepture-gait.gif", gif)
 
     def _upload_genome(self, client: viser.ClientHandle | None, file: Any) -> None:
         try:

@@ -2,12 +2,12 @@
 GIF (Pillow) or a video (``.mp4``/``.webm``, through the ``[video]`` extra's imageio-ffmpeg).
 
 Data flows one way: genome and config in, ``simulate(record=True)``'s poses (or poses the
-caller already recorded), frames out. A frame shows the ground (its terrain, a scale and the
-start line, the head's path in red), the creature (beams, circles with a spoke that shows
-their turn, welds, hinge pins) under a camera that follows it, and a label with time and
-distance, as the lab's playback labels them. Frames are drawn at SUPERSAMPLE times their
-size and shrunk (smooth edges), then mapped onto one small palette that every frame shares
-(no flicker, small files).
+caller already recorded), frames out. A frame shows the ground (its terrain, a scale that
+counts from the start, the distance so far as a red line), the creature (beams, circles with
+a spoke that shows their turn, welds, hinge pins) under a camera that follows it, and a
+label with time and distance as the lab's playback labels them (and the playback speed,
+unless 1x). Frames are drawn at SUPERSAMPLE times their size and shrunk (smooth edges), then
+mapped onto one small palette that every frame shares (no flicker, small files).
 """
 
 from __future__ import annotations
@@ -167,7 +167,8 @@ class _Painter:
         s = SUPERSAMPLE
         self.font = ImageFont.load_default(size=max(9, round(0.075 * o.height)) * s)
         self.small = ImageFont.load_default(size=max(8, round(0.06 * o.height)) * s)
-        self.title = f"{config.body.segments} segments  ·  {config.body.engine}"
+        self.title = f"{config.body.segments} segments  ·  {config.body.engine}" + \
+            (f"  ·  {o.speed:g}x" if o.speed != 1 else "")
 
     def _px(self, x: np.ndarray, y: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
         """World points to (supersampled) pixels in frame k."""

@@ -161,6 +161,8 @@ def _replay(args: argparse.Namespace) -> int:
         config = config.with_value("body.engine", args.engine)
     if args.terrain:
         config = config.with_value("world.terrain", args.terrain)
+    if args.damage is not None:
+        config = config.with_value("body.damage", args.damage)
     check_engine(config.body)
     times = sorted(set(args.seconds))
     result = simulate([saved.genome], config, times)[0]
@@ -293,6 +295,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
     r.add_argument("--terrain", choices=TERRAINS, help="evaluate on this terrain (its other "
                    "parameters from the config)")
+    r.add_argument("--damage", metavar="SPEC", help="evaluate on a damaged body: dead:J, "
+                   "stuck:J[@DEG], lost:S, comma-separated, from 1 ('' for none)")
     r.add_argument("--seconds", type=_seconds, nargs="+", default=[20.0, 40.0, 60.0])
     r.add_argument("--json", action="store_true", help="print one JSON object")
     r.set_defaults(func=_replay)

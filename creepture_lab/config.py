@@ -17,6 +17,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, ClassVar
 
+from . import damage
 from .errors import ConfigError
 from .yamlio import dump_yaml, load_yaml, read_text
 
@@ -41,6 +42,11 @@ def _choice(default: str, choices: tuple[str, ...], doc: str, *, reset: bool = F
 def _name(default: str, doc: str) -> Any:
     """A dotted Python name (or empty): a registered fitness measure, a module to import."""
     return field(default=default, metadata=dict(name=True, doc=doc, reset=False))
+
+
+def _damage_field(doc: str) -> Any:
+    """A damage spec (damage.py): a string, or a list of items in YAML."""
+    return field(default="", metadata=dict(damage=True, doc=doc, reset=False))
 
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
@@ -131,6 +137,10 @@ class BodyConfig:
     servo_span: float = _num(150.0, 0.0, 10_000.0, "servo drive: the Output_i (rad/s) at "
                              "which the target is tanh(1) = 76 % of the joint limit",
                              lo_open=True)
+    damage: str = _damage_field("damage to the body (beyond the paper): comma-separated "
+                                "dead:J (a motor gives no torque), stuck:J or stuck:J@DEG "
+                                "(a joint seized), lost:S (a segment's motors); joints and "
+                                "segments from 1; empty: none")
 
 
 @dataclass(frozen=True)
@@ -198,6 +208,8 @@ def _check_value(key: str, meta: dict[str, Any], kind: type, value: Any) -> Any:
         if not isinstance(value, str) or value not in meta["choices"]:
             raise ConfigError(f"{key} must be one of {', '.join(meta['choices'])}; got {value!r}")
         return value
+    if meta.get("damage"):
+        return damage.normalise(value)
     if meta.get("name"):
         if not isinstance(value, str) or (value and not _NAME.fullmatch(value)) or \
                 len(value) > 200:
@@ -273,6 +285,7 @@ class LabConfig:
             raise ConfigError(f"cpg.feedback_gain must be in [-1, 1] for contact_reset (the "
                               f"fraction of the way to the reset state); got "
                               f"{cpg.feedback_gain!r}")
+        damage.check(body.damage, body.segments, body.joint_limit)
         if fit.seconds < world.step:
             raise ConfigError(f"fitness.seconds must be at least world.step = {world.step:g}")
         if not fit.measure:

@@ -61,6 +61,8 @@ body:                   # the creature as the original program built it (model.m
                         # motor speed = servo_gain (theta* - theta), which undoes a drift
   servo_gain: 10.0      # servo: motor speed per radian off the target (1/s)
   servo_span: 150.0     # servo: the Output_i at which the target is 76 % of the limit
+  damage: ""            # damage (beyond the paper): dead:J (no torque), stuck:J or stuck:J@DEG
+                        # (seized), lost:S (a segment's motors), comma-separated, from 1
 
 world:                  # the world it lives in
   gravity: -9.8         # gravity along y

@@ -316,6 +316,30 @@ def test_playback_shows_the_creature_moving(page, lab):
     page.screenshot(path=ARTIFACTS / "lab-playback.png")
 
 
+def test_damage_breaks_the_shown_creature_and_a_bad_spec_is_refused(page, lab):
+    tab(page, "Playback")
+    box = page.locator('label:text-is("Damage")').first.locator(
+        "xpath=ancestor::div[contains(@class, 'mantine-Flex-root')][1]//input")
+    apply = page.get_by_role("button", name="Apply damage")
+    box.fill("lost:1 , lost:2")
+    apply.click()
+    rec = wait_until(lambda: (lambda r: r if r is not None and r.config.body.damage ==
+                              "lost:1,lost:2" else None)(lab.lab.playback.playback.recording),
+                     60, what="a recording of the damaged creature")
+    x = rec.frames[0, :, :, 0].mean(axis=1)  # every motor lost: the body only slumps
+    assert abs(x[-1] - x[0]) < 2.0
+    page.get_by_text("lost:1,lost:2").first.wait_for(timeout=30_000)  # the label says so
+    assert lab.engine.snapshot().config.body.damage == ""  # playback only: the run is whole
+    box.fill("dead:99")
+    apply.click()
+    page.get_by_text("Damage refused").first.wait_for(timeout=30_000)
+    wait_until(lambda: box.input_value() == "lost:1,lost:2", 30, what="the spec to revert")
+    box.fill("")
+    apply.click()
+    wait_until(lambda: lab.lab.playback.playback.recording.config.body.damage == "", 60,
+               what="the whole creature again")
+
+
 def test_genome_download_replays_to_the_same_fitness(page, lab, tmp_path):
     tab(page, "Files")
     with page.expect_download(timeout=30_000) as info:

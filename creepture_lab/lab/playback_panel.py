@@ -74,6 +74,7 @@ class PlaybackPanel:
         self.engine, self._notify, self._connections = engine, notify, connections
         self._server_clients = clients
         self._chosen: tuple[Genome, LabConfig, str] | None = None
+        self._damage = ""  # body.damage applied to what playback shows
         # One daemon thread records (a pool's threads would hold the process's exit).
         self._requests: queue.SimpleQueue[int | None] = queue.SimpleQueue()
         self._recorder = threading.Thread(target=self._record_requests, daemon=True,
@@ -98,6 +99,14 @@ class PlaybackPanel:
         self.playing = gui.add_checkbox("Play", True)
         self.speed = gui.add_dropdown("Speed", SPEEDS, initial_value="1x")
         self.length = gui.add_dropdown("Replay length", LENGTHS, initial_value="20 s")
+        self.damage = gui.add_text(
+            "Damage", "", hint="Break the shown creature and watch: dead:J (a motor gives no "
+            "torque), stuck:J or stuck:J@DEG (a joint seized), lost:S (a segment's motors), "
+            "comma-separated, from 1 (joint 1 is the tail's left); empty: whole. Playback "
+            "only: the run goes on undamaged.")
+        gui.add_button("Apply damage", icon=viser.Icon.BANDAGE,
+                       hint="Replay the shown creature on the body the Damage field names"
+                       ).on_click(lambda e: self._damage_changed(e.client))
         self.scrubber = gui.add_slider("Time (s)", 0.0, 20.0, 0.05, 0.0)
         self.follow = gui.add_checkbox("Camera follows", True)
         self.fps = gui.add_slider("Frame rate cap", 5, MAX_FPS, 5, int(fps),
@@ -125,7 +134,8 @@ class PlaybackPanel:
                   (self.scrubber, lambda v: number_in(v, 0.0, 300.0)),
                   (self.playing, lambda v: isinstance(v, bool)),
                   (self.follow, lambda v: isinstance(v, bool)),
-                  (self.fps, lambda v: number_in(v, 5, MAX_FPS))]
+                  (self.fps, lambda v: number_in(v, 5, MAX_FPS)),
+                  (self.damage, lambda v: isinstance(v, str) and len(v) <= 200)]
         for handle, ok in checks:
             guarded(handle, ok, notify, self._control(handle))
         self.playback = Playback(scene, self._on_tick, connections, fps=float(self.fps.value))
@@ -145,6 +155,8 @@ class PlaybackPanel:
                 self.playback.fps = float(handle.value)
             elif handle is self.scrubber:
                 self.playback.seek(handle.value)
+            elif handle is self.damage:
+                pass  # applied by its button, not at every keystroke
             else:  # what to show, or for how long: re-simulate
                 if handle is self.show_mode and handle.value == SHOW_MODES[4]:
                     try:
@@ -153,6 +165,35 @@ class PlaybackPanel:
                         self._notify(event.client, "Box2D is not installed", str(exc))
                 self.refresh()
         return apply
+
+    def _damage_changed(self, client: viser.ClientHandle | None) -> None:
+        shown = self._chosen[1] if self.show_mode.value == SHOW_MODES[5] and self._chosen \
+            else self.engine.snapshot().config
+        try:
+            spec = shown.with_value("body.damage", self.damage.value).body.damage
+        except CreeptureError as exc:
+            self._notify(client, "Damage refused", str(exc))
+            put(self.damage, self._damage)
+            return
+        self._damage = spec
+        if spec != self.damage.value:
+            put(self.damage, spec)  # as read: "dead:2,stuck:3@30"
+        self.refresh()
+
+    def _damaged(self, items: list[tuple[Genome, LabConfig, str]]
+                 ) -> list[tuple[Genome, LabConfig, str]]:
+        """The items on the damaged body (those the spec fits; others as they are)."""
+        if not self._damage:
+            return items
+        out = []
+        for genome, config, label in items:
+            try:
+                config = config.with_value("body.damage", self._damage)
+                label = f"{label} · {self._damage}"
+            except CreeptureError:
+                pass
+            out.append((genome, config, label))
+        return out
 
     def seconds(self) -> float:
         return float(self.length.value.split()[0])
@@ -222,6 +263,7 @@ class PlaybackPanel:
                 self.info.content = "_Nothing to show yet: start the run._"
                 return
             items, grid, elites = chosen
+            items = self._damaged(items)
             seconds = self.seconds() if not grid else min(self.seconds(), POPULATION_SECONDS)
             if grid:
                 self._population_at = time.monotonic()

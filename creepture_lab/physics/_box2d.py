@@ -16,7 +16,6 @@ rounded to float32 exactly as ``SetMotorSpeed`` would.
 
 from __future__ import annotations
 
-import math
 import time
 from typing import Any, TypedDict
 
@@ -43,7 +42,7 @@ class _Creature:
         else:
             ground.CreateFixture(shape=b2.chainShape(vertices_chain=points),
                                  friction=world.ground_friction)
-        limit = math.radians(body.joint_limit)
+        joints = layout.joint_settings
         self.bodies: list[Any] = []
         hinges: list[Any] = [None] * len(layout.hinges)
         for k in range(body.segments):
@@ -63,8 +62,8 @@ class _Creature:
                 hinges[i] = w.CreateRevoluteJoint(
                     bodyA=self.bodies[h.beam], bodyB=self.bodies[h.circle],
                     localAnchorA=h.beam_anchor, localAnchorB=h.circle_anchor,
-                    enableMotor=True, maxMotorTorque=body.motor_torque, motorSpeed=0.0,
-                    enableLimit=True, lowerAngle=-limit, upperAngle=limit)
+                    enableMotor=True, maxMotorTorque=joints[i].torque, motorSpeed=0.0,
+                    enableLimit=True, lowerAngle=joints[i].lower, upperAngle=joints[i].upper)
             if k > 0:
                 weld = layout.welds[k - 1]
                 w.CreateWeldJoint(bodyA=self.bodies[weld.a], bodyB=self.bodies[weld.b],

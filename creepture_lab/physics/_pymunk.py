@@ -80,7 +80,7 @@ class _Creature:
             shapes.append(shape)
             self.bodies.append(b)
 
-        limit = math.radians(body.joint_limit)
+        joints = layout.joint_settings
         self.motors: list[pymunk.SimpleMotor | None] = [None] * len(layout.hinges)
         self.settled: list[pymunk.Constraint] = []  # joint corrections off while settling
         constraints: list[pymunk.Constraint] = []
@@ -91,10 +91,11 @@ class _Creature:
                 # SimpleMotor(a, b, rate) drives spin(b) - spin(a) to -rate: with a = circle,
                 # b = beam, a positive rate turns the circle counter-clockwise (paper's sign).
                 motor = pymunk.SimpleMotor(circle, beam, 0.0)
-                motor.max_force = body.motor_torque
+                j = joints[i]
+                motor.max_force = j.torque
                 pivot = pymunk.PivotJoint(beam, circle, h.beam_anchor, h.circle_anchor)
                 group: tuple[pymunk.Constraint, ...] = (
-                    motor, pymunk.RotaryLimitJoint(beam, circle, -limit, limit), pivot)
+                    motor, pymunk.RotaryLimitJoint(beam, circle, j.lower, j.upper), pivot)
                 self.motors[i] = motor
                 self.settled.append(pivot)
             else:

@@ -22,6 +22,7 @@ from functools import cached_property
 import numpy as np
 
 from ..config import BodyConfig
+from ..damage import JointSetting, joint_settings
 
 
 @dataclass(frozen=True)
@@ -139,6 +140,12 @@ class Layout:
         return self.welds[i].a, self.welds[i].b
 
     # --- derived arrays -----------------------------------------------------------------------
+    @cached_property
+    def joint_settings(self) -> list[JointSetting]:
+        """Each joint's motor torque and limits, ``body.damage`` applied (damage.py)."""
+        b = self.body
+        return joint_settings(b.damage, b.segments, b.motor_torque, b.joint_limit)
+
     @cached_property
     def beams(self) -> np.ndarray:
         return np.array([i for i, p in enumerate(self.bodies) if p.kind == "beam"])

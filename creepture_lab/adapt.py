@@ -1,0 +1,109 @@
+"""Recovery from damage by map-guided trial and error (Cully, Clune, Tarapore and Mouret,
+"Robots that can adapt like animals", Nature 521, 2015: M-BOA).
+
+A repertoire (a MAP-Elites archive) holds, for each kind of gait (a cell, at its behaviour
+descriptor x), the best controller found on the whole body, and its fitness P(x). On a
+damaged body the real fitness f(x) differs, but gaits that behave alike tend to suffer
+alike. So the search models f with a Gaussian process whose prior mean is the map,
+
+    mu(x) = P(x) + k(x)^T (K + s^2 I)^-1 (y - P(X)),   sigma^2(x) = k(x, x) - k(x)^T (...) k(x),
+
+over the trials so far (X, y), with a Matern 5/2 kernel of length scale rho on descriptors
+scaled to [0, 1]; it tries next the untried cell that maximises mu + kappa sigma (an upper
+confidence bound), and stops once a trial reaches alpha times the best prediction left
+(alpha = 0.9, kappa = 0.05, rho = 0.4, s^2 = 0.001, as the paper; fitness is divided by the
+map's best so that the kernel's unit variance fits it), or after ``max_trials``.
+
+The GP is scikit-learn's (the ``[qd]`` extra), with its hyperparameters fixed. The trials
+themselves are a callback, so the search is the same on a simulated body, a test's function
+or, in principle, a robot.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .errors import CreeptureError
+
+ALPHA, KAPPA, LENGTH_SCALE, NOISE = 0.9, 0.05, 0.4, 1e-3
+
+
+@dataclass(frozen=True)
+class Trial:
+    cell: int            # index into the repertoire's filled cells
+    fitness: float       # what the damaged body made of it
+    predicted: float     # mu at that cell before the trial (in fitness units)
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    trials: tuple[Trial, ...]
+    best: Trial          # the best trial
+    reason: str          # why it stopped
+
+    @property
+    def count(self) -> int:
+        return len(self.trials)
+
+
+def _gaussian_process(length_scale: float, noise: float) -> Any:
+    """scikit-learn's GP with the kernel and noise fixed (no hyperparameter fit)."""
+    try:
+        from sklearn.gaussian_process import GaussianProcessRegressor
+        from sklearn.gaussian_process.kernels import Matern
+    except ImportError:
+        raise CreeptureError("adapt needs scikit-learn: pip install 'creepture-lab[qd]'") \
+            from None
+    kernel = Matern(length_scale=length_scale, length_scale_bounds="fixed", nu=2.5)
+    return GaussianProcessRegressor(kernel=kernel, alpha=noise, optimizer=None)
+
+
+def map_guided(descriptors: np.ndarray, prior: np.ndarray, trial: Callable[[int], float], *,
+               alpha: float = ALPHA, kappa: float = KAPPA, length_scale: float = LENGTH_SCALE,
+               noise: float = NOISE, max_trials: int = 20,
+               on_trial: Callable[[Trial], None] | None = None) -> Adaptation:
+    """M-BOA over the cells (descriptors (n, d) in [0, 1], prior fitness (n,)): each trial
+    calls ``trial(cell)`` for the damaged body's fitness."""
+    gp = _gaussian_process(length_scale, noise)
+    x = np.asarray(descriptors, dtype=float)
+    p = np.asarray(prior, dtype=float)
+    if x.ndim != 2 or len(x) != len(p) or not len(p):
+        raise CreeptureError("adapt: the repertoire has no filled cell to try")
+    unit = max(float(np.max(np.abs(p))), 1e-12)  # fitness in units of the map's best
+    mu, sigma = p / unit, np.ones(len(p))
+    tried: list[int] = []
+    trials: list[Trial] = []
+    reason = f"{max_trials} trials"
+    while len(trials) < max_trials:
+        score = mu + kappa * sigma
+        score[tried] = -np.inf  # a trial is deterministic here: never the same cell twice
+        if not np.isfinite(score).any():
+            reason = "every cell tried"
+            break
+        cell = int(np.argmax(score))
+        t = Trial(cell, float(trial(cell)), float(mu[cell] * unit))
+        trials.append(t)
+        tried.append(cell)
+        if on_trial is not None:
+            on_trial(t)
+        observed = np.array([tr.fitness for tr in trials]) / unit
+        gp.fit(x[tried], observed - p[tried] / unit)
+        residual, sigma = gp.predict(x, return_std=True)
+        mu = p / unit + residual
+        best = max(trials, key=lambda tr: tr.fitness)
+        if best.fitness / unit >= alpha * float(np.max(mu)):
+            reason = f"a trial reached {alpha:g} of the best prediction"
+            break
+    return Adaptation(tuple(trials), max(trials, key=lambda tr: tr.fitness), reason)
+
+
+def exhaustive(cells: int, trial: Callable[[int], float]) -> Adaptation:
+    """The baseline: try every cell, keep the best."""
+    if cells < 1:
+        raise CreeptureError("adapt: the repertoire has no filled cell to try")
+    trials = tuple(Trial(c, float(trial(c)), float("nan")) for c in range(cells))
+    return Adaptation(trials, max(trials, key=lambda tr: tr.fitness), "every cell tried")

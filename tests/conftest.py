@@ -50,10 +50,26 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+# The modules that take longest (pytest --durations, 2 cores), started right after the
+# browser group so that no long one is left for the end while the other process idles.
+LONGEST = ("test_stops", "test_faults", "test_examples", "test_experiment", "test_engine_cli",
+           "test_hostile_input", "test_cluster", "test_render", "test_lab_server")
+
+
 def pytest_collection_modifyitems(config, items):
     """Under pytest-xdist (``--dist loadgroup``), a module's tests stay in one process (they
     share module fixtures), and the browser modules share one: each runs a lab and a
-    software-rendered Chromium, and two of them at once on two cores starve each other."""
+    software-rendered Chromium, and two of them at once on two cores starve each other.
+    The browser group, the longest, goes first (pyproject's addopts turn off xdist's
+    reordering by test count), then the longest modules, then the rest as collected."""
+    def group(item):
+        return "browser" if item.get_closest_marker("browser") else item.module.__name__
+
     for item in items:
-        group = "browser" if item.get_closest_marker("browser") else item.module.__name__
-        item.add_marker(pytest.mark.xdist_group(group))
+        item.add_marker(pytest.mark.xdist_group(group(item)))
+
+    def rank(item):
+        g = group(item)
+        return 0 if g == "browser" else 1 + LONGEST.index(g) if g in LONGEST else 99
+
+    items.sort(key=rank)  # stable: each module keeps its own order

@@ -194,4 +194,4 @@ def test_loopback_by_default_and_a_warning_otherwise(lab):
     assert build_parser().parse_args(["serve"]).host == "127.0.0.1"
     assert lab.url.startswith("http://127.0.0.1:")
     assert host_warning("127.0.0.1") is None and host_warning("localhost") is None
-    assert "no authentication" in host_warning("0.0.0.0")
+    assert "token" in host_warning("0.0.0.0")  # the rest: tests/test_lab_token.py

@@ -11,7 +11,7 @@ from pathlib import Path
 import viser
 
 from .. import CreeptureError, LabConfig, LabEngine, make_evaluator
-from . import guard
+from . import access, guard
 from .app import Lab
 from .playback import FPS
 
@@ -23,7 +23,12 @@ class LabServer:
 
     def __init__(self, config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
                  out: str | Path = "runs/lab", workers: int | None = None,
-                 scheduler: str | None = None, fps: float = FPS) -> None:
+                 scheduler: str | None = None, fps: float = FPS,
+                 token: str | None = None) -> None:
+        """``token``: what every visitor must bring (see access.py); None leaves the lab
+        open, which ``serve`` allows on loopback only."""
+        if token is not None:
+            access.check_token(token)
         evaluator = make_evaluator(workers, scheduler)
         try:
             self.engine = LabEngine(config, evaluator, out)
@@ -36,6 +41,14 @@ class LabServer:
         except OSError as exc:
             self.engine.shutdown()
             raise CreeptureError(f"cannot listen on {host}:{port}: {exc.strerror}") from None
+        self.gate: access.Gate | None = None
+        if token is not None:
+            try:  # before the page is built: nothing to see in the moment it is open
+                self.gate = access.require(self.server, token)
+            except BaseException:
+                self.server.stop()
+                self.engine.shutdown()
+                raise
         self.hostile_log = guard.RateLimitedLog()
         guard.install(self.server, self.hostile_log)
         self.lab = Lab(self.server, self.engine, fps)
@@ -44,6 +57,8 @@ class LabServer:
         # only its own evaluations.
         threading.Thread(target=evaluator.warm, name="creepture-warm", daemon=True).start()
         self.url = f"http://{host}:{self.server.get_port()}"
+        if token is not None:
+            self.url += f"/?token={token}"
 
     def close(self) -> None:
         self.lab.close()
@@ -52,24 +67,28 @@ class LabServer:
 
 
 def host_warning(host: str) -> str | None:
-    """The warning for a host other than loopback: the lab has no authentication."""
-    if host in ("127.0.0.1", "localhost", "::1"):
+    """The warning for a host other than loopback: the token travels in clear."""
+    if access.is_loopback(host):
         return None
-    return (f"warning: the lab has no authentication; listening on {host} lets anyone who "
-            "can reach this machine control it")
+    return (f"warning: listening on {host}: only visitors with the token in the address "
+            "below get in, but plain HTTP shows it to anyone on the way; TLS belongs in a "
+            "reverse proxy (docs/sharing.md)")
 
 
 def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
           out: str | Path = "runs/lab", workers: int | None = None,
           scheduler: str | None = None, start: bool = False,
-          on_stop: Callable[[str], None] | None = None, fps: float = FPS) -> int:
-    """Run the lab until stopped; ``on_stop`` gets one line saying how to continue."""
+          on_stop: Callable[[str], None] | None = None, fps: float = FPS,
+          token: str | None = None) -> int:
+    """Run the lab until stopped; ``on_stop`` gets one line saying how to continue.
+    ``token``: see access.resolve_token (beyond loopback, one is made up if not given)."""
+    if not 0 <= port <= 65535:
+        raise CreeptureError(f"--port must be in [0, 65535]; got {port}")
+    token = access.resolve_token(host, token)
     warning = host_warning(host)
     if warning:
         print(warning, file=sys.stderr)
-    if not 0 <= port <= 65535:
-        raise CreeptureError(f"--port must be in [0, 65535]; got {port}")
-    lab = LabServer(config, host, port, out, workers, scheduler, fps)
+    lab = LabServer(config, host, port, out, workers, scheduler, fps, token)
     ev = lab.engine.evolution
     how = f"continuing {ev.out} at generation {ev.generation}" if lab.engine.resumed \
         else f"run directory {ev.out}"

@@ -221,12 +221,18 @@ def _bench(args: argparse.Namespace) -> int:
 
 
 def _serve(args: argparse.Namespace) -> int:
+    from .lab import access
     from .lab.server import serve
 
+    token = args.token
+    if token is not None:
+        access.check_token(token, "--token")
+    elif os.environ.get(access.ENV):  # set but empty counts as unset
+        token = access.check_token(os.environ[access.ENV], access.ENV)
     config = config_from(args.config, {"body.engine": args.engine})
     _RESUME_HINT[:] = [f"start the lab again with --out {args.out} to continue its newest run"]
     return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
-                 scheduler=args.scheduler, start=args.start, fps=args.fps,
+                 scheduler=args.scheduler, start=args.start, fps=args.fps, token=token,
                  on_stop=lambda hint: _RESUME_HINT.__setitem__(slice(None), [hint]))
 
 
@@ -294,7 +300,12 @@ def build_parser() -> argparse.ArgumentParser:
     b.set_defaults(func=_bench)
 
     s = sub.add_parser("serve", help="start the browser lab")
-    s.add_argument("--host", default="127.0.0.1")
+    s.add_argument("--host", default="127.0.0.1", help="address to listen on (default "
+                   "127.0.0.1; any other requires a token, see --token)")
+    s.add_argument("--token", help="require this token of every visitor; the address "
+                   "printed at start carries it (?token=...). At least 16 letters, digits or "
+                   "- . _ ~. Default: $CREEPTURE_LAB_TOKEN if set, else a new one on any "
+                   "host but loopback (which stays open)")
     s.add_argument("--port", type=_bounded("--port", 0, 65535), default=8080)
     s.add_argument("--config", help=CONFIG_HELP)
     s.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")

@@ -15,6 +15,7 @@ import signal
 import socket
 import subprocess
 import sys
+import threading
 import urllib.error
 import urllib.request
 from contextlib import contextmanager
@@ -29,7 +30,7 @@ from websockets.sync.client import connect
 
 from creepture_lab.config import LabConfig
 from creepture_lab.errors import CreeptureError
-from creepture_lab.lab.access import ENV, Gate, check_token, resolve_token
+from creepture_lab.lab.access import ENV, Gate, check_token, require, resolve_token
 from creepture_lab.lab.server import LabServer, host_warning
 
 CHROMIUM = "/usr/bin/chromium"
@@ -83,6 +84,15 @@ def test_the_gate_reads_the_query_and_its_own_port_s_cookie():
         assert not gate.in_cookies(cookies), cookies
 
 
+def test_a_lab_that_cannot_be_gated_does_not_start():
+    class Unknown:  # a viser whose insides are not the ones access.py was written for
+        def get_port(self) -> int:
+            return 8080
+
+    with pytest.raises(CreeptureError, match="cannot require a token"):
+        require(Unknown(), TOKEN)  # type: ignore[arg-type]
+
+
 # --- the command line ---------------------------------------------------------------------
 
 def test_serve_refuses_a_bad_token_in_one_line():
@@ -97,22 +107,28 @@ def test_serve_refuses_a_bad_token_in_one_line():
 
 def test_serve_takes_the_token_from_the_environment_and_prints_it(tmp_path):
     port = free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "creepture_lab", "serve", "--port",
-                             str(port), "--workers", "1", "--out", str(tmp_path)],
-                            cwd=ROOT, env={**os.environ, ENV: TOKEN}, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    try:
-        line = wait_until(lambda: proc.stdout.readline(), 120, what="the lab's address")
-        while not line.startswith("Creepture Lab at"):
-            line = proc.stdout.readline()
-            assert line, "serve exited without printing its address"
-        assert f"at http://127.0.0.1:{port}/?token={TOKEN} " in line
-        assert _get(f"http://127.0.0.1:{port}/")[0] == 403
-        assert _get(f"http://127.0.0.1:{port}/?token={TOKEN}")[0] == 200
-    finally:
-        proc.send_signal(signal.SIGINT)
-        _, err = proc.communicate(timeout=30)
-    assert proc.returncode == 130 and "warning" not in err and TOKEN not in err, err
+    with open(tmp_path / "stderr", "w+") as err:
+        proc = subprocess.Popen([sys.executable, "-m", "creepture_lab", "serve", "--port",
+                                 str(port), "--workers", "1", "--out", str(tmp_path / "runs")],
+                                cwd=ROOT, env={**os.environ, ENV: TOKEN}, text=True,
+                                stdout=subprocess.PIPE, stderr=err)
+        lines: list[str] = []
+        threading.Thread(target=lambda: [lines.append(line) for line in proc.stdout],
+                         daemon=True).start()
+        try:
+            line = wait_until(lambda: next((x for x in lines if x.startswith("Creepture Lab")),
+                                           None) or proc.poll() is not None, 120,
+                              what="the lab's address")
+            assert isinstance(line, str), f"serve exited early: {lines}"
+            assert f"at http://127.0.0.1:{port}/?token={TOKEN} " in line, line
+            assert _get(f"http://127.0.0.1:{port}/")[0] == 403
+            assert _get(f"http://127.0.0.1:{port}/?token={TOKEN}")[0] == 200
+        finally:
+            proc.send_signal(signal.SIGINT)
+            proc.wait(timeout=30)
+        err.seek(0)
+        said = err.read()
+    assert proc.returncode == 130 and "warning" not in said and TOKEN not in said, said
 
 
 # --- two labs on loopback -----------------------------------------------------------------
@@ -207,6 +223,13 @@ def _barge_in(lab, path: str, messages: list[dict]):
         yield s.recv(4096).split(b"\r\n")[0], s
 
 
+def _closed(s: socket.socket) -> bool:
+    try:
+        return s.recv(4096) == b""
+    except ConnectionResetError:
+        return True
+
+
 def _camera() -> dict:
     return {"type": "ViewerCameraMessage", "wxyz": (1.0, 0.0, 0.0, 0.0),
             "position": (0.0, -30.0, 9.0), "fov": 1.0, "near": 0.01, "far": 1000.0,
@@ -233,7 +256,7 @@ def test_a_websocket_without_the_token_cannot_change_anything(token_lab):
     with _barge_in(token_lab, "/", [_camera(), _update(run_buttons, "Start"),
                                     _update(rate, 0.31)]) as (status, s):
         assert status == b"HTTP/1.1 403 Forbidden"
-        wait_until(lambda: s.recv(4096) == b"", 30, what="the server to close")
+        wait_until(lambda: _closed(s), 30, what="the server to close")
     _untouched(token_lab)
     # the same with the token: the setting arrives (so the refusal above was no accident)
     with _barge_in(token_lab, f"/?token={TOKEN}", [_camera(), _update(rate, 0.07)]) as (status,

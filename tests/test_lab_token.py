@@ -89,7 +89,7 @@ def test_a_lab_that_cannot_be_gated_does_not_start():
         def get_port(self) -> int:
             return 8080
 
-    with pytest.raises(CreeptureError, match="cannot require a token"):
+    with pytest.raises(CreeptureError, match="cannot guard the lab's connections"):
         require(Unknown(), TOKEN)  # type: ignore[arg-type]
 
 
@@ -209,12 +209,15 @@ def _frame(payload: bytes) -> bytes:
 
 
 @contextmanager
-def _barge_in(lab, path: str, messages: list[dict]):
+def _barge_in(lab, path: str, messages: list[dict], origin: str | None = None):
     """A handshake with GUI messages sent straight after it, before any answer (what a
-    hostile client can do): yields the response's status line and the socket."""
+    hostile client can do): yields the response's status line and the socket. ``origin``:
+    the page the handshake says it comes from, as a browser sends it."""
     key = base64.b64encode(os.urandom(16)).decode()
     port = lab.server.get_port()
-    request = (f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\n"
+    sent_from = f"Origin: {origin}\r\n" if origin else ""
+    request = (f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n{sent_from}"
+               f"Upgrade: websocket\r\n"
                f"Connection: Upgrade\r\nSec-WebSocket-Key: {key}\r\n"
                f"Sec-WebSocket-Version: 13\r\nSec-WebSocket-Protocol: {PROTOCOL}\r\n\r\n")
     with socket.create_connection(("127.0.0.1", port), timeout=30) as s:
@@ -335,15 +338,33 @@ def test_a_browser_with_the_token_has_full_control(token_lab, browser):
 @pytest.mark.browser
 def test_loopback_without_a_token_is_as_before(open_lab, browser):
     port = open_lab.server.get_port()
-    assert open_lab.url == f"http://127.0.0.1:{port}" and open_lab.gate is None
+    assert open_lab.url == f"http://127.0.0.1:{port}"
     status, headers, _ = _get(open_lab.url)
     assert status == 200 and "Set-Cookie" not in headers
-    # any client steers it, as before
     rate = open_lab.lab.settings.handles["ga.mutation_rate"]
+    # another site's page, open in the same browser, cannot steer it (its handshake says
+    # where it comes from)
+    before = open_lab.engine.pending_config()
+    with _barge_in(open_lab, "/", [_camera(), _update(rate, 0.08)],
+                   origin="https://elsewhere.example") as (status, s):
+        assert status == b"HTTP/1.1 403 Forbidden" and _closed(s)
+    assert open_lab.engine.pending_config() == before
+    # any client of its own steers it, as before: a script, or the lab's own page
     with _barge_in(open_lab, "/", [_camera(), _update(rate, 0.07)]) as (status, _):
         assert status == b"HTTP/1.1 101 Switching Protocols"
         wait_until(lambda: open_lab.engine.pending_config().ga.mutation_rate == 0.07, 30,
                    what="the setting")
+    with _barge_in(open_lab, "/", [_camera(), _update(rate, 0.06)],
+                   origin=f"http://127.0.0.1:{port}") as (status, _):
+        assert status == b"HTTP/1.1 101 Switching Protocols"
+        wait_until(lambda: open_lab.engine.pending_config().ga.mutation_rate == 0.06, 30,
+                   what="the setting from the lab's own page")
+    # nor can its own open a public tunnel (viser would, on any client's request)
+    lines = open_lab.hostile_log.lines
+    with _barge_in(open_lab, "/", [_camera(), {"type": "ShareUrlRequest"}]) as (status, _):
+        assert status == b"HTTP/1.1 101 Switching Protocols"
+        wait_until(lambda: open_lab.hostile_log.lines > lines, 30, what="the refusal")
+    assert getattr(open_lab.server, "_share_tunnel", None) is None
     context = browser.new_context()
     try:
         page = context.new_page()

@@ -77,15 +77,33 @@ def resolve_token(host: str, given: str | None = None) -> str | None:
     return None if is_loopback(host) else secrets.token_urlsafe(16)
 
 
-class Gate:
-    """Admits a request that carries ``token`` in its query or in this port's cookie."""
+FOREIGN = ("This Creepture Lab takes connections from its own page only (this request "
+           "came from another site's).\n")
 
-    def __init__(self, token: str, port: int) -> None:
-        self._token = check_token(token).encode()
+
+def same_origin(request: Request) -> bool:
+    """No Origin header (a script, a curl), or the page's own: a browser sends the Origin of
+    the page that opens a WebSocket, so another site's page cannot steer a lab open in the
+    same browser (cross-site WebSocket hijacking). Behind a reverse proxy, the proxy must
+    pass the Host header on (Caddy does; nginx: ``proxy_set_header Host $host``)."""
+    origin = request.headers.get("Origin")
+    if origin is None:
+        return True
+    host = request.headers.get("Host", "")
+    return urlsplit(origin).netloc.lower() == host.lower() != ""
+
+
+class Gate:
+    """Admits a request from the lab's own page (or no page), and, given a ``token``, only
+    one that carries it in its query or in this port's cookie."""
+
+    def __init__(self, token: str | None, port: int) -> None:
+        self._token = check_token(token).encode() if token is not None else None
         self.cookie = f"creepture_lab_token_{port}"  # cookies ignore ports: one per lab
         self.refused = 0  # requests refused so far
 
     def _is_token(self, value: str) -> bool:
+        assert self._token is not None
         return hmac.compare_digest(value.encode("utf-8", "replace"), self._token)
 
     def in_query(self, path: str) -> bool:
@@ -100,6 +118,11 @@ class Gate:
         also gets the cookie its WebSocket will need."""
         def process(connection: ServerConnection, request: Request
                     ) -> Response | Awaitable[Response | None] | None:
+            if not same_origin(request):
+                self.refused += 1
+                return connection.respond(403, FOREIGN)
+            if self._token is None:
+                return inner(connection, request)
             in_query = self.in_query(request.path)
             if not (in_query or self.in_cookies(request.headers.get_all("Cookie"))):
                 self.refused += 1
@@ -115,9 +138,10 @@ class Gate:
         return process
 
 
-def require(server: viser.ViserServer, token: str) -> Gate:
-    """Put ``server`` behind a Gate for ``token``; a CreeptureError if this viser's internals
-    are not the ones this was written for (the lab must not start open by mistake).
+def require(server: viser.ViserServer, token: str | None) -> Gate:
+    """Put ``server`` behind a Gate (for ``token``, if given); a CreeptureError if this
+    viser's internals are not the ones this was written for (the lab must not start open by
+    mistake).
 
     viser passes its page server to websockets as ``process_request`` and keeps the
     websockets Server only in a local of its serving coroutine; websockets reads
@@ -141,6 +165,6 @@ def require(server: viser.ViserServer, token: str) -> Gate:
     if isinstance(loop, asyncio.AbstractEventLoop):
         installed = asyncio.run_coroutine_threadsafe(install(), loop).result(timeout=30)
     if not installed:
-        raise CreeptureError(f"cannot require a token with viser {viser.__version__} (this "
-                             "lab was written for 1.1): serve on 127.0.0.1 without --token")
+        raise CreeptureError(f"cannot guard the lab's connections with viser "
+                             f"{viser.__version__} (this lab was written for 1.1)")
     return gate

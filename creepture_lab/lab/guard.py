@@ -48,6 +48,11 @@ class RateLimitedLog:
         log.warning("%s%s", text, extra)
 
 
+# viser opens a public share.viser.studio tunnel on any client's request, whether or not
+# the page shows the button: the lab is shared only as docs/sharing.md says.
+REFUSED = ("ShareUrlRequest",)
+
+
 def install(server: viser.ViserServer, say: Callable[[str], None]) -> bool:
     """Guard ``server``'s connections; False if this viser's internals are not the ones
     this was written for (then viser's own handling stays)."""
@@ -75,6 +80,10 @@ def install(server: viser.ViserServer, say: Callable[[str], None]) -> bool:
                         say(f"dropped a connection from {peer} that sent a malformed "
                             f"message ({type(exc).__name__})")
                     await websocket.close(code=1008, reason="malformed message")
+                    continue
+                if type(message).__name__ in REFUSED:
+                    say(f"refused a {type(message).__name__} from a client: the lab is "
+                        "never tunnelled to a public address")
                     continue
                 handle_message(message)
 

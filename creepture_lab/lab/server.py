@@ -41,14 +41,12 @@ class LabServer:
         except OSError as exc:
             self.engine.shutdown()
             raise CreeptureError(f"cannot listen on {host}:{port}: {exc.strerror}") from None
-        self.gate: access.Gate | None = None
-        if token is not None:
-            try:  # before the page is built: nothing to see in the moment it is open
-                self.gate = access.require(self.server, token)
-            except BaseException:
-                self.server.stop()
-                self.engine.shutdown()
-                raise
+        try:  # before the page is built: nothing to see in the moment it is open
+            self.gate = access.require(self.server, token)
+        except BaseException:
+            self.server.stop()
+            self.engine.shutdown()
+            raise
         self.hostile_log = guard.RateLimitedLog()
         guard.install(self.server, self.hostile_log)
         self.lab = Lab(self.server, self.engine, fps)

@@ -21,13 +21,18 @@ or, in principle, a robot.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
+from .config import LabConfig
 from .errors import CreeptureError
+from .evaluation import Evaluator, LocalEvaluator
+from .genome import Genome
+from .simulation import Evaluation
 
 ALPHA, KAPPA, LENGTH_SCALE, NOISE = 0.9, 0.05, 0.4, 1e-3
 
@@ -107,3 +112,76 @@ def exhaustive(cells: int, trial: Callable[[int], float]) -> Adaptation:
         raise CreeptureError("adapt: the repertoire has no filled cell to try")
     trials = tuple(Trial(c, float(trial(c)), float("nan")) for c in range(cells))
     return Adaptation(trials, max(trials, key=lambda tr: tr.fitness), "every cell tried")
+
+
+class Map(Protocol):
+    """What ``recover`` reads of a repertoire (``Repertoire`` is one)."""
+
+    config: LabConfig
+    cells: np.ndarray
+
+    @property
+    def fitness(self) -> np.ndarray: ...
+
+    @property
+    def measures(self) -> np.ndarray: ...
+
+    def genome(self, cell: tuple[int, int]) -> Genome: ...
+
+
+@dataclass(frozen=True)
+class Recovery:
+    """What ``recover`` found on the damaged body: the search's trials (cells are rows of
+    the repertoire), and the damaged body's evaluation of each cell tried."""
+
+    damage: str
+    config: LabConfig                 # the repertoire's config, damaged
+    search: Adaptation
+    evaluations: dict[int, Evaluation]
+
+    @property
+    def best(self) -> Evaluation:
+        return self.evaluations[self.search.best.cell]
+
+
+def recover(repertoire: Map, damage: str, evaluator: Evaluator | None = None, *,
+            every_elite: bool = False, max_trials: int = 20, alpha: float = ALPHA,
+            kappa: float = KAPPA, length_scale: float = LENGTH_SCALE,
+            on_trial: Callable[[Trial, Evaluation], None] | None = None) -> Recovery:
+    """Search ``repertoire`` for a gait for the body ``damage`` (body.damage's spec) names:
+    map-guided (M-BOA, over the grid's two descriptors), or with ``every_elite`` the
+    baseline, every elite tried (in one batch)."""
+    config = repertoire.config.with_value("body.damage", damage)
+    rows = len(repertoire.fitness)
+    if not rows:
+        raise CreeptureError("adapt: the repertoire has no filled cell to try")
+    evaluator = evaluator or LocalEvaluator()
+    genomes = [repertoire.genome((int(i), int(j))) for i, j in repertoire.cells]
+    seen: dict[int, Evaluation] = {}
+    prior = np.asarray(repertoire.fitness, dtype=float)
+    # a gait that blows up scores below the map's worst, finite (the GP needs a number)
+    broken = float(prior.min() - (prior.max() - prior.min()) - 1.0)
+    if every_elite:
+        for row, ev in enumerate(evaluator.evaluate(genomes, config)):
+            seen[row] = ev
+
+    def trial(row: int) -> float:
+        if row not in seen:
+            seen[row] = evaluator.evaluate([genomes[row]], config)[0]
+        ev = seen[row]
+        return ev.fitness if ev.valid and math.isfinite(ev.fitness) else broken
+
+    def report(t: Trial) -> None:
+        if on_trial is not None:
+            on_trial(t, seen[t.cell])
+
+    if every_elite:
+        found = exhaustive(rows, trial)
+        for t in found.trials:
+            report(t)
+    else:
+        found = map_guided(repertoire.measures, repertoire.fitness, trial, alpha=alpha,
+                           kappa=kappa, length_scale=length_scale, max_trials=max_trials,
+                           on_trial=report)
+    return Recovery(config.body.damage, config, found,
+                    {t.cell: seen[t.cell] for t in found.trials})

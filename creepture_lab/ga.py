@@ -34,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-from .config import LabConfig
+from .config import GAConfig, LabConfig
 from .errors import ConfigError
 from .genome import Genome
 
@@ -97,6 +97,47 @@ def original_copy_probability(rate: float) -> float:
         return 1.0
     sides = int(1.0 / (1.0 - rate))
     return 1.0 - 1.0 / sides
+
+
+def random_states(rng: np.random.Generator, ga: GAConfig, shape: tuple[int, ...]
+                  ) -> np.ndarray:
+    """Initial states uniform in [-1, 1], or on the ``state_grid`` in (-1, 1)."""
+    if ga.state_grid == 0:
+        return rng.uniform(-1.0, 1.0, size=shape)
+    steps = max(1, round(1.0 / ga.state_grid))
+    return rng.integers(1 - steps, steps, size=shape) / steps
+
+
+def random_weights(rng: np.random.Generator, config: LabConfig, size: int,
+                   dtype: type = np.int8) -> np.ndarray:
+    """Weights uniform over {-1, 0, 1}, (size, num, num); with ``cpg.feedback_gains:
+    evolved_from_zero`` the self-weights (the feedback gains' signs) start at 0 (drawn
+    and then cleared, so the random stream is the one without feedback)."""
+    num = config.num
+    weights = rng.integers(-1, 2, size=(size, num, num), dtype=dtype)
+    if config.cpg.feedback_gains == "evolved_from_zero":
+        weights[:, np.arange(num), np.arange(num)] = 0
+    return weights
+
+
+def mutate_genes(genes: np.ndarray, nw: int, ga: GAConfig, rng: np.random.Generator
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The GA's mutation of flat genomes (rows of ``nw`` weights, then the states): each
+    gene mutates with probability ``mutation_rate``, a weight redrawn from {-1, 0, 1}, a
+    state moved by the ``ga.mutation`` rule and clipped to [-1, 1]. Returns the weights
+    (float), the states and which genes mutated."""
+    rows, states = genes.shape[0], genes[:, nw:]
+    mutate = rng.random(genes.shape) < ga.mutation_rate
+    redraw = rng.integers(-1, 2, size=(rows, nw))
+    if ga.mutation == "original":
+        sign = np.where(rng.random(states.shape) < 0.5, -1.0, 1.0)
+        start = np.where(states == 0.0, 0.01, states)
+        moved = start + sign * ga.mutation_range * start
+    else:
+        moved = states + rng.uniform(-ga.mutation_range, ga.mutation_range, size=states.shape)
+    w = np.where(mutate[:, :nw], redraw, genes[:, :nw])
+    s = np.where(mutate[:, nw:], np.clip(moved, -1.0, 1.0), states)
+    return w, s, mutate
 
 
 class GeneticAlgorithm:
@@ -200,22 +241,10 @@ class GeneticAlgorithm:
 
     # --- breeding ------------------------------------------------------------------------
     def _random_states(self, shape: tuple[int, ...]) -> np.ndarray:
-        """Initial states uniform in [-1, 1], or on the ``state_grid`` in (-1, 1)."""
-        grid = self.config.ga.state_grid
-        if grid == 0:
-            return self.rng.uniform(-1.0, 1.0, size=shape)
-        steps = max(1, round(1.0 / grid))
-        return self.rng.integers(1 - steps, steps, size=shape) / steps
+        return random_states(self.rng, self.config.ga, shape)
 
     def _random_weights(self, size: int, dtype: type = np.int8) -> np.ndarray:
-        """Weights uniform over {-1, 0, 1}, (size, num, num); with ``cpg.feedback_gains:
-        evolved_from_zero`` the self-weights (the feedback gains' signs) start at 0 (drawn
-        and then cleared, so the random stream is the one without feedback)."""
-        num = self.config.num
-        weights = self.rng.integers(-1, 2, size=(size, num, num), dtype=dtype)
-        if self.config.cpg.feedback_gains == "evolved_from_zero":
-            weights[:, np.arange(num), np.arange(num)] = 0
-        return weights
+        return random_weights(self.rng, self.config, size, dtype)
 
     def _random_population(self) -> None:
         size, num = self.config.ga.population, self.config.num
@@ -271,18 +300,7 @@ class GeneticAlgorithm:
             from_elite = self._crossover_mask(children, base.shape[1]) & crossed[:, None]
         genes = np.where(from_elite, elite_genes, base)
 
-        mutate = rng.random(genes.shape) < ga.mutation_rate
-        redraw = rng.integers(-1, 2, size=(children, nw))
-        states = genes[:, nw:]
-        if ga.mutation == "original":
-            sign = np.where(rng.random((children, 4 * num)) < 0.5, -1.0, 1.0)
-            start = np.where(states == 0.0, 0.01, states)
-            moved = start + sign * ga.mutation_range * start
-        else:
-            moved = states + rng.uniform(-ga.mutation_range, ga.mutation_range,
-                                         size=(children, 4 * num))
-        w = np.where(mutate[:, :nw], redraw, genes[:, :nw])
-        s = np.where(mutate[:, nw:], np.clip(moved, -1.0, 1.0), states)
+        w, s, mutate = mutate_genes(genes, nw, ga, rng)
 
         self.weights = np.concatenate([self.weights[:elites],
                                        w.reshape(children, num, num).astype(np.int8)])

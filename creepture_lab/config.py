@@ -26,6 +26,8 @@ FEEDBACK_FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_pos
                   "contact_reset")  # feedback.py's forms
 DRIVES = ("speed", "servo")  # how Output_i drives a joint's motor (simulation.py)
 MAX_POPULATION = 10_000
+DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # descriptors.py's
+MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
 
 
 def _num(default: float, lo: float, hi: float, doc: str, *, lo_open: bool = False,
@@ -188,8 +190,36 @@ class FitnessConfig:
                         "evaluated (workers and cluster included); empty: none")
 
 
+@dataclass(frozen=True)
+class SearchConfig:
+    """The search: the paper's GA, or MAP-Elites (Mouret and Clune 2015), which keeps the
+    best genome of each cell of a grid over two behaviour descriptors (docs/qd.md).
+    MAP-Elites takes its mutation (``ga.mutation``, ``mutation_rate``, ``mutation_range``,
+    ``state_grid``), its seed and its number of generations from the ``ga`` section."""
+
+    algorithm: str = _choice("ga", ("ga", "map-elites"),
+                             "ga: the paper's genetic algorithm; map-elites: a map of the "
+                             "best gait of every kind (needs the [qd] extra)", reset=True)
+    descriptor_x: str = _choice("front_duty", DESCRIPTORS,
+                                "map-elites: the behaviour descriptor along the grid's "
+                                "first axis (I of a cell I,J)", reset=True)
+    descriptor_y: str = _choice("back_duty", DESCRIPTORS,
+                                "map-elites: the descriptor along the second axis (J)",
+                                reset=True)
+    cells_x: int = _num(10, 1, 1000, "map-elites: cells along the first axis", reset=True)
+    cells_y: int = _num(10, 1, 1000, "map-elites: cells along the second axis", reset=True)
+    batch: int = _num(100, 1, MAX_POPULATION, "map-elites: mutants of uniformly chosen "
+                      "elites evaluated per generation, after the first")
+    initial: int = _num(100, 1, MAX_POPULATION, "map-elites: random genomes evaluated in "
+                        "the first generation")
+    qd_offset: float = _num(-100.0, -1e6, 1e6, "map-elites: the QD score is the sum over "
+                            "filled cells of fitness - qd_offset (set it below any fitness, "
+                            "so every new cell adds to it)", reset=True)
+
+
 _SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,
-                              "world": WorldConfig, "fitness": FitnessConfig}
+                              "world": WorldConfig, "fitness": FitnessConfig,
+                              "search": SearchConfig}
 
 
 def _check_value(key: str, meta: dict[str, Any], kind: type, value: Any) -> Any:
@@ -244,13 +274,14 @@ def _kind(f: dataclasses.Field[Any]) -> type:
 @dataclass(frozen=True)
 class LabConfig:
     """The whole configuration: ``cpg`` (Table 1), ``ga`` (Table 2), ``body``, ``world``,
-    ``fitness``. The defaults are the ``paper`` preset."""
+    ``fitness``, ``search``. The defaults are the ``paper`` preset."""
 
     cpg: CPGConfig = field(default_factory=CPGConfig)
     ga: GAConfig = field(default_factory=GAConfig)
     body: BodyConfig = field(default_factory=BodyConfig)
     world: WorldConfig = field(default_factory=WorldConfig)
     fitness: FitnessConfig = field(default_factory=FitnessConfig)
+    search: SearchConfig = field(default_factory=SearchConfig)
 
     SECTIONS: ClassVar[dict[str, type]] = _SECTIONS
 
@@ -280,6 +311,24 @@ class LabConfig:
         if fit.window == "random" and not world.step <= fit.min_seconds <= fit.seconds:
             raise ConfigError(f"fitness.min_seconds must be in [world.step, fitness.seconds = "
                               f"{fit.seconds:g}] for a random window; got {fit.min_seconds!r}")
+        self._check_search()
+
+    def _check_search(self) -> None:
+        search = self.search
+        if search.algorithm != "map-elites":
+            return
+        if search.descriptor_x == search.descriptor_y:
+            raise ConfigError(f"search.descriptor_x and search.descriptor_y must differ; both "
+                              f"are {search.descriptor_x}")
+        if search.cells_x * search.cells_y > MAX_CELLS:
+            raise ConfigError(f"search.cells_x * search.cells_y must be at most {MAX_CELLS}; "
+                              f"got {search.cells_x} x {search.cells_y}")
+        # An elite keeps its cell until a better one comes: its fitness must be comparable
+        # with those of later generations, so nothing may be drawn per generation.
+        if self.fitness.window != "fixed" or self.world.terrain_draw != "fixed":
+            raise ConfigError("search.algorithm map-elites needs fitness.window and "
+                              "world.terrain_draw fixed (elites of different generations "
+                              "must be scored alike)")
 
     # --- derived values -------------------------------------------------------------------
     @property

@@ -96,3 +96,18 @@ fitness:                # eq. 6: fitness = distance - gamma * energy / num
                         # creepture_lab.register_fitness
   plugin: ""            # module that registers that measure, imported wherever it is
                         # evaluated (workers and cluster too); empty: none
+
+search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, a map of gaits
+  algorithm: ga         # ga (the paper's) or map-elites (the best genome of every cell of a
+                        # grid over two behaviour descriptors; pip extra [qd]); map-elites
+                        # mutates as ga.mutation says and takes ga.seed and ga.generations
+  descriptor_x: front_duty  # the grid's first axis: front_duty, back_duty (fraction of the
+                        # time the front or back half's circles touch the ground), frequency
+                        # (the joints' dominant frequency), height (of the beams), swing (of
+                        # the joints); each normalised to [0, 1]
+  descriptor_y: back_duty  # the grid's second axis (another of the same list)
+  cells_x: 10           # cells along the first axis
+  cells_y: 10           # cells along the second axis
+  batch: 100            # mutants of uniformly chosen elites evaluated per generation
+  initial: 100          # random genomes evaluated in the first generation
+  qd_offset: -100.0     # QD score = sum over filled cells of (fitness - qd_offset)

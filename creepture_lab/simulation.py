@@ -21,6 +21,8 @@ import numpy as np
 from . import physics
 from .config import BodyConfig, LabConfig
 from .cpg import CPGBatch
+from .descriptors import NAMES as DESCRIPTOR_NAMES
+from .descriptors import Recorder
 from .errors import GenomeError
 from .feedback import Feedback
 from .fitness import INVALID_FITNESS, fitness_value, worst_window_fitness
@@ -48,6 +50,8 @@ class Evaluation:
     outputs: np.ndarray | None = None  # (ticks, num): Output_i, if recorded
     contacts: np.ndarray | None = None  # (ticks + 1, num): joint i's circle on the ground
     joint_angles: np.ndarray | None = None  # (ticks + 1, num): circle - beam angle (rad)
+    # behaviour descriptors (descriptors.py) by name, for search.algorithm map-elites
+    descriptors: dict[str, float] = field(default_factory=dict)
 
 
 class PhaseTimer:
@@ -87,6 +91,7 @@ class _Measures:
         self.com = measure == "com"
         self.feet = layout.hinge_circles
         self.beams = layout.hinge_beams
+        self.all_beams = layout.beams
         self.radius = layout.body.radius
         self.terrain = terrain
 
@@ -109,6 +114,12 @@ class _Measures:
 
     def joint_angles(self, state: np.ndarray) -> np.ndarray:
         return np.asarray(state[:, self.feet, ANGLE] - state[:, self.beams, ANGLE])
+
+    def beam_heights(self, state: np.ndarray) -> np.ndarray:
+        """(creatures, beams): each beam's centre above the ground beneath it."""
+        x, y = state[:, self.all_beams, X], state[:, self.all_beams, Y]
+        with np.errstate(invalid="ignore"):
+            return np.asarray(y - self.terrain.height(x))
 
     def spins(self, state: np.ndarray) -> np.ndarray:
         return np.asarray(state[:, self.feet, SPIN] - state[:, self.beams, SPIN])
@@ -147,7 +158,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     """Evaluate ``genomes`` under ``config``: fitness over the fitness window, plus the
     distance at each of ``times`` (s), and optionally every body's pose, the CPG outputs,
     the feet's contacts and the joint angles at every tick. ``timer`` adds up the time
-    each phase of the loop takes."""
+    each phase of the loop takes. Under ``search.algorithm: map-elites`` each result also
+    holds the behaviour descriptors of its fitness window (``descriptors``)."""
     if not genomes:
         return []
     if timer is not None:
@@ -200,7 +212,12 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     feedback = (Feedback(config.cpg, dt, weights, cpg.state) if config.cpg.feedback != "none"
                 else None)
     servo = config.body.drive == "servo"
-    every_tick = keep or feedback is not None or mechanical or servo
+    recorder = None
+    if config.search.algorithm == "map-elites":
+        recorder = Recorder(fit_ticks, n, config.num, len(world.layout.beams))
+        recorder.record(0, measures.contacts(state), measures.joint_angles(state),
+                        measures.beam_heights(state))
+    every_tick = keep or feedback is not None or mechanical or servo or recorder is not None
 
     for tick in range(1, total + 1):
         signal = None
@@ -228,6 +245,9 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
             frames[tick] = state[..., :3]
             contacts[tick] = measures.contacts(state)
             angles[tick] = measures.joint_angles(state)
+        if recorder is not None and tick <= fit_ticks:
+            recorder.record(tick, measures.contacts(state), measures.joint_angles(state),
+                            measures.beam_heights(state))
         lap("reads")
         if tick in checks:
             reasons = measures.broken(state)
@@ -240,6 +260,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
                 energy_at[:, tick] = mech_sum if mechanical else drive_sum.sum(axis=1)
             lap("checks")
 
+    described = None if recorder is None else \
+        recorder.descriptors(dt, config.body, broken_at > fit_ticks).tolist()
     results = []
     for b in range(n):
         energy = float(mech_sum[b]) if mechanical else sum(drive_sum[b].tolist())
@@ -265,6 +287,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         res = Evaluation(fitness=fitness, distance=distance, energy=energy, valid=valid,
                          reason=why[b],
                          distances={t: float(at_tick[b, k]) for t, k in time_ticks.items()})
+        if described is not None:
+            res.descriptors = dict(zip(DESCRIPTOR_NAMES, described[b]))
         if record:
             assert frames is not None and outputs is not None
             assert contacts is not None and angles is not None

@@ -1,0 +1,131 @@
+"""Behaviour descriptors: what kind of gait a genome makes, the axes of MAP-Elites' map.
+
+Each is computed from what the simulation measures at every tick of the fitness window (tick
+0, after the pre-step, to its last tick): the circles' contacts with the ground, the joint
+angles and the beams' heights. Each is normalised to [0, 1] (clipped), so that a grid over
+any two of them has fixed bounds:
+
+- ``front_duty``, ``back_duty``: the duty factor (Cully et al. 2015 use one per leg) of the
+  front and of the back half of the chain: the fraction of ticks x circles during which a
+  circle touches the ground. Joints num/2 .. num-1 drive the front half's circles (the head
+  is the last), joints 0 .. num/2-1 the back half's.
+- ``frequency``: the gait's dominant frequency: the peak above 0 Hz of the power spectrum of
+  the joint angles (each with its linear trend removed and a Hann window applied, the
+  spectra summed over the joints), divided by ``FREQUENCY_MAX``. The spectrum's bins are
+  1 / window apart (0.05 Hz for 20 s).
+- ``height``: the posture: the beams' mean height above the ground beneath them, in circle
+  diameters (2 R; the beams start at R, so about 0.5).
+- ``swing``: the joints' mean standard deviation of angle over the window, divided by the
+  joint limit (a joint swinging between its limits has 1).
+
+The simulation computes them inside the evaluation, for ``search.algorithm: map-elites``
+(``Evaluation.descriptors``), so they come back from worker processes and Dask with the
+fitness. The functions here take arrays with time first, so they can be checked on any
+recorded or made-up gait.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .config import DESCRIPTORS as CONFIG_NAMES
+from .config import BodyConfig
+
+FREQUENCY_MAX = 1.0  # Hz: the top of the frequency axis (the gaits of Table 1's CPGs: 0.05-0.6)
+
+
+@dataclass(frozen=True)
+class Descriptor:
+    """One behaviour descriptor: its name (a config value) and what it measures."""
+
+    name: str
+    summary: str
+
+
+DESCRIPTORS = (
+    Descriptor("front_duty", "fraction of the time the front half's circles touch the ground"),
+    Descriptor("back_duty", "fraction of the time the back half's circles touch the ground"),
+    Descriptor("frequency", f"dominant frequency of the joint angles / {FREQUENCY_MAX:g} Hz"),
+    Descriptor("height", "mean height of the beams above the ground / circle diameter"),
+    Descriptor("swing", "mean standard deviation of the joint angles / joint limit"),
+)
+NAMES = tuple(d.name for d in DESCRIPTORS)
+assert NAMES == CONFIG_NAMES, "config.DESCRIPTORS must list descriptors.DESCRIPTORS"
+
+
+def duty_factor(contacts: np.ndarray) -> np.ndarray:
+    """Fraction of ticks x circles in contact: (ticks, ..., circles) -> (...)."""
+    return np.asarray(np.asarray(contacts, dtype=np.float64).mean(axis=(0, -1)))
+
+
+def detrended(series: np.ndarray) -> np.ndarray:
+    """Each column of (ticks, ...) less its least-squares line."""
+    x = np.asarray(series, dtype=np.float64)
+    t = np.arange(x.shape[0], dtype=np.float64)
+    t -= t.mean()
+    t = t.reshape((-1,) + (1,) * (x.ndim - 1))
+    centred = x - x.mean(axis=0)
+    denominator = float((t * t).sum())
+    slope = (t * centred).sum(axis=0) / denominator if denominator else 0.0
+    return np.asarray(centred - slope * t)
+
+
+def dominant_frequency(series: np.ndarray, dt: float) -> np.ndarray:
+    """The peak above 0 Hz of the summed power spectra of the last axis's signals, each
+    detrended and Hann-windowed: (ticks, ..., signals) sampled every ``dt`` s -> (...) Hz;
+    0 where nothing moves."""
+    x = detrended(series)
+    ticks = x.shape[0]
+    x = x * np.hanning(ticks).reshape((-1,) + (1,) * (x.ndim - 1))
+    power = (np.abs(np.fft.rfft(x, axis=0)) ** 2).sum(axis=-1)[1:]  # without 0 Hz
+    if power.shape[0] == 0:
+        return np.zeros(x.shape[1:-1])
+    freqs = np.fft.rfftfreq(ticks, dt)[1:]
+    peak = freqs[power.argmax(axis=0)]
+    return np.asarray(np.where(power.max(axis=0) > 0, peak, 0.0))
+
+
+def swing(angles: np.ndarray, limit_degrees: float) -> np.ndarray:
+    """The joints' mean standard deviation of angle / the limit: (ticks, ..., joints) -> (...)."""
+    return np.asarray(np.asarray(angles).std(axis=0).mean(axis=-1) / math.radians(limit_degrees))
+
+
+def describe(contacts: np.ndarray, angles: np.ndarray, heights: np.ndarray, dt: float,
+             body: BodyConfig) -> np.ndarray:
+    """Every descriptor (``NAMES`` order), normalised to [0, 1]: ``contacts`` and
+    ``angles`` are (ticks, ..., joints), ``heights`` the beams' (ticks, ..., beams)."""
+    half = contacts.shape[-1] // 2
+    values = np.stack([
+        duty_factor(contacts[..., half:]),
+        duty_factor(contacts[..., :half]),
+        dominant_frequency(angles, dt) / FREQUENCY_MAX,
+        np.asarray(heights, dtype=np.float64).mean(axis=(0, -1)) / (2 * body.radius),
+        swing(angles, body.joint_limit),
+    ], axis=-1)
+    return np.asarray(np.clip(values, 0.0, 1.0))
+
+
+class Recorder:
+    """What the descriptors need of a batch of creatures, recorded tick by tick over the
+    fitness window (ticks + 1 samples, from tick 0)."""
+
+    def __init__(self, ticks: int, creatures: int, joints: int, beams: int) -> None:
+        self.contacts = np.zeros((ticks + 1, creatures, joints), dtype=bool)
+        self.angles = np.zeros((ticks + 1, creatures, joints))
+        self.heights = np.zeros((ticks + 1, creatures, beams))
+
+    def record(self, tick: int, contacts: np.ndarray, angles: np.ndarray,
+               heights: np.ndarray) -> None:
+        self.contacts[tick] = contacts > 0.5
+        self.angles[tick] = angles
+        self.heights[tick] = heights
+
+    def descriptors(self, dt: float, body: BodyConfig, valid: np.ndarray) -> np.ndarray:
+        """(creatures, descriptors); NaN for a creature whose physics broke in the window
+        (what it recorded after that is not a gait)."""
+        with np.errstate(invalid="ignore"):
+            values = describe(self.contacts, self.angles, self.heights, dt, body)
+        return np.asarray(np.where(valid[:, None], values, np.nan))

@@ -37,6 +37,7 @@ import numpy as np
 from .config import GAConfig, LabConfig
 from .errors import ConfigError
 from .genome import Genome
+from .simulation import Evaluation
 
 TERRAIN_SEEDS = 2**31  # a drawn terrain seed is below this (what the lab's seed box shows)
 
@@ -183,6 +184,36 @@ class GeneticAlgorithm:
         if len(chosen) > self.config.ga.elites:
             raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
         self.favourites = chosen
+
+    # --- what a run records ------------------------------------------------------------
+    @property
+    def elite_count(self) -> int:
+        return min(self.config.ga.elites, len(self.fitness))
+
+    def columns(self) -> dict[str, float]:
+        return {}
+
+    def files(self) -> dict[str, bytes]:
+        return {}
+
+    def state_arrays(self) -> dict[str, np.ndarray]:
+        """The population (sorted) and each member's record, for the checkpoint."""
+        extras = [e if e is not None else Evaluation(-np.inf, np.nan, np.nan, False)
+                  for e in self.extras]
+        return dict(weights=self.weights, states=self.states, fitness=self.fitness,
+                    cached=self.cached, distance=np.array([e.distance for e in extras]),
+                    energy=np.array([e.energy for e in extras]),
+                    valid=np.array([e.valid for e in extras]),
+                    **{f"lineage_{k}": v for k, v in self.lineage.arrays().items()})
+
+    def load_state(self, arrays: dict[str, np.ndarray]) -> None:
+        self.weights, self.states = arrays["weights"], arrays["states"]
+        self.fitness, self.cached = arrays["fitness"], arrays["cached"]
+        self.extras = [Evaluation(f, d, e, bool(v)) for f, d, e, v in zip(
+            self.fitness.tolist(), arrays["distance"].tolist(), arrays["energy"].tolist(),
+            arrays["valid"].tolist())]
+        self.lineage = Lineage(**{f.name: arrays[f"lineage_{f.name}"]
+                                  for f in fields(Lineage)})
 
     # --- ask / tell ----------------------------------------------------------------------
     def ask(self) -> list[Genome]:

@@ -1,5 +1,5 @@
-"""A GA run: the loop that asks the GA, evaluates, tells, and keeps its run directory
-(``rundir``) current after every generation.
+"""A run: the loop that asks the search (the GA, or MAP-Elites: ``search``), evaluates,
+tells, and keeps its run directory (``rundir``) current after every generation.
 
 ``Evolution`` is the one writer of its directory (it holds the directory's lock until
 ``close``). It keeps in memory only the current population and the history rows; each
@@ -27,10 +27,12 @@ from . import __version__
 from .config import LabConfig
 from .errors import ConfigError, RunError
 from .evaluation import Evaluator, Progress
-from .ga import Best, GeneticAlgorithm, Lineage, diversity
+from .ga import Best, Lineage, diversity
 from .genome import Genome, SavedGenome
 from .lifecycle import signals_held
+from .repertoire import ARCHIVE_FILE
 from .rundir import AppendFile, RunLock, pack_record, read_records, read_steering, write_group
+from .search import Search, make_search
 from .simulation import Evaluation
 from .yamlio import read_text, write_atomic
 
@@ -46,7 +48,9 @@ class GenerationStats:
     run (time spent evaluating, pauses excluded); ``weight_diversity`` is the population's
     mean pairwise Hamming distance of the weights (a fraction), ``state_spread`` the mean
     standard deviation of its initial-state genes; ``window_seconds`` the fitness window the
-    generation was evaluated over."""
+    generation was evaluated over. A map-elites run's population is its archive's elites,
+    and its rows add ``coverage`` (the fraction of the grid's cells filled) and
+    ``qd_score`` (the sum over filled cells of fitness - ``search.qd_offset``)."""
 
     generation: int
     best_fitness: float
@@ -58,23 +62,32 @@ class GenerationStats:
     weight_diversity: float = math.nan
     state_spread: float = math.nan
     window_seconds: float = math.nan
+    coverage: float = math.nan
+    qd_score: float = math.nan
 
 
-HISTORY_COLUMNS = tuple(f.name for f in fields(GenerationStats))
+_ALL_COLUMNS = tuple(f.name for f in fields(GenerationStats))
+HISTORY_COLUMNS = _ALL_COLUMNS[:_ALL_COLUMNS.index("coverage")]  # a GA run's
+QD_HISTORY_COLUMNS = _ALL_COLUMNS  # a map-elites run's
 _INT_COLUMNS = {"generation", "evaluations"}
 
 
 def history_csv(rows: Iterable[GenerationStats]) -> str:
-    """history.csv's text for these rows (header included)."""
-    return history_header() + "".join(history_line(r) for r in rows)
+    """history.csv's text for these rows (header included; the map-elites columns if any
+    row has them)."""
+    rows = list(rows)
+    columns = QD_HISTORY_COLUMNS if any(not math.isnan(r.coverage) for r in rows) \
+        else HISTORY_COLUMNS
+    return history_header(columns) + "".join(history_line(r, columns) for r in rows)
 
 
-def history_header() -> str:
-    return ",".join(HISTORY_COLUMNS) + "\n"
+def history_header(columns: tuple[str, ...] = HISTORY_COLUMNS) -> str:
+    return ",".join(columns) + "\n"
 
 
-def history_line(row: GenerationStats) -> str:
-    return ",".join(repr(v) for v in astuple(row)) + "\n"
+def history_line(row: GenerationStats, columns: tuple[str, ...] = HISTORY_COLUMNS) -> str:
+    values = astuple(row)[:len(columns)]
+    return ",".join(repr(v) for v in values) + "\n"
 
 
 def read_history(path: Path, limit: int | None = None) -> list[GenerationStats]:
@@ -91,7 +104,7 @@ def read_history(path: Path, limit: int | None = None) -> list[GenerationStats]:
     for item in csv.DictReader(io.StringIO(text)):
         try:
             values = {k: (int(v) if k in _INT_COLUMNS else float(v))
-                      for k, v in item.items() if k in HISTORY_COLUMNS and v not in (None, "")}
+                      for k, v in item.items() if k in _ALL_COLUMNS and v not in (None, "")}
             rows.append(GenerationStats(**values))  # type: ignore[arg-type]
         except (TypeError, ValueError):
             break
@@ -140,14 +153,18 @@ class Ancestor:
 
 
 class Evolution:
-    """One GA run under a config, evaluated by an evaluator, optionally kept in a directory
-    (which it locks: use it as a context manager, or call ``close``)."""
+    """One run under a config, evaluated by an evaluator, optionally kept in a directory
+    (which it locks: use it as a context manager, or call ``close``). The search is the
+    config's ``search.algorithm``: the GA, or MAP-Elites (whose directory also keeps
+    ``archive.npz``, read by ``Repertoire``)."""
 
     def __init__(self, config: LabConfig, evaluator: Evaluator,
                  out: str | Path | None = None, *, _resuming: bool = False) -> None:
         self.config = config
         self.evaluator = evaluator
-        self.ga = GeneticAlgorithm(config)
+        self.search = make_search(config)
+        self._columns = QD_HISTORY_COLUMNS if config.search.algorithm == "map-elites" \
+            else HISTORY_COLUMNS
         self.history: list[GenerationStats] = []
         self.evaluations = 0
         self.wall_seconds = 0.0
@@ -165,10 +182,10 @@ class Evolution:
                     from None
             self._lock_directory()
             for name in ("history.csv", "generations.bin", "steering.jsonl", "checkpoint.npz",
-                         "best.yaml"):
+                         "best.yaml", ARCHIVE_FILE):
                 (self.out / name).unlink(missing_ok=True)  # a fresh run in an old directory
             write_group([(self.out / "config.yaml", config.to_yaml().encode()),
-                         (self.out / "history.csv", history_header().encode())])
+                         (self.out / "history.csv", history_header(self._columns).encode())])
 
     def _lock_directory(self) -> None:
         assert self.out is not None
@@ -191,6 +208,11 @@ class Evolution:
         self.close()
 
     # --- state --------------------------------------------------------------------------
+    @property
+    def ga(self) -> Search:
+        """The search (named for the GA, which it was before MAP-Elites came)."""
+        return self.search
+
     @property
     def generation(self) -> int:
         return self.ga.generation
@@ -245,12 +267,12 @@ class Evolution:
         hamming, spread = diversity(self.ga.weights, self.ga.states)
         stats = GenerationStats(self.ga.generation, best, mean, worst, distance,
                                 self.evaluations, round(self.wall_seconds, 3), hamming, spread,
-                                config.fitness.seconds)
+                                config.fitness.seconds, **self.ga.columns())
         self.history.append(stats)
         self._lineage.append((self.ga.generation, {"fitness": self.ga.fitness.copy(),
                                                    **self.ga.lineage.arrays()}))
         if self.out is not None:
-            self._unsaved.append((history_line(stats).encode(), self._record()))
+            self._unsaved.append((history_line(stats, self._columns).encode(), self._record()))
             self.save()
         return stats
 
@@ -278,8 +300,7 @@ class Evolution:
         ga = self.ga
         distance = np.array([math.nan if e is None else e.distance for e in ga.extras])
         return Population(ga.generation, ga.weights.copy(), ga.states.copy(),
-                          ga.fitness.copy(), distance, min(self.config.ga.elites,
-                                                           len(ga.fitness)),
+                          ga.fitness.copy(), distance, ga.elite_count,
                           ga.lineage.take(np.arange(len(ga.fitness))))
 
     def records(self) -> list[dict[str, np.ndarray]]:
@@ -348,12 +369,13 @@ class Evolution:
             for line, record in self._unsaved:
                 history.append(line)
                 journal.append(record)
-            files = [(self.out / "checkpoint.npz", self._checkpoint(history.size(),
-                                                                     journal.size()))]
+            files = [(self.out / name, data) for name, data in self.ga.files().items()]
             text = self.best_yaml()
             if text is not None:
                 files.insert(0, (self.out / "best.yaml", text.encode()))
-            write_group(files)
+            files.append((self.out / "checkpoint.npz", self._checkpoint(history.size(),
+                                                                         journal.size())))
+            write_group(files)  # the checkpoint last: it says what the directory holds
         except RunError as exc:
             history.cut(sizes[0])
             journal.cut(sizes[1])
@@ -364,8 +386,6 @@ class Evolution:
 
     def _checkpoint(self, history_bytes: int, journal_bytes: int) -> bytes:
         ga = self.ga
-        extras = [e if e is not None else Evaluation(-math.inf, math.nan, math.nan, False)
-                  for e in ga.extras]
         best = ga.best
         meta = {
             "format": CHECKPOINT_FORMAT, "version": __version__,
@@ -377,14 +397,7 @@ class Evolution:
                 "fitness": best.fitness, "generation": best.generation,
                 "distance": best.extra.distance, "energy": best.extra.energy},
         }
-        arrays: dict[str, Any] = dict(
-            meta=np.array(json.dumps(meta)),
-            weights=ga.weights, states=ga.states, fitness=ga.fitness, cached=ga.cached,
-            distance=np.array([e.distance for e in extras]),
-            energy=np.array([e.energy for e in extras]),
-            valid=np.array([e.valid for e in extras]),
-            **{f"lineage_{k}": v for k, v in ga.lineage.arrays().items()},
-        )
+        arrays: dict[str, Any] = dict(meta=np.array(json.dumps(meta)), **ga.state_arrays())
         if best is not None:
             arrays.update(best_weights=best.genome.weights, best_states=best.genome.initial_state)
         buf = io.BytesIO()
@@ -442,19 +455,17 @@ class Evolution:
         ga = run.ga
         ga.rng.bit_generator.state = meta["rng"]
         ga.generation = meta["generation"]
-        ga.weights, ga.states = arrays["weights"], arrays["states"]
-        ga.fitness, ga.cached = arrays["fitness"], arrays["cached"]
-        ga.extras = [Evaluation(f, d, e, bool(v)) for f, d, e, v in zip(
-            ga.fitness.tolist(), arrays["distance"].tolist(), arrays["energy"].tolist(),
-            arrays["valid"].tolist())]
-        ga.lineage = Lineage(**{f.name: arrays[f"lineage_{f.name}"] for f in fields(Lineage)})
+        ga.load_state(arrays)
         if meta["best"] is not None:
             b = meta["best"]
             ga.best = Best(Genome(arrays["best_weights"], arrays["best_states"]), b["fitness"],
                            Evaluation(b["fitness"], b["distance"], b["energy"]), b["generation"])
         for stale in out.glob(".*.tmp"):  # a write that a crash interrupted
             stale.unlink(missing_ok=True)
+        files = [(out / name, data) for name, data in ga.files().items()]
         text = run.best_yaml()
-        if text is not None:  # best.yaml as of the checkpoint
-            write_group([(out / "best.yaml", text.encode())])
+        if text is not None:  # best.yaml (and the archive) as of the checkpoint
+            files.insert(0, (out / "best.yaml", text.encode()))
+        if files:
+            write_group(files)
         return run

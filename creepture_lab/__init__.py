@@ -14,7 +14,9 @@ implementation. In five lines::
 The model (the paper's symbols): ``num = 2 * segments`` CPGs, one per joint; a genome holds
 the weights ``w_ij`` in {-1, 0, 1} and each CPG's initial state ``u1, v1, u2, v2``; the CPGs
 follow eqs. 1-5 with Table 1's ``tau, tau', beta, w0, ue, m1, m2``; fitness is eq. 6,
-``distance - gamma * energy / num``; the GA is Table 2's.
+``distance - gamma * energy / num``; the GA is Table 2's. With ``search.algorithm:
+map-elites`` a run keeps a map of gaits instead, the best genome of every kind of gait
+(``Repertoire`` reads it; docs/qd.md).
 """
 
 __version__ = "0.2.0"
@@ -30,12 +32,14 @@ from .config import (
                      FitnessConfig,
                      GAConfig,
                      LabConfig,
+                     SearchConfig,
                      WorldConfig,
                      field_info,
                      load_config,
                      preset_text,
 )
 from .cpg import CPGBatch, trace
+from .descriptors import DESCRIPTORS, Descriptor
 from .engine import LabEngine, Snapshot, Status, reset_keys
 from .errors import ConfigError, CreeptureError, GenomeError, RunError
 from .evaluation import (
@@ -54,11 +58,13 @@ from .measures import Trial, fitness_measures, register_fitness
 from .measures import resolve as resolve_measure
 from .physics import ENGINES, TERRAINS, Layout, Terrain, check_engine
 from .progress import ProgressBar
+from .repertoire import Repertoire
 from .run import Ancestor, Evolution, GenerationStats, Population, history_csv, read_history
 from .rundir import RunLock, read_records, read_steering
 from .simulation import Evaluation, simulate
 
 __all__ = [
+    "DESCRIPTORS",
     "ENGINES",
     "MAX_POPULATION",
     "MAX_SEGMENTS",
@@ -71,6 +77,7 @@ __all__ = [
     "CPGConfig",
     "ConfigError",
     "CreeptureError",
+    "Descriptor",
     "Evaluation",
     "Evaluator",
     "Evolution",
@@ -88,9 +95,11 @@ __all__ = [
     "Population",
     "ProcessEvaluator",
     "ProgressBar",
+    "Repertoire",
     "RunError",
     "RunLock",
     "SavedGenome",
+    "SearchConfig",
     "Snapshot",
     "Status",
     "Stopped",

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from . import (
+    DESCRIPTORS,
     ENGINES,
     MAX_POPULATION,
     MAX_SEGMENTS,
@@ -25,6 +26,7 @@ from . import (
     ConfigError,
     CreeptureError,
     LabConfig,
+    Repertoire,
     Stopped,
     __version__,
     check_engine,
@@ -85,20 +87,49 @@ def config_from(name_or_path: str | None, overrides: dict[str, Any] | None = Non
     return config
 
 
+_QD_FLAGS = ("descriptors", "cells", "batch", "initial")  # evolve's map-elites settings
+
+
+def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
+    """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
+    out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
+                           "search.initial": args.initial}
+    if args.descriptors is not None:
+        names = args.descriptors.split(",")
+        if len(names) != 2:
+            raise ConfigError(f"--descriptors must be two names X,Y (of: "
+                              f"{', '.join(d.name for d in DESCRIPTORS)}); got "
+                              f"{args.descriptors!r}")
+        out |= {"search.descriptor_x": names[0], "search.descriptor_y": names[1]}
+    if args.cells is not None:
+        try:
+            cells = [int(c) for c in args.cells.split(",")]
+        except ValueError:
+            cells = []
+        if len(cells) not in (1, 2):
+            raise ConfigError(f"--cells must be N (N x N) or NX,NY; got {args.cells!r}")
+        out |= {"search.cells_x": cells[0], "search.cells_y": cells[-1]}
+    return out
+
+
 def _evolve(args: argparse.Namespace) -> int:
     from . import Evolution, ProgressBar, make_evaluator
 
+    qd_flags = [f"--{f}" for f in _QD_FLAGS if getattr(args, f) is not None]
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
-                args.seed is not None or args.engine:
+                args.seed is not None or args.engine or args.algorithm or qd_flags:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
         raise ConfigError("evolve needs --out DIR (or --resume DIR)")
     overrides = {"body.segments": args.segments, "ga.population": args.population,
                  "ga.elites": args.elites, "ga.generations": args.generations,
-                 "ga.seed": args.seed, "body.engine": args.engine}
+                 "ga.seed": args.seed, "body.engine": args.engine, **_search_overrides(args)}
     config = None if args.resume else config_from(args.config, overrides)
+    if config is not None and qd_flags and config.search.algorithm != "map-elites":
+        raise ConfigError(f"{', '.join(qd_flags)}: map-elites settings; add --algorithm "
+                          "map-elites (or search.algorithm: map-elites in the config)")
     out = Path(args.resume or args.out)
     _RESUME_HINT[:] = [f"continue with: creepture-lab evolve --resume {out}"]
     with make_evaluator(args.workers, getattr(args, "scheduler", None)) as evaluator:
@@ -111,9 +142,8 @@ def _evolve(args: argparse.Namespace) -> int:
             run = Evolution(config, evaluator, args.out)
         with run:
             bar = ProgressBar(run.config.ga.generations)
-            print(f"evolving {run.config.body.segments} segments, population "
-                  f"{run.config.ga.population}, {run.config.ga.generations} generations on "
-                  f"{evaluator.describe()} -> {run.out}", file=sys.stderr)
+            print(f"evolving {_describe_search(run.config)}, {run.config.ga.generations} "
+                  f"generations on {evaluator.describe()} -> {run.out}", file=sys.stderr)
             while not run.finished:
                 _RESUME_HINT[:] = [f"{out} holds generation {run.generation}; continue with: "
                                    f"creepture-lab evolve --resume {out}"]
@@ -125,7 +155,21 @@ def _evolve(args: argparse.Namespace) -> int:
     if best is not None:
         print(f"best fitness {best.fitness!r} (distance {best.extra.distance:.3f}) in "
               f"generation {best.generation}; saved {out / 'best.yaml'}")
+    if run.config.search.algorithm == "map-elites" and run.history:
+        last = run.history[-1]
+        print(f"archive: {last.coverage:.1%} of the cells filled, QD score {last.qd_score:.6g}; "
+              f"saved {out / 'archive.npz'} (replay a cell: creepture-lab replay {out} "
+              "--cell I,J)")
     return 0
+
+
+def _describe_search(config: LabConfig) -> str:
+    s = config.search
+    if s.algorithm == "map-elites":
+        return (f"{config.body.segments} segments by map-elites over {s.descriptor_x} x "
+                f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
+                f"genomes then {s.batch} a generation")
+    return f"{config.body.segments} segments, population {config.ga.population}"
 
 
 def _experiment(args: argparse.Namespace) -> int:
@@ -146,10 +190,27 @@ def _experiment(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cell(text: str) -> tuple[int, int]:
+    """An argparse type: a map-elites cell I,J."""
+    try:
+        i, j = (int(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--cell must be I,J (two integers); got {text!r}") \
+            from None
+    return i, j
+
+
 def _replay(args: argparse.Namespace) -> int:
     from . import simulate
 
-    saved = load_genome(args.genome)
+    path = Path(args.genome)
+    if args.cell is not None:
+        if not path.is_dir():
+            raise ConfigError(f"--cell needs a map-elites run directory; {path} is not a "
+                              "directory")
+        saved = Repertoire.load(path).saved(args.cell)
+    else:
+        saved = load_genome(path / "best.yaml" if path.is_dir() else path)
     config = saved.config
     if saved.legacy and not args.config:
         print(f"note: {args.genome} was written by creepture-lab 0.1 for its earlier body "
@@ -171,12 +232,18 @@ def _replay(args: argparse.Namespace) -> int:
             return x if math.isfinite(x) else None
         print(json.dumps({"fitness": finite(result.fitness),
                           "distance": {label[t]: finite(result.distances[t]) for t in times},
-                          "valid": result.valid}))
+                          "valid": result.valid,
+                          **({"descriptors": {k: finite(v) for k, v in
+                                              result.descriptors.items()}}
+                             if result.descriptors else {})}))
         return 0
     for t in times:
         print(f"distance at {label[t]} s: {result.distances[t]!r}")
     window = f"{config.fitness.seconds:g} s window"
     print(f"fitness ({window}): {result.fitness!r}")
+    if result.descriptors:
+        print("descriptors: " + ", ".join(f"{k} {v:.4g}" for k, v in
+                                          result.descriptors.items()))
     if not result.valid:
         print(f"invalid: {result.reason}")
     if stored is not None and config == saved.config:
@@ -254,7 +321,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"creepture-lab {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    e = sub.add_parser("evolve", help="run the GA headless into a run directory")
+    e = sub.add_parser("evolve", help="run the GA (or MAP-Elites) headless into a run "
+                       "directory")
     e.add_argument("--config", help=CONFIG_HELP)
     e.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
     e.add_argument("--segments", type=int)
@@ -265,6 +333,14 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
     e.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster: "
                    "tcp://HOST:PORT, or 'local' for a LocalCluster (needs the [cluster] extra)")
+    e.add_argument("--algorithm", choices=("ga", "map-elites"), help="the search (default: "
+                   "the config's): ga, or map-elites, a map of gaits (needs the [qd] extra)")
+    e.add_argument("--descriptors", metavar="X,Y", help="map-elites: the grid's two behaviour "
+                   f"descriptors, of {', '.join(d.name for d in DESCRIPTORS)}")
+    e.add_argument("--cells", metavar="N|NX,NY", help="map-elites: cells per axis")
+    e.add_argument("--batch", type=int, help="map-elites: genomes a generation after the first")
+    e.add_argument("--initial", type=int, help="map-elites: random genomes in the first "
+                   "generation")
     e.add_argument("--out", help="run directory to write")
     e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
     e.set_defaults(func=_evolve)
@@ -288,7 +364,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     r = sub.add_parser("replay", help="re-simulate a saved genome (under its own config, or "
                        "another)")
-    r.add_argument("genome", help="genome YAML (e.g. a run's best.yaml)")
+    r.add_argument("genome", help="genome YAML (e.g. a run's best.yaml), or a run directory "
+                   "(its best.yaml, or with --cell a cell of its archive)")
+    r.add_argument("--cell", type=_cell, metavar="I,J", help="replay the elite of this cell "
+                   "of a map-elites run's archive")
     r.add_argument("--config", help=f"evaluate under this instead: {CONFIG_HELP}")
     r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
     r.add_argument("--terrain", choices=TERRAINS, help="evaluate on this terrain (its other "

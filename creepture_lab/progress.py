@@ -3,6 +3,7 @@ generation otherwise (logs, CI)."""
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from typing import TextIO
@@ -44,5 +45,7 @@ class ProgressBar:
         line = (f"gen {stats.generation}/{self.generations}  best {stats.best_fitness:.3f}  "
                 f"distance {stats.best_distance:.2f}  mean {stats.mean_fitness:.3f}  "
                 f"{rate:.0f} evals/s")
+        if not math.isnan(stats.coverage):  # a map-elites run's map
+            line += f"  coverage {stats.coverage:.0%}  QD {stats.qd_score:.1f}"
         self.stream.write(("\r" + line + " " * 10 + "\n") if self.tty else line + "\n")
         self.stream.flush()

@@ -17,7 +17,8 @@ import creepture_lab as cl
 PAGE = Path(__file__).with_name("api.md")
 GROUPS = [
     ("Configuration and presets", ["LabConfig", "CPGConfig", "GAConfig", "BodyConfig",
-                                   "WorldConfig", "FitnessConfig", "PRESETS", "load_config",
+                                   "WorldConfig", "FitnessConfig", "SearchConfig", "PRESETS",
+                                   "load_config",
                                    "preset_text", "field_info", "MAX_SEGMENTS",
                                    "MAX_POPULATION"]),
     ("Genomes", ["Genome", "SavedGenome", "load_genome"]),
@@ -27,6 +28,7 @@ GROUPS = [
     ("A gait to share", ["render", "render_gif"]),
     ("Your own fitness", ["register_fitness", "fitness_measures", "resolve_measure", "Trial"]),
     ("The search", ["GeneticAlgorithm", "Lineage", "diversity"]),
+    ("A map of gaits: MAP-Elites", ["Repertoire", "DESCRIPTORS", "Descriptor"]),
     ("Evaluation across processes or a cluster",
      ["Evaluator", "LocalEvaluator", "ProcessEvaluator", "make_evaluator", "worker_pool",
       "stop_pool"]),

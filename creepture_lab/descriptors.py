@@ -56,55 +56,63 @@ NAMES = tuple(d.name for d in DESCRIPTORS)
 assert NAMES == CONFIG_NAMES, "config.DESCRIPTORS must list descriptors.DESCRIPTORS"
 
 
-def duty_factor(contacts: np.ndarray) -> np.ndarray:
-    """Fraction of ticks x circles in contact: (ticks, ..., circles) -> (...)."""
-    return np.asarray(np.asarray(contacts, dtype=np.float64).mean(axis=(0, -1)))
+# Each function takes one creature's arrays, time first, and reduces a copy laid out one
+# signal per contiguous row: numpy's sums depend on the memory layout, and a descriptor must
+# not depend on which batch (or worker) the creature was simulated in.
+
+def _rows(series: np.ndarray) -> np.ndarray:
+    """(ticks, signals) -> a contiguous float64 copy, (signals, ticks)."""
+    return np.ascontiguousarray(np.asarray(series, dtype=np.float64).T)
 
 
-def detrended(series: np.ndarray) -> np.ndarray:
-    """Each column of (ticks, ...) less its least-squares line."""
-    x = np.asarray(series, dtype=np.float64)
-    t = np.arange(x.shape[0], dtype=np.float64)
+def duty_factor(contacts: np.ndarray) -> float:
+    """Fraction of ticks x circles in contact: contacts (ticks, circles)."""
+    c = np.asarray(contacts)
+    return int(np.count_nonzero(c)) / c.size if c.size else 0.0
+
+
+def detrended(rows: np.ndarray) -> np.ndarray:
+    """Each row of (signals, ticks) less its least-squares line."""
+    t = np.arange(rows.shape[-1], dtype=np.float64)
     t -= t.mean()
-    t = t.reshape((-1,) + (1,) * (x.ndim - 1))
-    centred = x - x.mean(axis=0)
+    centred = rows - rows.mean(axis=-1, keepdims=True)
     denominator = float((t * t).sum())
-    slope = (t * centred).sum(axis=0) / denominator if denominator else 0.0
-    return np.asarray(centred - slope * t)
+    if not denominator:
+        return centred
+    return np.asarray(centred - ((centred * t).sum(axis=-1, keepdims=True) / denominator) * t)
 
 
-def dominant_frequency(series: np.ndarray, dt: float) -> np.ndarray:
-    """The peak above 0 Hz of the summed power spectra of the last axis's signals, each
-    detrended and Hann-windowed: (ticks, ..., signals) sampled every ``dt`` s -> (...) Hz;
-    0 where nothing moves."""
-    x = detrended(series)
-    ticks = x.shape[0]
-    x = x * np.hanning(ticks).reshape((-1,) + (1,) * (x.ndim - 1))
-    power = (np.abs(np.fft.rfft(x, axis=0)) ** 2).sum(axis=-1)[1:]  # without 0 Hz
-    if power.shape[0] == 0:
-        return np.zeros(x.shape[1:-1])
-    freqs = np.fft.rfftfreq(ticks, dt)[1:]
-    peak = freqs[power.argmax(axis=0)]
-    return np.asarray(np.where(power.max(axis=0) > 0, peak, 0.0))
+def dominant_frequency(series: np.ndarray, dt: float) -> float:
+    """The peak above 0 Hz of the summed power spectra of ``series`` (ticks, signals),
+    sampled every ``dt`` s, each signal detrended and Hann-windowed; 0 if nothing moves."""
+    rows = detrended(_rows(series))
+    ticks = rows.shape[-1]
+    power = (np.abs(np.fft.rfft(rows * np.hanning(ticks), axis=-1)) ** 2).sum(axis=0)[1:]
+    if power.size == 0 or not power.max() > 0:
+        return 0.0
+    return float(np.fft.rfftfreq(ticks, dt)[1 + int(np.argmax(power))])
 
 
-def swing(angles: np.ndarray, limit_degrees: float) -> np.ndarray:
-    """The joints' mean standard deviation of angle / the limit: (ticks, ..., joints) -> (...)."""
-    return np.asarray(np.asarray(angles).std(axis=0).mean(axis=-1) / math.radians(limit_degrees))
+def mean_height(heights: np.ndarray) -> float:
+    """Mean over ticks and beams: heights (ticks, beams)."""
+    return float(_rows(heights).ravel().mean())
+
+
+def swing(angles: np.ndarray, limit_degrees: float) -> float:
+    """The joints' mean standard deviation of angle / the limit: angles (ticks, joints)."""
+    spread = _rows(angles).std(axis=-1).tolist()
+    return sum(spread) / len(spread) / math.radians(limit_degrees)
 
 
 def describe(contacts: np.ndarray, angles: np.ndarray, heights: np.ndarray, dt: float,
              body: BodyConfig) -> np.ndarray:
-    """Every descriptor (``NAMES`` order), normalised to [0, 1]: ``contacts`` and
-    ``angles`` are (ticks, ..., joints), ``heights`` the beams' (ticks, ..., beams)."""
+    """Every descriptor (``NAMES`` order) of one creature, normalised to [0, 1]:
+    ``contacts`` and ``angles`` are (ticks, joints), ``heights`` the beams' (ticks, beams)."""
     half = contacts.shape[-1] // 2
-    values = np.stack([
-        duty_factor(contacts[..., half:]),
-        duty_factor(contacts[..., :half]),
-        dominant_frequency(angles, dt) / FREQUENCY_MAX,
-        np.asarray(heights, dtype=np.float64).mean(axis=(0, -1)) / (2 * body.radius),
-        swing(angles, body.joint_limit),
-    ], axis=-1)
+    values = np.array([duty_factor(contacts[:, half:]), duty_factor(contacts[:, :half]),
+                       dominant_frequency(angles, dt) / FREQUENCY_MAX,
+                       mean_height(heights) / (2 * body.radius),
+                       swing(angles, body.joint_limit)])
     return np.asarray(np.clip(values, 0.0, 1.0))
 
 
@@ -126,6 +134,8 @@ class Recorder:
     def descriptors(self, dt: float, body: BodyConfig, valid: np.ndarray) -> np.ndarray:
         """(creatures, descriptors); NaN for a creature whose physics broke in the window
         (what it recorded after that is not a gait)."""
-        with np.errstate(invalid="ignore"):
-            values = describe(self.contacts, self.angles, self.heights, dt, body)
-        return np.asarray(np.where(valid[:, None], values, np.nan))
+        out = np.full((len(valid), len(NAMES)), np.nan)
+        for b in np.flatnonzero(valid).tolist():
+            out[b] = describe(self.contacts[:, b], self.angles[:, b], self.heights[:, b], dt,
+                              body)
+        return out

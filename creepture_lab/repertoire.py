@@ -77,19 +77,24 @@ class Repertoire:
     """A map-elites run's archive (``archive.npz``): the best genome found for every filled
     cell of the grid over two behaviour descriptors, with its fitness and descriptors.
 
-    Rows are the filled cells in index order: ``cells`` (I, J), ``fitness``,
-    ``descriptors`` (every one in ``names``, normalised to [0, 1]; ``axes`` names the
-    grid's two), ``distance``, ``energy``, ``found`` (the generation that found it) and the
-    genomes (``weights``, ``states``). ``config`` is the run's: a cell's genome replays under
-    it to its stored fitness, bit for bit."""
+    Its arrays have a row per filled cell, in cell-index order (index = I * cells_y + J):
+    ``descriptors`` holds every one of ``names``, normalised to [0, 1]; ``axes`` are the
+    grid's two. ``config`` is the run's: a cell's genome replays under it to its stored
+    fitness, bit for bit. Load it with ``Repertoire.load(run_directory)``."""
 
     config: LabConfig
-    generation: int
-    axes: tuple[str, str]
-    dims: tuple[int, int]
-    names: tuple[str, ...]
-    cells: np.ndarray
-    elites: Elites
+    generation: int              # the generation the archive is from
+    axes: tuple[str, str]        # the descriptors along I and J
+    dims: tuple[int, int]        # cells along I and J
+    names: tuple[str, ...]       # the columns of ``descriptors``
+    cells: np.ndarray            # int32 (filled cells, 2): I, J
+    fitness: np.ndarray
+    descriptors: np.ndarray      # (filled cells, len(names))
+    distance: np.ndarray
+    energy: np.ndarray
+    found: np.ndarray            # the generation that put each elite in its cell
+    weights: np.ndarray          # int8 (filled cells, num, num)
+    states: np.ndarray           # (filled cells, num, 4)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> Repertoire:
@@ -108,22 +113,16 @@ class Repertoire:
                 raise RunError(f"{file} is not a {ARCHIVE_FORMAT} archive")
             config = LabConfig.from_yaml(meta["config"])
             (x, y), (cx, cy) = meta["axes"], meta["dims"]
+            elites = Elites.from_arrays(arrays)
             return cls(config, int(meta["generation"]), (str(x), str(y)), (int(cx), int(cy)),
-                       tuple(map(str, meta["descriptors"])), arrays["cell"],
-                       Elites.from_arrays(arrays))
+                       tuple(map(str, meta["descriptors"])), arrays["cell"], elites.fitness,
+                       elites.descriptors, elites.distance, elites.energy, elites.found,
+                       elites.weights, elites.states)
         except (OSError, ValueError, KeyError, TypeError) as exc:
             raise RunError(f"{file} is not a readable archive ({exc})") from None
 
     def __len__(self) -> int:
-        return len(self.elites)
-
-    @property
-    def fitness(self) -> np.ndarray:
-        return self.elites.fitness
-
-    @property
-    def descriptors(self) -> np.ndarray:
-        return self.elites.descriptors
+        return len(self.fitness)
 
     @property
     def measures(self) -> np.ndarray:
@@ -168,13 +167,13 @@ class Repertoire:
     def genome(self, cell: tuple[int, int]) -> Genome:
         """The genome of the elite in ``cell``."""
         r = self.row(cell)
-        return Genome(self.elites.weights[r], self.elites.states[r])
+        return Genome(self.weights[r], self.states[r])
 
     def saved(self, cell: tuple[int, int]) -> SavedGenome:
         """The elite of ``cell`` as a genome file would hold it: genome, config, result."""
         r = self.row(cell)
-        result = {"fitness": float(self.fitness[r]), "distance": float(self.elites.distance[r]),
-                  "energy": float(self.elites.energy[r]), "generation": int(self.elites.found[r]),
+        result = {"fitness": float(self.fitness[r]), "distance": float(self.distance[r]),
+                  "energy": float(self.energy[r]), "generation": int(self.found[r]),
                   "seed": self.config.ga.seed}
         return SavedGenome(self.genome(cell), self.config, result)
 

@@ -241,6 +241,8 @@ class Evolution:
         """Carry these members of the current generation (ranks, 0 = best) into the next one
         as elites, whatever their fitness; recorded in steering.jsonl when applied."""
         chosen = sorted({int(r) for r in ranks})
+        if chosen and self.config.search.algorithm != "ga":
+            self.ga.favour(chosen)  # a search without favourites says so
         if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.ga.fitness)):
             raise ConfigError(f"favourites must be ranks in [0, {len(self.ga.fitness) - 1}]")
         if len(chosen) > self.config.ga.elites:

@@ -1,0 +1,290 @@
+"""MAP-Elites (search.algorithm: map-elites): the descriptors against hand-computed values,
+the same archive whatever evaluates it, resume after SIGKILL, the archive file through
+Repertoire, replay of a cell, and one-line errors for bad settings."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import ROOT, run_cli
+from test_faults import checkpoints_seen, fitness_columns, kill_all, start
+
+import creepture_lab as cl
+from creepture_lab.cli import main
+from creepture_lab.descriptors import (
+    FREQUENCY_MAX,
+    NAMES,
+    describe,
+    dominant_frequency,
+    duty_factor,
+)
+
+pytest.importorskip("ribs")
+
+BODY = cl.LabConfig().body
+SMALL = {"body.segments": 2, "fitness.seconds": 3.0, "ga.generations": 4, "ga.seed": 7,
+         "search.algorithm": "map-elites", "search.initial": 16, "search.batch": 8,
+         "search.cells_x": 6, "search.cells_y": 5}
+
+
+def small(**overrides: object) -> cl.LabConfig:
+    return cl.LabConfig().with_overrides({**SMALL, **overrides})
+
+
+def evolve(config: cl.LabConfig, out: Path, evaluator: cl.Evaluator | None = None) -> Path:
+    with cl.Evolution(config, evaluator or cl.LocalEvaluator(), out) as run:
+        run.run()
+    return out
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory) -> Path:
+    return evolve(small(), tmp_path_factory.mktemp("qd") / "run")
+
+
+# --- the descriptors ------------------------------------------------------------------------
+
+def test_duty_factor_of_a_made_up_contact_array():
+    ticks = 200
+    contacts = np.zeros((ticks, 4), dtype=bool)
+    contacts[:60, 0] = True    # back half: 30 % and 50 %
+    contacts[::2, 1] = True
+    contacts[:20, 2] = True    # front half: 10 % and 90 %
+    contacts[20:, 3] = True
+    assert duty_factor(contacts[:, :2]) == pytest.approx(0.4)
+    values = describe(contacts, np.zeros((ticks, 4)), np.full((ticks, 2), 3.0), 1 / 60, BODY)
+    got = dict(zip(NAMES, values))
+    assert got["front_duty"] == pytest.approx(0.5) and got["back_duty"] == pytest.approx(0.4)
+    assert got["height"] == pytest.approx(3.0 / (2 * BODY.radius))  # 3 over a diameter of 4
+    assert got["frequency"] == 0.0 and got["swing"] == 0.0  # nothing moves
+
+
+def test_dominant_frequency_of_sines_with_drift():
+    dt, ticks = 1 / 60, 1201  # a 20 s window
+    t = np.arange(ticks) * dt
+    bin_width = 1 / (ticks * dt)
+    strong = 0.8 * np.sin(2 * np.pi * 0.45 * t + 1.0)
+    weak = 0.2 * np.sin(2 * np.pi * 1.3 * t)
+    angles = np.stack([strong + 0.05 * t, strong + weak, 0.5 * np.sin(2 * np.pi * 0.45 * t),
+                       weak], axis=1)  # a drift does not count; the strongest rhythm wins
+    assert abs(dominant_frequency(angles, dt) - 0.45) <= bin_width / 2
+    assert abs(dominant_frequency(weak[:, None], dt) - 1.3) <= bin_width / 2
+    assert dominant_frequency(np.ones((ticks, 2)), dt) == 0.0
+    swing = dict(zip(NAMES, describe(np.zeros((ticks, 4), bool), angles, np.ones((ticks, 2)),
+                                     dt, BODY)))
+    assert swing["frequency"] == dominant_frequency(angles, dt) / FREQUENCY_MAX
+    expected = np.mean([a.std() for a in angles.T]) / math.radians(BODY.joint_limit)
+    assert swing["swing"] == pytest.approx(expected)
+
+
+def test_descriptors_of_a_real_gait_are_what_its_recording_says():
+    saved = cl.load_genome(ROOT / "tests" / "data" / "gait-2-segments.yaml")
+    pytest.importorskip("Box2D")
+    config = saved.config.with_value("search.algorithm", "map-elites")
+    result = cl.simulate([saved.genome], config, record=True)[0]
+    plain = cl.simulate([saved.genome], saved.config)[0]
+    assert plain.descriptors == {} and plain.fitness == result.fitness  # bit for bit
+    # (the stored fitness is another machine's: its CPG's last bits differ here)
+    assert result.fitness == pytest.approx(saved.result["fitness"], rel=1e-12)
+    ticks = config.fitness_ticks + 1
+    contacts = result.contacts[:ticks]
+    angles = result.joint_angles[:ticks]
+    beams = result.frames[:ticks, cl.Layout.of(config.body).beams, 1]  # flat ground: y = 0
+    x = angles - np.array([np.polyval(np.polyfit(np.arange(ticks), a, 1), np.arange(ticks))
+                           for a in angles.T]).T
+    power = (np.abs(np.fft.rfft(x * np.hanning(ticks)[:, None], axis=0)) ** 2).sum(axis=1)
+    peak = np.fft.rfftfreq(ticks, config.world.step)[1 + int(np.argmax(power[1:]))]
+    by_hand = {"front_duty": contacts[:, 2:].sum() / contacts[:, 2:].size,
+               "back_duty": contacts[:, :2].sum() / contacts[:, :2].size,
+               "frequency": min(peak / FREQUENCY_MAX, 1.0),
+               "height": min(beams.mean() / (2 * config.body.radius), 1.0),
+               "swing": min(angles.std(axis=0).mean() / math.radians(config.body.joint_limit),
+                            1.0)}
+    assert set(result.descriptors) == set(NAMES)
+    for name, value in by_hand.items():
+        assert result.descriptors[name] == pytest.approx(value, abs=1e-12), name
+    assert 0.0 < result.descriptors["front_duty"] < 1.0 and \
+        0.0 < result.descriptors["frequency"] < 1.0
+
+
+def test_descriptors_do_not_depend_on_the_batch():
+    config = small(**{"fitness.seconds": 5.0})
+    rng = np.random.default_rng(3)
+    genomes = [cl.Genome.random(2, rng) for _ in range(7)]
+    together = cl.simulate(genomes, config)
+    alone = [cl.simulate([g], config)[0] for g in genomes[::-1]][::-1]
+    assert [r.descriptors for r in together] == [r.descriptors for r in alone]
+    assert all(len(r.descriptors) == len(NAMES) for r in together if r.valid)
+
+
+# --- the run --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("engine", ("pymunk", "box2d"))
+def test_the_archive_is_the_same_on_1_and_2_workers(tmp_path, engine):
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    config = small(**{"body.engine": engine, "ga.generations": 3})
+    one = evolve(config, tmp_path / "one")
+    with cl.ProcessEvaluator(2) as pool:
+        two = evolve(config, tmp_path / "two", pool)
+    for name in ("archive.npz", "best.yaml", "generations.bin"):
+        assert (one / name).read_bytes() == (two / name).read_bytes(), name
+    assert fitness_columns(one) == fitness_columns(two)
+    assert len(cl.Repertoire.load(one)) > 0
+
+
+def test_the_archive_is_the_same_on_a_dask_cluster(tmp_path, run_dir):
+    pytest.importorskip("distributed")
+    with cl.make_evaluator(2, "local") as dask:
+        evolve(small(), tmp_path / "dask", dask)
+    assert (tmp_path / "dask" / "archive.npz").read_bytes() == \
+        (run_dir / "archive.npz").read_bytes()
+
+
+QD_RUN = ["--segments", "2", "--algorithm", "map-elites", "--cells", "8,6", "--initial", "24",
+          "--batch", "16", "--generations", "8", "--seed", "11", "--workers", "2"]
+
+
+def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 5.0}\n")
+    args = ["evolve", *QD_RUN, "--config", config]
+    reference = tmp_path / "reference"
+    proc = start([*args, "--out", reference])
+    assert proc.wait(timeout=300) == 0, proc.stderr.read()
+    out = tmp_path / "killed"
+    proc = start([*args, "--out", out])
+    checkpoints_seen(out, 3)
+    kill_all(proc)  # the run and its workers, somewhere after generation 3
+    assert len(fitness_columns(out)) - 1 < 8
+    proc = start(["evolve", "--resume", out, "--workers", "1"])
+    assert proc.wait(timeout=300) == 0, proc.stderr.read()
+    assert fitness_columns(out) == fitness_columns(reference)
+    for name in ("archive.npz", "best.yaml"):
+        assert (out / name).read_bytes() == (reference / name).read_bytes(), name
+    history = cl.read_history(out / "history.csv")
+    assert [r.coverage for r in history] == \
+        [r.coverage for r in cl.read_history(reference / "history.csv")]
+
+
+def test_the_run_directory_and_the_archive_through_repertoire(run_dir):
+    history = cl.read_history(run_dir / "history.csv")
+    header = (run_dir / "history.csv").read_text().splitlines()[0].split(",")
+    assert header[-2:] == ["coverage", "qd_score"] and len(history) == 4
+    with cl.Evolution.resume(run_dir, cl.LocalEvaluator()) as run:
+        archive = run.search.archive  # what pyribs holds
+        data = archive.data()
+    repertoire = cl.Repertoire.load(run_dir)
+    assert cl.Repertoire.load(run_dir / "archive.npz").fitness.tolist() == \
+        repertoire.fitness.tolist()
+    assert len(repertoire) == len(archive) and repertoire.dims == (6, 5)
+    order = np.argsort(data["index"])
+    assert repertoire.cells.tolist() == archive.int_to_grid_index(data["index"][order]).tolist()
+    assert repertoire.fitness.tolist() == data["objective"][order].tolist()
+    assert repertoire.measures.tolist() == data["measures"][order].tolist()
+    for row, cell in enumerate(map(tuple, repertoire.cells.tolist())):
+        solution = data["solution"][order][row]
+        genome = repertoire.genome(cell)
+        assert genome.weights.ravel().tolist() == solution[:16].tolist()
+        assert genome.initial_state.ravel().tolist() == solution[16:].tolist()
+    grid = repertoire.fitness_map()
+    assert np.isfinite(grid).sum() == len(repertoire)
+    assert history[-1].coverage == repertoire.coverage == len(repertoire) / 30
+    assert history[-1].qd_score == repertoire.qd_score
+    assert history[-1].best_fitness == repertoire.fitness.max() == np.nanmax(grid)
+    best = cl.load_genome(run_dir / "best.yaml")
+    assert best.genome == repertoire.genome(repertoire.best_cell())
+    saved = repertoire.saved(repertoire.best_cell())
+    assert cl.SavedGenome.from_yaml(saved.to_yaml()).result == best.result
+
+
+def test_replay_of_a_cell_gives_its_stored_fitness(run_dir):
+    repertoire = cl.Repertoire.load(run_dir)
+    cells = [tuple(c) for c in repertoire.cells.tolist()]
+    results = cl.simulate([repertoire.genome(c) for c in cells], repertoire.config)
+    assert [r.fitness for r in results] == repertoire.fitness.tolist()
+    assert [[r.descriptors[n] for n in NAMES] for r in results] == \
+        repertoire.descriptors.tolist()
+    i, j = cells[-1]
+    proc = run_cli("replay", run_dir, "--cell", f"{i},{j}", "--json", "--seconds", "3")
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["fitness"] == repertoire.fitness[-1]
+    text = run_cli("replay", run_dir, "--cell", f"{i},{j}", "--seconds", "3").stdout
+    assert "(identical)" in text and "front_duty" in text
+
+
+def test_a_map_elites_run_keeps_its_grid_and_has_no_favourites(tmp_path):
+    with cl.Evolution(small(), cl.LocalEvaluator(), tmp_path / "run") as run:
+        run.step()
+        run.set_config(run.config.with_overrides({"ga.generations": 9, "search.batch": 4,
+                                                  "ga.mutation_rate": 0.2}))
+        assert len(run.search.ask()) == 4
+        for key, value in (("search.cells_x", 7), ("fitness.gamma", 0.5),
+                           ("search.descriptor_y", "height")):
+            with pytest.raises(cl.ConfigError, match="start a new run"):
+                run.set_config(run.config.with_value(key, value))
+        with pytest.raises(cl.ConfigError, match="no"):
+            run.favour([0])
+
+
+# --- bad settings ---------------------------------------------------------------------------
+
+def one_line_error(capsys, *args: object) -> str:
+    try:
+        code = main([str(a) for a in args])
+    except SystemExit as exit:  # argparse's own errors
+        code = exit.code
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: "), err
+    return err[0]
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (["--descriptors", "front_duty"], "--descriptors must be two names"),
+    (["--descriptors", "height,height"], "must differ"),
+    (["--descriptors", "speed,height"], "search.descriptor_x must be one of"),
+    (["--cells", "0"], "search.cells_x must be in [1, 1000]"),
+    (["--cells", "200,200"], "at most 10000"),
+    (["--cells", "3x3"], "--cells must be N"),
+    (["--batch", "0"], "search.batch must be in"),
+    (["--initial", "100000"], "search.initial must be in"),
+])
+def test_bad_map_elites_settings_are_one_line_errors(capsys, tmp_path, args, fragment):
+    line = one_line_error(capsys, "evolve", "--algorithm", "map-elites", *args, "--out",
+                          tmp_path / "x")
+    assert fragment in line and not (tmp_path / "x").exists()
+
+
+def test_other_bad_settings_are_one_line_errors(capsys, tmp_path, run_dir):
+    assert "map-elites settings; add --algorithm map-elites" in \
+        one_line_error(capsys, "evolve", "--batch", "5", "--out", tmp_path / "x")
+    config = tmp_path / "random.yaml"
+    config.write_text("search: {algorithm: map-elites}\nworld: {terrain_draw: random}\n")
+    assert "needs fitness.window and world.terrain_draw fixed" in \
+        one_line_error(capsys, "evolve", "--config", config, "--out", tmp_path / "x")
+    assert "only --resume" in one_line_error(capsys, "evolve", "--resume", run_dir,
+                                             "--cells", "4")
+    assert "is off the 6 x 5 grid" in one_line_error(capsys, "replay", run_dir, "--cell", "6,0")
+    empty = next((i, j) for i in range(6) for j in range(5)
+                 if np.isnan(cl.Repertoire.load(run_dir).fitness_map()[i, j]))
+    assert "is empty" in one_line_error(capsys, "replay", run_dir, "--cell",
+                                        f"{empty[0]},{empty[1]}")
+    assert "no archive.npz" in one_line_error(capsys, "replay", tmp_path, "--cell", "0,0")
+    assert "needs a map-elites run directory" in \
+        one_line_error(capsys, "replay", run_dir / "best.yaml", "--cell", "0,0")
+    assert "--cell must be I,J" in one_line_error(capsys, "replay", run_dir, "--cell", "a")
+
+
+def test_without_pyribs_map_elites_is_one_line_saying_how_to_install(monkeypatch, tmp_path):
+    monkeypatch.delitem(sys.modules, "creepture_lab.mapelites", raising=False)
+    for name in ("ribs", "ribs.archives", "ribs.emitters"):
+        monkeypatch.setitem(sys.modules, name, None)
+    with pytest.raises(cl.ConfigError, match=r"pip install 'creepture-lab\[qd\]'"):
+        cl.Evolution(small(), cl.LocalEvaluator(), tmp_path / "x")
+    assert not (tmp_path / "x").exists()

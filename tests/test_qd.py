@@ -6,13 +6,16 @@ from __future__ import annotations
 
 import json
 import math
+import signal
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import ROOT, run_cli
+from conftest import ROOT, run_cli, wait_until
 from test_faults import checkpoints_seen, fitness_columns, kill_all, start
+from test_stops import rows, stop_and_check
+from test_stops import start as start_in_session
 
 import creepture_lab as cl
 from creepture_lab.cli import main
@@ -146,8 +149,9 @@ def test_the_archive_is_the_same_on_a_dask_cluster(tmp_path, run_dir):
         (run_dir / "archive.npz").read_bytes()
 
 
-QD_RUN = ["--segments", "2", "--algorithm", "map-elites", "--cells", "8,6", "--initial", "24",
-          "--batch", "16", "--generations", "8", "--seed", "11", "--workers", "2"]
+QD_GRID = ["--segments", "2", "--algorithm", "map-elites", "--cells", "8,6", "--initial", "24",
+           "--batch", "16", "--seed", "11", "--workers", "2"]
+QD_RUN = [*QD_GRID, "--generations", "8"]
 
 
 def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
@@ -170,6 +174,18 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
     history = cl.read_history(out / "history.csv")
     assert [r.coverage for r in history] == \
         [r.coverage for r in cl.read_history(reference / "history.csv")]
+
+
+def test_a_signal_stops_a_map_elites_run_cleanly_and_it_resumes(tmp_path):
+    out = tmp_path / "run"
+    proc, err = start_in_session(tmp_path, "evolve", *QD_GRID, "--generations", "500",
+                                 "--out", out)
+    wait_until(lambda: out.exists() and rows(out) >= 2, 120, what="two generations")
+    last = stop_and_check(proc, err, signal.SIGTERM)  # exit 143 within 5 s, no process left
+    assert f"creepture-lab evolve --resume {out}" in last
+    with cl.Evolution.resume(out, cl.LocalEvaluator()) as run:
+        assert len(run.history) == run.generation >= 2
+        assert len(cl.Repertoire.load(out)) == len(run.search.fitness)
 
 
 def test_the_run_directory_and_the_archive_through_repertoire(run_dir):

@@ -34,9 +34,10 @@ from typing import Any
 
 import numpy as np
 
-from .config import LabConfig
+from .config import GAConfig, LabConfig
 from .errors import ConfigError
 from .genome import Genome
+from .simulation import Evaluation
 
 TERRAIN_SEEDS = 2**31  # a drawn terrain seed is below this (what the lab's seed box shows)
 
@@ -99,6 +100,47 @@ def original_copy_probability(rate: float) -> float:
     return 1.0 - 1.0 / sides
 
 
+def random_states(rng: np.random.Generator, ga: GAConfig, shape: tuple[int, ...]
+                  ) -> np.ndarray:
+    """Initial states uniform in [-1, 1], or on the ``state_grid`` in (-1, 1)."""
+    if ga.state_grid == 0:
+        return rng.uniform(-1.0, 1.0, size=shape)
+    steps = max(1, round(1.0 / ga.state_grid))
+    return rng.integers(1 - steps, steps, size=shape) / steps
+
+
+def random_weights(rng: np.random.Generator, config: LabConfig, size: int,
+                   dtype: type = np.int8) -> np.ndarray:
+    """Weights uniform over {-1, 0, 1}, (size, num, num); with ``cpg.feedback_gains:
+    evolved_from_zero`` the self-weights (the feedback gains' signs) start at 0 (drawn
+    and then cleared, so the random stream is the one without feedback)."""
+    num = config.num
+    weights = rng.integers(-1, 2, size=(size, num, num), dtype=dtype)
+    if config.cpg.feedback_gains == "evolved_from_zero":
+        weights[:, np.arange(num), np.arange(num)] = 0
+    return weights
+
+
+def mutate_genes(genes: np.ndarray, nw: int, ga: GAConfig, rng: np.random.Generator
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The GA's mutation of flat genomes (rows of ``nw`` weights, then the states): each
+    gene mutates with probability ``mutation_rate``, a weight redrawn from {-1, 0, 1}, a
+    state moved by the ``ga.mutation`` rule and clipped to [-1, 1]. Returns the weights
+    (float), the states and which genes mutated."""
+    rows, states = genes.shape[0], genes[:, nw:]
+    mutate = rng.random(genes.shape) < ga.mutation_rate
+    redraw = rng.integers(-1, 2, size=(rows, nw))
+    if ga.mutation == "original":
+        sign = np.where(rng.random(states.shape) < 0.5, -1.0, 1.0)
+        start = np.where(states == 0.0, 0.01, states)
+        moved = start + sign * ga.mutation_range * start
+    else:
+        moved = states + rng.uniform(-ga.mutation_range, ga.mutation_range, size=states.shape)
+    w = np.where(mutate[:, :nw], redraw, genes[:, :nw])
+    s = np.where(mutate[:, nw:], np.clip(moved, -1.0, 1.0), states)
+    return w, s, mutate
+
+
 class GeneticAlgorithm:
     """Elitist GA over CPG genomes; see the module docstring."""
 
@@ -142,6 +184,36 @@ class GeneticAlgorithm:
         if len(chosen) > self.config.ga.elites:
             raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
         self.favourites = chosen
+
+    # --- what a run records ------------------------------------------------------------
+    @property
+    def elite_count(self) -> int:
+        return min(self.config.ga.elites, len(self.fitness))
+
+    def columns(self) -> dict[str, float]:
+        return {}
+
+    def files(self) -> dict[str, bytes]:
+        return {}
+
+    def state_arrays(self) -> dict[str, np.ndarray]:
+        """The population (sorted) and each member's record, for the checkpoint."""
+        extras = [e if e is not None else Evaluation(-np.inf, np.nan, np.nan, False)
+                  for e in self.extras]
+        return dict(weights=self.weights, states=self.states, fitness=self.fitness,
+                    cached=self.cached, distance=np.array([e.distance for e in extras]),
+                    energy=np.array([e.energy for e in extras]),
+                    valid=np.array([e.valid for e in extras]),
+                    **{f"lineage_{k}": v for k, v in self.lineage.arrays().items()})
+
+    def load_state(self, arrays: dict[str, np.ndarray]) -> None:
+        self.weights, self.states = arrays["weights"], arrays["states"]
+        self.fitness, self.cached = arrays["fitness"], arrays["cached"]
+        self.extras = [Evaluation(f, d, e, bool(v)) for f, d, e, v in zip(
+            self.fitness.tolist(), arrays["distance"].tolist(), arrays["energy"].tolist(),
+            arrays["valid"].tolist())]
+        self.lineage = Lineage(**{f.name: arrays[f"lineage_{f.name}"]
+                                  for f in fields(Lineage)})
 
     # --- ask / tell ----------------------------------------------------------------------
     def ask(self) -> list[Genome]:
@@ -200,22 +272,10 @@ class GeneticAlgorithm:
 
     # --- breeding ------------------------------------------------------------------------
     def _random_states(self, shape: tuple[int, ...]) -> np.ndarray:
-        """Initial states uniform in [-1, 1], or on the ``state_grid`` in (-1, 1)."""
-        grid = self.config.ga.state_grid
-        if grid == 0:
-            return self.rng.uniform(-1.0, 1.0, size=shape)
-        steps = max(1, round(1.0 / grid))
-        return self.rng.integers(1 - steps, steps, size=shape) / steps
+        return random_states(self.rng, self.config.ga, shape)
 
     def _random_weights(self, size: int, dtype: type = np.int8) -> np.ndarray:
-        """Weights uniform over {-1, 0, 1}, (size, num, num); with ``cpg.feedback_gains:
-        evolved_from_zero`` the self-weights (the feedback gains' signs) start at 0 (drawn
-        and then cleared, so the random stream is the one without feedback)."""
-        num = self.config.num
-        weights = self.rng.integers(-1, 2, size=(size, num, num), dtype=dtype)
-        if self.config.cpg.feedback_gains == "evolved_from_zero":
-            weights[:, np.arange(num), np.arange(num)] = 0
-        return weights
+        return random_weights(self.rng, self.config, size, dtype)
 
     def _random_population(self) -> None:
         size, num = self.config.ga.population, self.config.num
@@ -271,18 +331,7 @@ class GeneticAlgorithm:
             from_elite = self._crossover_mask(children, base.shape[1]) & crossed[:, None]
         genes = np.where(from_elite, elite_genes, base)
 
-        mutate = rng.random(genes.shape) < ga.mutation_rate
-        redraw = rng.integers(-1, 2, size=(children, nw))
-        states = genes[:, nw:]
-        if ga.mutation == "original":
-            sign = np.where(rng.random((children, 4 * num)) < 0.5, -1.0, 1.0)
-            start = np.where(states == 0.0, 0.01, states)
-            moved = start + sign * ga.mutation_range * start
-        else:
-            moved = states + rng.uniform(-ga.mutation_range, ga.mutation_range,
-                                         size=(children, 4 * num))
-        w = np.where(mutate[:, :nw], redraw, genes[:, :nw])
-        s = np.where(mutate[:, nw:], np.clip(moved, -1.0, 1.0), states)
+        w, s, mutate = mutate_genes(genes, nw, ga, rng)
 
         self.weights = np.concatenate([self.weights[:elites],
                                        w.reshape(children, num, num).astype(np.int8)])

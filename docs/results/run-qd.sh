@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Issue 25: MAP-Elites against the GA at the same number of evaluations, 4 segments, the
+# `original` preset on Box2D. The GA's runs are Table 3's (docs/results/box2d-original,
+# segments-4: 150 generations of 100 with 30 elites, 10,530 evaluations each); each
+# map-elites run takes the same seed and evaluates as many genomes: 100 random, then 70
+# mutants a generation for 149 generations, on a 10 x 10 grid over the front and back halves'
+# duty factors. Resumable: a finished run is left as it is, an interrupted one continues.
+# Then the damage cases (docs/results/qd_damage.py).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+for r in 1 2 3; do
+  ga=docs/results/box2d-original/segments-4/run-$r
+  out=docs/results/qd/map-elites/run-$r
+  seed=$(python3 -c "import json; print(json.load(open('$ga/replay.json'))['seed'])")
+  if [ -f "$out/replay.json" ]; then continue; fi
+  if [ -f "$out/checkpoint.npz" ]; then
+    creepture-lab evolve --resume "$out" --workers 2
+  else
+    creepture-lab evolve --config original --engine box2d --segments 4 --seed "$seed" \
+      --generations 150 --algorithm map-elites --descriptors front_duty,back_duty \
+      --cells 10 --initial 100 --batch 70 --workers 2 --out "$out"
+  fi
+  creepture-lab replay "$out/best.yaml" --seconds 20 60 --json > "$out/replay.json"
+done
+python3 docs/results/qd_damage.py "$@"

@@ -35,6 +35,10 @@ from .genome import Genome
 from .simulation import Evaluation
 
 ALPHA, KAPPA, LENGTH_SCALE, NOISE = 0.9, 0.05, 0.4, 1e-3
+# The paper's rho = 0.4 was on a grid of 5 values per descriptor (cells 0.25 apart): 1.6 cells.
+# A repertoire's default keeps that in cells, so that one trial informs the cells around it,
+# not the whole of a finer map.
+CELLS_PER_LENGTH = 1.6
 
 
 @dataclass(frozen=True)
@@ -117,8 +121,14 @@ def exhaustive(cells: int, trial: Callable[[int], float]) -> Adaptation:
 class Map(Protocol):
     """What ``recover`` reads of a repertoire (``Repertoire`` is one)."""
 
-    config: LabConfig
-    cells: np.ndarray
+    @property
+    def config(self) -> LabConfig: ...
+
+    @property
+    def cells(self) -> np.ndarray: ...
+
+    @property
+    def dims(self) -> tuple[int, int]: ...
 
     @property
     def fitness(self) -> np.ndarray: ...
@@ -146,11 +156,14 @@ class Recovery:
 
 def recover(repertoire: Map, damage: str, evaluator: Evaluator | None = None, *,
             every_elite: bool = False, max_trials: int = 20, alpha: float = ALPHA,
-            kappa: float = KAPPA, length_scale: float = LENGTH_SCALE,
+            kappa: float = KAPPA, length_scale: float | None = None,
             on_trial: Callable[[Trial, Evaluation], None] | None = None) -> Recovery:
     """Search ``repertoire`` for a gait for the body ``damage`` (body.damage's spec) names:
-    map-guided (M-BOA, over the grid's two descriptors), or with ``every_elite`` the
-    baseline, every elite tried (in one batch)."""
+    map-guided (M-BOA, over the grid's two descriptors; ``length_scale`` by default
+    ``CELLS_PER_LENGTH`` cells of the grid), or with ``every_elite`` the baseline, every
+    elite tried (in one batch)."""
+    if length_scale is None:
+        length_scale = CELLS_PER_LENGTH / float(np.mean(repertoire.dims))
     config = repertoire.config.with_value("body.damage", damage)
     rows = len(repertoire.fitness)
     if not rows:

@@ -27,6 +27,7 @@ from . import (
     CreeptureError,
     LabConfig,
     Repertoire,
+    SavedGenome,
     Stopped,
     __version__,
     check_engine,
@@ -62,6 +63,20 @@ def _bounded(name: str, lo: int, hi: int) -> Callable[[str], int]:
 
 
 _workers = _bounded("--workers", 1, MAX_WORKERS)
+
+
+def _fraction(name: str) -> Callable[[str], float]:
+    """An argparse type: a number in (0, 1]."""
+    def parse(text: str) -> float:
+        try:
+            x = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number; got {text!r}") \
+                from None
+        if not (math.isfinite(x) and 0 < x <= 1):
+            raise argparse.ArgumentTypeError(f"{name} must be in (0, 1]; got {text!r}")
+        return x
+    return parse
 
 
 def _seconds(text: str) -> float:
@@ -307,6 +322,51 @@ def _render(args: argparse.Namespace) -> int:
     return 0
 
 
+def _adapt(args: argparse.Namespace) -> int:
+    from . import make_evaluator
+    from .adapt import recover
+    from .yamlio import write_atomic
+
+    rep = Repertoire.load(args.run)
+    check_engine(rep.config.body)
+    _RESUME_HINT[:] = ["adapt keeps no state: run it again"]
+    how = "every elite" if args.every_elite else \
+        f"map-guided, at most {args.max_trials} trials"
+    if not args.json:
+        print(f"{len(rep)} gaits in {args.run}; searching for the body with {args.damage} "
+              f"({how})", flush=True)
+
+    def said(trial: Any, ev: Any) -> None:
+        i, j = rep.cells[trial.cell]
+        guess = "" if math.isnan(trial.predicted) else f" (predicted {trial.predicted:.2f})"
+        print(f"trial: cell {i},{j}: fitness {trial.fitness:.2f}, distance "
+              f"{ev.distance:.2f}{guess}", flush=True)
+
+    with make_evaluator(args.workers, args.scheduler) as evaluator:
+        found = recover(rep, args.damage, evaluator, every_elite=args.every_elite,
+                        max_trials=args.max_trials, alpha=args.alpha,
+                        length_scale=args.length_scale,
+                        on_trial=None if args.json or args.every_elite else said)
+    best = found.search.best
+    i, j = (int(v) for v in rep.cells[best.cell])
+    if args.json:
+        print(json.dumps({"damage": found.damage, "trials": found.search.count,
+                          "cell": [i, j], "fitness": best.fitness,
+                          "distance": found.best.distance, "stopped": found.search.reason}))
+    else:
+        print(f"found cell {i},{j} after {found.search.count} trials ({found.search.reason}): "
+              f"fitness {best.fitness:.2f}, distance {found.best.distance:.2f} on the damaged "
+              f"body (undamaged, this cell made {rep.fitness[best.cell]:.2f})")
+    if args.save:
+        saved = SavedGenome(rep.genome((i, j)), found.config,
+                            {"fitness": best.fitness, "distance": found.best.distance,
+                             "energy": found.best.energy, "cell": [i, j]})
+        write_atomic(Path(args.save), saved.to_yaml())
+        if not args.json:
+            print(f"saved {args.save} (replay it: creepture-lab replay {args.save})")
+    return 0
+
+
 def _serve(args: argparse.Namespace) -> int:
     from .lab import access
     from .lab.server import serve
@@ -385,6 +445,25 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--seconds", type=_seconds, nargs="+", default=[20.0, 40.0, 60.0])
     r.add_argument("--json", action="store_true", help="print one JSON object")
     r.set_defaults(func=_replay)
+
+    a = sub.add_parser("adapt", help="find a gait for a damaged body in a map-elites run's "
+                       "repertoire (map-guided trial and error)")
+    a.add_argument("run", help="a map-elites run directory (its archive.npz)")
+    a.add_argument("--damage", required=True, metavar="SPEC",
+                   help="the damage: dead:J, stuck:J[@DEG], lost:S, comma-separated, from 1")
+    a.add_argument("--max-trials", type=_bounded("--max-trials", 1, 10_000), default=20)
+    a.add_argument("--alpha", type=_fraction("--alpha"), default=0.9,
+                   help="stop once a trial reaches this fraction of the best prediction")
+    a.add_argument("--length-scale", type=_fraction("--length-scale"),
+                   help="the GP kernel's length scale, on descriptors in [0, 1] (default: "
+                   "1.6 cells of the grid, as the paper's 0.4 on its grid of 5)")
+    a.add_argument("--every-elite", action="store_true",
+                   help="the baseline instead: try every elite")
+    a.add_argument("--save", metavar="FILE", help="write the gait found as a genome file")
+    a.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
+    a.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    a.add_argument("--json", action="store_true", help="print one JSON object")
+    a.set_defaults(func=_adapt)
 
     b = sub.add_parser("bench", help="evaluations per second against the physics floor")
     b.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), default=4)

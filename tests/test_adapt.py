@@ -53,3 +53,62 @@ def test_an_empty_repertoire_is_one_clear_error():
         map_guided(np.zeros((0, 2)), np.zeros(0), lambda c: 0.0)
     with pytest.raises(CreeptureError, match="no filled cell"):
         exhaustive(0, lambda c: 0.0)
+
+
+# --- on a real (small) repertoire, through the command line ---------------------------------
+
+@pytest.fixture(scope="module")
+def repertoire_dir(tmp_path_factory):
+    pytest.importorskip("ribs")
+    import creepture_lab as cl
+
+    config = cl.LabConfig().with_overrides({
+        "body.segments": 2, "fitness.seconds": 3.0, "ga.generations": 4, "ga.seed": 7,
+        "search.algorithm": "map-elites", "search.initial": 16, "search.batch": 8,
+        "search.cells_x": 6, "search.cells_y": 5})
+    out = tmp_path_factory.mktemp("adapt") / "run"
+    with cl.Evolution(config, cl.LocalEvaluator(), out) as run:
+        run.run()
+    return out
+
+
+def adapt_json(capsys, *args):
+    import json
+
+    from creepture_lab.cli import main
+
+    assert main(["adapt", *map(str, args), "--json", "--workers", "1"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_adapt_finds_a_cell_whose_replay_on_the_damaged_body_agrees(capsys, repertoire_dir,
+                                                                    tmp_path):
+    import creepture_lab as cl
+
+    rep = cl.Repertoire.load(repertoire_dir)
+    found = adapt_json(capsys, repertoire_dir, "--damage", "dead:4", "--max-trials", 5,
+                       "--save", tmp_path / "found.yaml")
+    every = adapt_json(capsys, repertoire_dir, "--damage", "dead:4", "--every-elite")
+    assert 1 <= found["trials"] <= 5 and every["trials"] == len(rep)
+    assert every["fitness"] >= found["fitness"]  # the baseline tried them all
+    cell = tuple(found["cell"])
+    damaged = rep.config.with_value("body.damage", "dead:4")
+    again = cl.simulate([rep.genome(cell)], damaged)[0]
+    assert again.fitness == found["fitness"] and again.distance == found["distance"]
+    saved = cl.load_genome(tmp_path / "found.yaml")
+    assert saved.config.body.damage == "dead:4" and saved.result["fitness"] == found["fitness"]
+
+
+def test_adapt_refuses_a_bad_damage_and_a_run_without_a_map(capsys, repertoire_dir, tmp_path):
+    from creepture_lab.cli import main
+
+    for args, says in ((["adapt", repertoire_dir, "--damage", "dead:9"], "no joint 9"),
+                       (["adapt", tmp_path, "--damage", "dead:1"], "has no archive.npz"),
+                       (["adapt", repertoire_dir, "--damage", "dead:1", "--alpha", "2"],
+                        "--alpha must be in (0, 1]")):
+        try:
+            code = main([str(a) for a in args])
+        except SystemExit as exit:
+            code = exit.code
+        err = capsys.readouterr().err.strip().splitlines()
+        assert code == 2 and len(err) == 1 and says in err[0], err

@@ -257,3 +257,37 @@ def test_the_joint_drive_dropdown_puts_the_next_generations_on_servo_joints(page
     assert servo.fitness == saved.result["fitness"]
     speed = simulate([saved.genome], saved.config.with_value("body.drive", "speed"))[0]
     assert speed.distance != servo.distance
+
+
+def test_the_archive_tab_maps_a_map_elites_run_and_a_click_plays_a_cell(page, lab):
+    from creepture_lab import Repertoire
+
+    tab(page, "Archive")
+    page.get_by_text("No map: this run is a GA run").first.wait_for(timeout=30_000)
+    tab(page, "Settings")
+    page.get_by_text("Search", exact=True).first.click()  # open the folder
+    choose(page, "search", "map-elites")
+    wait_until(lambda: lab.engine.status.pending.get("search.algorithm") == "map-elites", 30,
+               what="the pending search")
+    before = run_dir(lab)
+    tab(page, "Run")
+    page.get_by_role("button", name="Reset (same seed)", exact=True).click()
+    wait_until(lambda: run_dir(lab) != before, 60, what="a new run")
+    page.get_by_role("button", name="Start", exact=True).click()
+    wait_until(lambda: len(read_history(run_dir(lab) / "history.csv")) >= 2, 180,
+               what="two map-elites generations")
+    page.get_by_role("button", name="Pause", exact=True).click()
+    wait_until(lambda: lab.engine.status.state == "paused", 120, what="the pause")
+    rep = Repertoire.load(run_dir(lab))
+    tab(page, "Archive")
+    cells = page.locator("rect.cell")
+    wait_until(lambda: cells.count() == len(rep), 60, what="the map's cells")
+    assert 0 < len(rep) < rep.dims[0] * rep.dims[1]  # empty cells are not drawn
+    page.get_by_text(f"{len(rep)} of {rep.dims[0] * rep.dims[1]}").first.wait_for(timeout=30_000)
+    cell = cells.nth(len(rep) // 2)
+    i, j = map(int, cell.get_attribute("data-cell").split(","))
+    cell.click()
+    rec = shown(lab, (f"cell {i},{j}  {rep.fitness[rep.row((i, j))]:.1f}",))
+    replay = simulate([rep.genome((i, j))], rep.config)[0]
+    assert rec.fitness[0] == replay.fitness == rep.fitness[rep.row((i, j))]
+    page.screenshot(path=ARTIFACTS / "tab-archive.png")

@@ -1,4 +1,5 @@
-"""The lab page, assembled from its panels: Run, Settings, Playback, Population, Runs, Files.
+"""The lab page, assembled from its panels: Run, Settings, Playback, Population, Archive, Runs,
+Files.
 
 Each panel is a module that builds its tab, observes the engine's events and sends it
 commands; the engine hands out snapshots, so no panel reads the GA's arrays. viser's GUI and
@@ -16,6 +17,7 @@ import viser
 
 from .. import LabEngine
 from . import assets
+from .archive_panel import ArchivePanel
 from .common import Notifier
 from .files_panel import FilesPanel
 from .playback import FPS
@@ -52,13 +54,15 @@ class Lab:
                                           server.get_clients, fps)
         with tabs.add_tab("Population", viser.Icon.USERS):
             self.population = PopulationPanel(gui, self.scene, engine, self.playback, notify)
+        with tabs.add_tab("Archive", viser.Icon.CHART_GRID_DOTS):
+            self.archive = ArchivePanel(gui, engine, self.playback, notify)
         with tabs.add_tab("Runs", viser.Icon.CHART_DOTS):
             self.runs = RunsPanel(gui, engine, self.settings, self.playback, notify)
         with tabs.add_tab("Files", viser.Icon.FILES):
             self.files = FilesPanel(gui, engine, self.playback, self.settings, notify)
         self._notify = notify
-        self.panels = (self.run, self.settings, self.playback, self.population, self.runs,
-                       self.files)
+        self.panels = (self.run, self.settings, self.playback, self.population, self.archive,
+                       self.runs, self.files)
         engine.subscribe(self._on_event)
 
     def _on_event(self, event: str, payload: Any) -> None:

@@ -73,7 +73,7 @@ class PlaybackPanel:
                  notify: Notify, connections: Any, clients: Any, fps: float = FPS) -> None:
         self.engine, self._notify, self._connections = engine, notify, connections
         self._server_clients = clients
-        self._chosen: tuple[Genome, LabConfig, str] | None = None
+        self._chosen: list[tuple[Genome, LabConfig, str]] | None = None
         self._damage = ""  # body.damage applied to what playback shows
         # One daemon thread records (a pool's threads would hold the process's exit).
         self._requests: queue.SimpleQueue[int | None] = queue.SimpleQueue()
@@ -167,7 +167,7 @@ class PlaybackPanel:
         return apply
 
     def _damage_changed(self, client: viser.ClientHandle | None) -> None:
-        shown = self._chosen[1] if self.show_mode.value == SHOW_MODES[5] and self._chosen \
+        shown = self._chosen[0][1] if self.show_mode.value == SHOW_MODES[5] and self._chosen \
             else self.engine.snapshot().config
         try:
             spec = shown.with_value("body.damage", self.damage.value).body.damage
@@ -200,7 +200,11 @@ class PlaybackPanel:
 
     def show_genome(self, genome: Genome, config: LabConfig, label: str) -> None:
         """Show one genome (an upload, a run's best, a member) under its own config."""
-        self._chosen = (genome, config, label)
+        self.show_genomes([(genome, config, label)])
+
+    def show_genomes(self, items: list[tuple[Genome, LabConfig, str]]) -> None:
+        """Show genomes side by side, in lanes (two cells of a map, to compare)."""
+        self._chosen = list(items)
         if self.show_mode.value != SHOW_MODES[5]:
             put(self.show_mode, SHOW_MODES[5])
         self.refresh()
@@ -252,8 +256,8 @@ class PlaybackPanel:
                 return None
             return [(genome, config.with_value("body.engine", e), e) for e in ENGINES], \
                 False, 0
-        if mode == SHOW_MODES[5] and self._chosen is not None:
-            return [self._chosen], False, 0
+        if mode == SHOW_MODES[5] and self._chosen:
+            return list(self._chosen), False, 0
         return None
 
     def _record(self, ticket: int) -> None:

@@ -79,6 +79,14 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("fitness.min_seconds", "shortest random window (s)", "slider", 1.0, 300.0,
                 1.0),
     )),
+    ("Search", (
+        Control("search.algorithm", "search", "dropdown"),
+        Control("search.descriptor_x", "map axis I", "dropdown"),
+        Control("search.descriptor_y", "map axis J", "dropdown"),
+        Control("search.cells_x", "cells along I", "number", 1, 100, 1),
+        Control("search.cells_y", "cells along J", "number", 1, 100, 1),
+        Control("search.batch", "map-elites batch", "number", 1, 2000, 1),
+    )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),
         Control("body.segments", "segments", "slider", 1, 12, 1),

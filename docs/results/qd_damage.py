@@ -1,0 +1,159 @@
+"""Issue 25's damage cases: 4 segments, `original` on Box2D, each kind of damage at a front
+and a back joint (joint 8 is the head's right joint, joint 1 the tail's left; segment 4 the
+head's, segment 1 the tail's), on each of the three seeds:
+
+- the GA champion (Table 3's run on that seed) on the damaged body;
+- adapt: map-guided trial and error in the map-elites run's repertoire on the same seed
+  (at most 20 trials), and the baseline, every elite tried;
+- re-evolving from scratch on the damaged body (the GA, the champion's settings and seed;
+  seed 1 only, to bound the cost): the evaluations it takes to reach what adapt found.
+
+Writes docs/results/qd/damage.csv and damage.md (and the map-elites table, qd.md).
+Resumable: each finished row is kept in damage.jsonl and not redone.
+Run by docs/results/run-qd.sh after the map-elites runs.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import statistics
+import sys
+from pathlib import Path
+
+import creepture_lab as cl
+from creepture_lab.adapt import recover
+
+ROOT = Path(__file__).resolve().parents[2]
+OUT = ROOT / "docs" / "results" / "qd"
+GA = ROOT / "docs" / "results" / "box2d-original" / "segments-4"
+CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
+TIMES = (20.0, 60.0)
+REEVOLVE_SEEDS = (1,)
+
+
+def distances(genome: cl.Genome, config: cl.LabConfig) -> dict[str, float]:
+    d = cl.simulate([genome], config, times=TIMES)[0].distances
+    return {f"d{t:g}": d[t] for t in TIMES}
+
+
+def reevolve(config: cl.LabConfig, target: float, out: Path,
+             evaluator: cl.Evaluator) -> tuple[int | None, float]:
+    """Evaluations the GA needs from scratch to reach ``target`` (None: not within its
+    generations), and the best fitness it reached."""
+    if (out / "checkpoint.npz").exists():
+        run = cl.Evolution.resume(out, evaluator)
+    elif (out / "history.csv").exists():  # finished earlier
+        rows = cl.read_history(out / "history.csv")
+        hit = next((r for r in rows if r.best_fitness >= target), None)
+        return (hit.evaluations if hit else None), max(r.best_fitness for r in rows)
+    else:
+        run = cl.Evolution(config, evaluator, out)
+    with run:
+        while not run.finished:
+            stats = run.step()
+            if stats.best_fitness >= target:
+                return stats.evaluations, stats.best_fitness
+    rows = cl.read_history(out / "history.csv")
+    return None, max(r.best_fitness for r in rows)
+
+
+def one_row(r: int, damage: str, evaluator: cl.Evaluator) -> dict[str, object]:
+    champion = cl.load_genome(GA / f"run-{r}" / "best.yaml")
+    rep = cl.Repertoire.load(OUT / "map-elites" / f"run-{r}")
+    hurt = champion.config.with_value("body.damage", damage)
+    ga_hurt = cl.simulate([champion.genome], hurt, times=TIMES)[0]
+    found = recover(rep, damage, evaluator)
+    every = recover(rep, damage, evaluator, every_elite=True)
+    best_cell = tuple(int(v) for v in rep.cells[found.search.best.cell])
+    row: dict[str, object] = {
+        "seed_run": r, "damage": damage,
+        "ga_whole_d20": distances(champion.genome, champion.config)["d20"],
+        "ga_fitness": ga_hurt.fitness, **{f"ga_{k}": v for k, v in
+                                          distances(champion.genome, hurt).items()},
+        "adapt_trials": found.search.count, "adapt_cell": f"{best_cell[0]},{best_cell[1]}",
+        "adapt_fitness": found.best.fitness,
+        **{f"adapt_{k}": v for k, v in
+           distances(rep.genome(best_cell), found.config).items()},
+        "every_elite_trials": every.search.count, "every_elite_fitness": every.best.fitness,
+        "reevolve_evaluations": None, "reevolve_best": None,
+    }
+    if r in REEVOLVE_SEEDS:
+        evals, best = reevolve(hurt, found.best.fitness,
+                               OUT / "reevolve" / f"run-{r}-{damage.replace(':', '-')}",
+                               evaluator)
+        row["reevolve_evaluations"], row["reevolve_best"] = evals, best
+    return row
+
+
+def map_table(evaluator: cl.Evaluator) -> str:
+    """Map-elites against the GA at the same evaluations, per seed."""
+    lines = ["| run | evaluations | GA best fitness | map-elites best fitness | change | "
+             "coverage | QD score | GA d20 / d60 | map-elites d20 / d60 |",
+             "|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+    for r in (1, 2, 3):
+        ga = cl.read_history(GA / f"run-{r}" / "history.csv")[-1]
+        me = cl.read_history(OUT / "map-elites" / f"run-{r}" / "history.csv")[-1]
+        gd = json.loads((GA / f"run-{r}" / "replay.json").read_text())["distance"]
+        md = json.loads((OUT / "map-elites" / f"run-{r}" / "replay.json").read_text())
+        md = md["distance"]
+        lines.append(f"| {r} | {ga.evaluations} / {me.evaluations} | {ga.best_fitness:.1f} | "
+                     f"{me.best_fitness:.1f} | {100 * (me.best_fitness / ga.best_fitness - 1):+.0f} % | "
+                     f"{100 * me.coverage:.0f} % | {me.qd_score:.0f} | "
+                     f"{gd['20']:.1f} / {gd['60']:.1f} | {md['20']:.1f} / {md['60']:.1f} |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> int:
+    OUT.mkdir(parents=True, exist_ok=True)
+    done_file = OUT / "damage.jsonl"
+    done = [json.loads(line) for line in done_file.read_text().splitlines()] \
+        if done_file.exists() else []
+    seen = {(d["seed_run"], d["damage"]) for d in done}
+    with cl.make_evaluator(2) as evaluator:
+        (OUT / "qd.md").write_text(map_table(evaluator))
+        for r in (1, 2, 3):
+            for damage in CASES:
+                if (r, damage) in seen:
+                    continue
+                row = one_row(r, damage, evaluator)
+                print(json.dumps(row), flush=True)
+                with done_file.open("a") as f:
+                    f.write(json.dumps(row) + "\n")
+                done.append(row)
+    write_tables(done)
+    return 0
+
+
+def write_tables(rows: list[dict[str, object]]) -> None:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
+    (OUT / "damage.csv").write_text(buf.getvalue())
+    lines = ["| damage | GA champion on the damaged body: d20 (each run) | adapt: trials | "
+             "adapt: d20 | every elite: best fitness vs adapt's | re-evolved (run 1): "
+             "evaluations to reach adapt's fitness |", "|---|---|---|---|---|---|"]
+    for damage in CASES:
+        rs = [r for r in rows if r["damage"] == damage]
+        re_ = [r for r in rs if r["reevolve_best"] is not None]
+        ga_d20 = ", ".join(f"{r['ga_d20']:.1f}" for r in rs)
+        trials = ", ".join(str(r["adapt_trials"]) for r in rs)
+        adapt_d20 = ", ".join(f"{r['adapt_d20']:.1f}" for r in rs)
+        every = ", ".join(f"{r['every_elite_fitness']:.1f} vs {r['adapt_fitness']:.1f}"
+                          for r in rs)
+        again = ", ".join(str(r["reevolve_evaluations"] or "> 10530") for r in re_)
+        lines.append(f"| {damage} | {ga_d20} | {trials} | {adapt_d20} | {every} | {again} |")
+    beats = sum(1 for d in CASES if statistics.mean(
+        float(r["adapt_d20"]) for r in rows if r["damage"] == d) > statistics.mean(
+        float(r["ga_d20"]) for r in rows if r["damage"] == d))
+    recovered = statistics.mean(float(r["adapt_d20"]) / float(r["ga_whole_d20"]) for r in rows)
+    lines += ["", f"adapt's gait goes further than the GA champion on the damaged body (mean "
+              f"over the runs, 20 s) in {beats} of {len(CASES)} cases; it recovers on average "
+              f"{100 * recovered:.0f} % of the undamaged champion's 20 s distance."]
+    (OUT / "damage.md").write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -21,6 +21,7 @@ map-elites`` a run keeps a map of gaits instead, the best genome of every kind o
 
 __version__ = "0.2.0"
 
+from .adapt import Adaptation, Attempt, Recovery, recover
 from .animation import render, render_gif
 from .bench import run_bench
 from .config import (
@@ -71,7 +72,9 @@ __all__ = [
     "PAPER_TABLE3",
     "PRESETS",
     "TERRAINS",
+    "Adaptation",
     "Ancestor",
+    "Attempt",
     "BodyConfig",
     "CPGBatch",
     "CPGConfig",
@@ -95,6 +98,7 @@ __all__ = [
     "Population",
     "ProcessEvaluator",
     "ProgressBar",
+    "Recovery",
     "Repertoire",
     "RunError",
     "RunLock",
@@ -119,6 +123,7 @@ __all__ = [
     "read_history",
     "read_records",
     "read_steering",
+    "recover",
     "register_fitness",
     "render",
     "render_gif",

@@ -42,7 +42,7 @@ CELLS_PER_LENGTH = 1.6
 
 
 @dataclass(frozen=True)
-class Trial:
+class Attempt:
     cell: int            # index into the repertoire's filled cells
     fitness: float       # what the damaged body made of it
     predicted: float     # mu at that cell before the trial (in fitness units)
@@ -50,8 +50,8 @@ class Trial:
 
 @dataclass(frozen=True)
 class Adaptation:
-    trials: tuple[Trial, ...]
-    best: Trial          # the best trial
+    trials: tuple[Attempt, ...]
+    best: Attempt          # the best trial
     reason: str          # why it stopped
 
     @property
@@ -74,7 +74,7 @@ def _gaussian_process(length_scale: float, noise: float) -> Any:
 def map_guided(descriptors: np.ndarray, prior: np.ndarray, trial: Callable[[int], float], *,
                alpha: float = ALPHA, kappa: float = KAPPA, length_scale: float = LENGTH_SCALE,
                noise: float = NOISE, max_trials: int = 20,
-               on_trial: Callable[[Trial], None] | None = None) -> Adaptation:
+               on_trial: Callable[[Attempt], None] | None = None) -> Adaptation:
     """M-BOA over the cells (descriptors (n, d) in [0, 1], prior fitness (n,)): each trial
     calls ``trial(cell)`` for the damaged body's fitness."""
     gp = _gaussian_process(length_scale, noise)
@@ -85,7 +85,7 @@ def map_guided(descriptors: np.ndarray, prior: np.ndarray, trial: Callable[[int]
     unit = max(float(np.max(np.abs(p))), 1e-12)  # fitness in units of the map's best
     mu, sigma = p / unit, np.ones(len(p))
     tried: list[int] = []
-    trials: list[Trial] = []
+    trials: list[Attempt] = []
     reason = f"{max_trials} trials"
     while len(trials) < max_trials:
         score = mu + kappa * sigma
@@ -94,7 +94,7 @@ def map_guided(descriptors: np.ndarray, prior: np.ndarray, trial: Callable[[int]
             reason = "every cell tried"
             break
         cell = int(np.argmax(score))
-        t = Trial(cell, float(trial(cell)), float(mu[cell] * unit))
+        t = Attempt(cell, float(trial(cell)), float(mu[cell] * unit))
         trials.append(t)
         tried.append(cell)
         if on_trial is not None:
@@ -114,7 +114,7 @@ def exhaustive(cells: int, trial: Callable[[int], float]) -> Adaptation:
     """The baseline: try every cell, keep the best."""
     if cells < 1:
         raise CreeptureError("adapt: the repertoire has no filled cell to try")
-    trials = tuple(Trial(c, float(trial(c)), float("nan")) for c in range(cells))
+    trials = tuple(Attempt(c, float(trial(c)), float("nan")) for c in range(cells))
     return Adaptation(trials, max(trials, key=lambda tr: tr.fitness), "every cell tried")
 
 
@@ -157,7 +157,7 @@ class Recovery:
 def recover(repertoire: Map, damage: str, evaluator: Evaluator | None = None, *,
             every_elite: bool = False, max_trials: int = 20, alpha: float = ALPHA,
             kappa: float = KAPPA, length_scale: float | None = None,
-            on_trial: Callable[[Trial, Evaluation], None] | None = None) -> Recovery:
+            on_trial: Callable[[Attempt, Evaluation], None] | None = None) -> Recovery:
     """Search ``repertoire`` for a gait for the body ``damage`` (body.damage's spec) names:
     map-guided (M-BOA, over the grid's two descriptors; ``length_scale`` by default
     ``CELLS_PER_LENGTH`` cells of the grid), or with ``every_elite`` the baseline, every
@@ -184,7 +184,7 @@ def recover(repertoire: Map, damage: str, evaluator: Evaluator | None = None, *,
         ev = seen[row]
         return ev.fitness if ev.valid and math.isfinite(ev.fitness) else broken
 
-    def report(t: Trial) -> None:
+    def report(t: Attempt) -> None:
         if on_trial is not None:
             on_trial(t, seen[t.cell])
 

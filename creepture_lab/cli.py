@@ -323,9 +323,7 @@ def _render(args: argparse.Namespace) -> int:
 
 
 def _adapt(args: argparse.Namespace) -> int:
-    from . import make_evaluator
-    from .adapt import recover
-    from .yamlio import write_atomic
+    from . import make_evaluator, recover
 
     rep = Repertoire.load(args.run)
     check_engine(rep.config.body)
@@ -361,7 +359,10 @@ def _adapt(args: argparse.Namespace) -> int:
         saved = SavedGenome(rep.genome((i, j)), found.config,
                             {"fitness": best.fitness, "distance": found.best.distance,
                              "energy": found.best.energy, "cell": [i, j]})
-        write_atomic(Path(args.save), saved.to_yaml())
+        try:
+            Path(args.save).write_text(saved.to_yaml())
+        except OSError as exc:
+            raise CreeptureError(f"cannot write {args.save}: {exc.strerror}") from None
         if not args.json:
             print(f"saved {args.save} (replay it: creepture-lab replay {args.save})")
     return 0

@@ -29,6 +29,7 @@ GROUPS = [
     ("Your own fitness", ["register_fitness", "fitness_measures", "resolve_measure", "Trial"]),
     ("The search", ["GeneticAlgorithm", "Lineage", "diversity"]),
     ("A map of gaits: MAP-Elites", ["Repertoire", "DESCRIPTORS", "Descriptor"]),
+    ("Recovery from damage", ["recover", "Recovery", "Adaptation", "Attempt"]),
     ("Evaluation across processes or a cluster",
      ["Evaluator", "LocalEvaluator", "ProcessEvaluator", "make_evaluator", "worker_pool",
       "stop_pool"]),

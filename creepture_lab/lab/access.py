@@ -37,7 +37,7 @@ import viser
 from websockets.asyncio.server import Server, ServerConnection
 from websockets.http11 import Request, Response
 
-from ..errors import CreeptureError
+from .. import CreeptureError
 
 ENV = "CREEPTURE_LAB_TOKEN"
 MIN_LENGTH = 16

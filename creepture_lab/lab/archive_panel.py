@@ -16,13 +16,23 @@ from __future__ import annotations
 
 import html
 import re
+import threading
 from typing import Any
 
 import numpy as np
 import viser
 import viser.uplot as up
 
-from .. import CreeptureError, GenerationStats, LabEngine, Repertoire
+from .. import (
+    Attempt,
+    CreeptureError,
+    Evaluation,
+    GenerationStats,
+    LabConfig,
+    LabEngine,
+    Repertoire,
+    recover,
+)
 from .common import PADDING, Notify, axis, generation_scale, guarded, put, scale
 from .playback_panel import PlaybackPanel
 
@@ -120,6 +130,16 @@ class ArchivePanel:
         for handle in (self.cell, self.compare):
             guarded(handle, lambda v: isinstance(v, str) and len(v) <= 20, notify,
                     lambda e: self._play(e.client))
+        self.damage = gui.add_text(
+            "Damage", "", hint="Break the body, then Adapt: dead:J, stuck:J[@DEG], lost:S, "
+            "comma-separated, from 1. Adapt searches this map for a gait that still works "
+            "(map-guided trial and error, at most 20 trials), playing each trial.")
+        guarded(self.damage, lambda v: isinstance(v, str) and len(v) <= 200, notify,
+                lambda e: None)  # used by Adapt, not at every keystroke
+        gui.add_button("Adapt to the damage", icon=viser.Icon.BANDAGE).on_click(
+            lambda e: self._adapt(e.client))
+        self.trials = gui.add_markdown("")
+        self._adapting = threading.Lock()
         self.progress_plot = gui.add_uplot(
             (np.zeros(0), np.zeros(0), np.zeros(0)),
             (up.Series(label="generation"),
@@ -193,6 +213,54 @@ class ArchivePanel:
         items = [(rep.genome(c), rep.config, f"cell {c[0]},{c[1]}  "
                   f"{rep.fitness[rep.row(c)]:.1f}") for c in cells]
         self.playback.show_genomes(items)
+
+    # --- recovery ----------------------------------------------------------------------
+    def _adapt(self, client: viser.ClientHandle | None) -> None:
+        rep = self.repertoire
+        if rep is None:
+            self._notify(client, "No map yet", "Adapt searches a map-elites run's map.")
+            return
+        try:
+            damaged = rep.config.with_value("body.damage", self.damage.value)
+        except CreeptureError as exc:
+            self._notify(client, "Damage refused", str(exc))
+            return
+        if not damaged.body.damage:
+            self._notify(client, "No damage", "Name the damage first, e.g. dead:3.")
+            return
+        if not self._adapting.acquire(blocking=False):
+            self._notify(client, "Adapting already", "One search at a time.")
+            return
+        threading.Thread(target=self._search, args=(rep, damaged), daemon=True,
+                         name="creepture-adapt").start()
+
+    def _search(self, rep: Repertoire, damaged: LabConfig) -> None:
+        spec = damaged.body.damage
+        lines = [f"**Adapting to {spec}** ({len(rep)} gaits in the map):"]
+        self.trials.content = "  \n".join(lines)
+
+        def shown(trial: Attempt, ev: Evaluation) -> None:
+            i, j = (int(v) for v in rep.cells[trial.cell])
+            lines.append(f"trial {len(lines)}: cell {i},{j}: fitness {trial.fitness:.2f} "
+                         f"(predicted {trial.predicted:.2f})")
+            self.trials.content = "  \n".join(lines)
+            self.playback.show_genomes([(rep.genome((i, j)), damaged,
+                                         f"trial {len(lines) - 1}: cell {i},{j} · {spec}")])
+
+        try:
+            found = recover(rep, spec, on_trial=shown)
+            i, j = (int(v) for v in rep.cells[found.search.best.cell])
+            lines.append(f"**found cell {i},{j}** after {found.search.count} trials "
+                         f"({found.search.reason}): fitness {found.search.best.fitness:.2f}, "
+                         f"distance {found.best.distance:.2f} on the damaged body (whole: "
+                         f"{rep.fitness[found.search.best.cell]:.2f})")
+            self.trials.content = "  \n".join(lines)
+            self.playback.show_genomes([(rep.genome((i, j)), damaged,
+                                         f"found: cell {i},{j} · {spec}")])
+        except CreeptureError as exc:
+            self.trials.content = f"Adapt stopped: {exc}"
+        finally:
+            self._adapting.release()
 
     def on_event(self, event: str, payload: Any) -> None:
         if event in ("generation", "reset"):

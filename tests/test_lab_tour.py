@@ -291,3 +291,20 @@ def test_the_archive_tab_maps_a_map_elites_run_and_a_click_plays_a_cell(page, la
     replay = simulate([rep.genome((i, j))], rep.config)[0]
     assert rec.fitness[0] == replay.fitness == rep.fitness[rep.row((i, j))]
     page.screenshot(path=ARTIFACTS / "tab-archive.png")
+    # break the body and let the map find a gait that still works, trial by trial
+    box = page.locator('label:text-is("Damage")').first.locator(
+        "xpath=ancestor::div[contains(@class, 'mantine-Flex-root')][1]//input")
+    box.fill("dead:1")
+    page.get_by_role("button", name="Adapt to the damage").click()
+    page.get_by_text(re.compile(r"found cell \d+,\d+")).first.wait_for(timeout=120_000)
+    rec = wait_until(lambda: (lambda r: r if r is not None and r.labels[0].startswith("found")
+                              else None)(lab.lab.playback.playback.recording), 120,
+                     what="the gait found, playing")
+    assert rec.config.body.damage == "dead:1"
+    trials = re.findall(r"trial \d+: cell (\d+),(\d+): fitness (\S+)",
+                        lab.lab.archive.trials.content)
+    assert 1 <= len(trials) <= 20
+    found = re.search(r"found cell (\d+),(\d+)", lab.lab.archive.trials.content).groups()
+    best = max(trials, key=lambda t: float(t[2]))
+    assert found == best[:2]  # the best trial is the gait found
+    page.screenshot(path=ARTIFACTS / "tab-archive-recovery.png")

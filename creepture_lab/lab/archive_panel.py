@@ -69,8 +69,9 @@ def heatmap_svg(rep: Repertoire) -> str:
     lo, hi = (float(rep.fitness.min()), float(rep.fitness.max())) if len(rep) else (0.0, 1.0)
     rgb = viridis((rep.fitness - lo) / (hi - lo) if hi > lo else np.ones(len(rep)))
     left, top = 44, 8
-    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{SIZE + left + 8}" '
-             f'height="{SIZE + top + 40}" style="font: 11px sans-serif">',
+    # a viewBox and a width of 100 %: the map scales to the panel's width
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {SIZE + left + 8} '
+             f'{SIZE + top + 40}" width="100%" style="font: 11px sans-serif; display: block">',
              f'<rect x="{left}" y="{top}" width="{SIZE}" height="{SIZE}" fill="#fff" '
              'stroke="#ccc"/>']
     for k in range(nx + 1):  # the grid, so empty cells read as cells

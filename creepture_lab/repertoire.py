@@ -22,6 +22,7 @@ from .config import LabConfig
 from .descriptors import NAMES
 from .errors import RunError
 from .genome import Genome, SavedGenome
+from .yamlio import read_text
 
 ARCHIVE_FORMAT = "creepture-archive/1"
 ARCHIVE_FILE = "archive.npz"
@@ -183,9 +184,4 @@ class Repertoire:
 
 
 def _read(file: Path) -> bytes:
-    try:
-        if file.stat().st_size > MAX_ARCHIVE_BYTES:
-            raise RunError(f"{file} is larger than {MAX_ARCHIVE_BYTES >> 30} GiB")
-        return file.read_bytes()
-    except OSError as exc:
-        raise RunError(f"cannot read archive {file}: {exc.strerror or exc}") from None
+    return read_text(file, "archive", RunError, limit=MAX_ARCHIVE_BYTES)

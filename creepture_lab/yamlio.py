@@ -75,12 +75,14 @@ def dump_yaml(data: Any) -> str:
     return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=120)
 
 
-def read_text(path: str | os.PathLike[str], what: str, error_cls: type[Exception]) -> bytes:
-    """Read a user-named file, capped in size, turning OS errors into one-line errors."""
+def read_text(path: str | os.PathLike[str], what: str, error_cls: type[Exception],
+              limit: int = MAX_BYTES) -> bytes:
+    """Read a user-named file, capped in size (``limit`` bytes), turning OS errors into
+    one-line errors."""
     p = Path(path)
     try:
-        if p.stat().st_size > MAX_BYTES:
-            raise error_cls(f"{what} {p} is larger than {MAX_BYTES // (1024 * 1024)} MiB")
+        if p.stat().st_size > limit:
+            raise error_cls(f"{what} {p} is larger than {limit // (1024 * 1024)} MiB")
         return p.read_bytes()
     except OSError as exc:
         raise error_cls(f"cannot read {what} {p}: {exc.strerror or exc}") from None

@@ -4,6 +4,7 @@ config to load, to upload. Uploads are parsed in memory and never written anywhe
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import viser
@@ -11,6 +12,7 @@ import viser
 from .. import CreeptureError, LabConfig, LabEngine, SavedGenome, history_csv, render_gif
 from .common import Notify
 from .export import playback_html
+from .playback import Recording
 from .playback_panel import PlaybackPanel
 from .settings_panel import SettingsPanel
 
@@ -58,34 +60,31 @@ class FilesPanel:
     def _config(self, event: viser.GuiEvent) -> None:
         self._send(event.client, "config.yaml", self.engine.pending_config().to_yaml().encode())
 
-    def _html(self, event: viser.GuiEvent) -> None:
+    def _export(self, event: viser.GuiEvent, name: str, doing: str,
+                make: Callable[[Recording], bytes]) -> None:
+        """Make a file of the shown recording (a notification while it is made), and send it."""
         rec = self.playback.playback.recording
         if rec is None:
             self._notify(event.client, "Nothing to export", "Start the run first.")
             return
-        note = self._notify(event.client, "Exporting", "Rendering the playback...",
-                            loading=True)
+        note = self._notify(event.client, "Exporting", doing, loading=True)
         try:
-            html = playback_html(rec)
+            content = make(rec)
         finally:
             if note is not None:
                 note.remove()
-        self._send(event.client, "creepture-playback.html", html.encode())
+        self._send(event.client, name, content)
+
+    def _html(self, event: viser.GuiEvent) -> None:
+        self._export(event, "creepture-playback.html", "Rendering the playback...",
+                     lambda rec: playback_html(rec).encode())
 
     def _gif(self, event: viser.GuiEvent) -> None:
-        rec = self.playback.playback.recording
-        if rec is None:
-            self._notify(event.client, "Nothing to export", "Start the run first.")
-            return
-        note = self._notify(event.client, "Exporting", "Drawing the animation...",
-                            loading=True)
-        try:  # the recording's own poses: nothing is simulated again
-            gif = render_gif(rec.genome, rec.config, seconds=min(GIF_SECONDS, rec.seconds),
-                             speed=GIF_SPEED, poses=rec.frames[0])
-        finally:
-            if note is not None:
-                note.remove()
-        self._send(event.client, "creepture-gait.gif", gif)
+        # the recording's own poses: nothing is simulated again
+        self._export(event, "creepture-gait.gif", "Drawing the animation...",
+                     lambda rec: render_gif(rec.genome, rec.config,
+                                            seconds=min(GIF_SECONDS, rec.seconds),
+                                            speed=GIF_SPEED, poses=rec.frames[0]))
 
     def _upload_genome(self, client: viser.ClientHandle | None, file: Any) -> None:
         try:

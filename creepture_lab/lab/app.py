@@ -49,7 +49,7 @@ class Lab:
             self.settings = SettingsPanel(gui, engine, notify)
         with tabs.add_tab("Playback", viser.Icon.MOVIE):
             self.playback = PlaybackPanel(gui, self.scene, engine, notify, self.connections,
-                                          server.get_clients, fps)
+                                          server.get_clients, fps, server.initial_camera)
         with tabs.add_tab("Population", viser.Icon.USERS):
             self.population = PopulationPanel(gui, self.scene, engine, self.playback, notify)
         with tabs.add_tab("Runs", viser.Icon.CHART_DOTS):

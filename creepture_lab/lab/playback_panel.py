@@ -70,9 +70,10 @@ def footfall_series(j: int) -> up.Series:
 
 class PlaybackPanel:
     def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabEngine,
-                 notify: Notify, connections: Any, clients: Any, fps: float = FPS) -> None:
+                 notify: Notify, connections: Any, clients: Any, fps: float = FPS,
+                 initial_camera: Any = None) -> None:
         self.engine, self._notify, self._connections = engine, notify, connections
-        self._server_clients = clients
+        self._server_clients, self._initial_camera = clients, initial_camera
         self._chosen: tuple[Genome, LabConfig, str] | None = None
         # One daemon thread records (a pool's threads would hold the process's exit).
         self._requests: queue.SimpleQueue[int | None] = queue.SimpleQueue()
@@ -165,10 +166,10 @@ class PlaybackPanel:
         self.refresh()
 
     def show_population(self) -> None:
+        # Follow is left as the user set it: a grid never follows (the scene knows), and a
+        # flag turned off here stayed off when a newer request replaced the grid's.
         if self.show_mode.value != SHOW_MODES[3]:
             put(self.show_mode, SHOW_MODES[3])
-        put(self.follow, False)
-        self.playback.follow = False
         self.refresh()
 
     # --- recordings ----------------------------------------------------------------------
@@ -242,7 +243,8 @@ class PlaybackPanel:
                 log.exception("playback recording failed")
 
     def _place_cameras(self, rec: Recording) -> None:
-        """Over the grid for a population, back to the lanes' camera otherwise."""
+        """Over the grid for a population, back to the lanes' camera otherwise; for the
+        pages open now and those that open later (the initial camera)."""
         if rec.grid == self._grid_view:
             return
         self._grid_view = rec.grid
@@ -254,8 +256,8 @@ class PlaybackPanel:
             look, where = (cx, cy, 0.0), (cx, cy - 0.75 * reach, 0.7 * reach)
         else:
             look, where = CAMERA_LOOK_AT, CAMERA_POSITION
-            put(self.follow, True)
-            self.playback.follow = True
+        if self._initial_camera is not None:
+            self._initial_camera.position, self._initial_camera.look_at = where, look
         for client in list(self._server_clients().values()):
             try:
                 client.camera.position = where  # then look_at: keeps the new position

@@ -1,13 +1,14 @@
 """The 2D world extruded into 3D: circles as cylinders (a marker shows each one's rotation),
-beams as boxes, the ground (any terrain) as a slab with a mark every 10 units, the head's
-trail and a label with time and distance; under a light that casts shadows.
+beams as boxes, on ground to the horizon (any terrain, see ``place``) labelled every 10
+units near the view, the head's trail and a label with time and distance.
 
 2D (x, y) maps to 3D (x, lane, y) with +z up; a body's 2D angle theta becomes a rotation of
 -theta about the 3D y axis. Creatures sit in lanes (a few, side by side) or in a grid (a
 whole population). All beams of all shown creatures are one batched mesh, all circles
 another, all markers a third: a frame of playback is a handful of node updates whatever the
-number of creatures. Everything hangs under ``/world``, which slides along x to keep the
-camera on the first creature (lanes only). Works on any viser scene: the live server's, or a
+number of creatures. Everything hangs under ``/world``, which slides (along x, and up or
+down with the ground under it) to keep the first creature where the camera looks (lanes
+only): the camera itself stays put. Works on any viser scene: the live server's, or a
 private one used to export HTML.
 """
 
@@ -21,6 +22,7 @@ import numpy as np
 import viser
 
 from .. import LabConfig, Layout, Terrain
+from . import place
 
 LANE_WIDTH = 8.0
 BEAM_DEPTH = 2.0
@@ -31,10 +33,12 @@ BEAM_COLOURS = [(240, 140, 40), (70, 160, 230), (120, 200, 90), (200, 90, 190), 
 CIRCLE_COLOUR = (60, 60, 70)
 ELITE_COLOUR = (235, 185, 30)
 MARKER_COLOUR = (245, 245, 245)
-CAMERA_POSITION = (2.0, -30.0, 9.0)  # the world slides under a camera that stays put
-CAMERA_LOOK_AT = (2.0, 0.0, 2.0)
+CAMERA_POSITION = (0.0, -40.0, 12.0)  # the world slides under a camera that stays put
+CAMERA_LOOK_AT = (0.0, 0.0, 2.5)
 MARK_EVERY = 10
 MARKS_TO = 600
+MARKS = np.arange(MARK_EVERY, MARKS_TO + 1, MARK_EVERY)
+MARKS_NEAR = 45.0      # x either side of the view's centre where marks are labelled
 GROUND_FROM, GROUND_TO = -150.0, 850.0
 
 
@@ -108,9 +112,7 @@ class CreatureScene:
                  atomic: Callable[[], AbstractContextManager[None]] = nullcontext) -> None:
         self.scene = scene
         self._atomic = atomic  # one frame, one message window per client
-        scene.configure_default_lights(enabled=True, cast_shadow=False)
-        scene.add_light_directional("/sun", color=(255, 250, 240), intensity=1.6,
-                                    cast_shadow=True, wxyz=_sun(), position=(0.0, 0.0, 40.0))
+        place.light(scene)
         self.world = scene.add_frame("/world", show_axes=False)
         self._ground_key: tuple[object, ...] | None = None
         self.config, self.count, self.grid = config, 0, False
@@ -133,33 +135,26 @@ class CreatureScene:
         s = self.scene
         terrain = Terrain.of(config.world, Layout.of(config.body))
         self._terrain = terrain
-        x = np.concatenate([[GROUND_FROM], terrain.xs[(terrain.xs > GROUND_FROM)
-                                                      & (terrain.xs < GROUND_TO)], [GROUND_TO]])
-        z = terrain.height(x)
-        if not terrain.flat:  # keep the risers of steps vertical
-            x, z = terrain.xs.clip(GROUND_FROM, GROUND_TO), terrain.ys.copy()
-        n = len(x)
-        top = np.stack([np.repeat(x, 2), np.tile([y0, y0 + width], n), np.repeat(z, 2)], 1)
-        bottom = top.copy()
-        bottom[:, 2] = min(float(z.min()), 0.0) - 1.0
-        vertices = np.concatenate([top, bottom]).astype(np.float32)
-        faces = []
-        for i in range(n - 1):
-            a, b, c, d = 2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 3
-            faces += [[a, c, b], [b, c, d]]                               # the surface
-            faces += [[a, 2 * n + a, c], [c, 2 * n + a, 2 * n + c]]       # the front face
-        s.add_mesh_simple("/world/ground", vertices, np.array(faces, dtype=np.uint32),
-                          color=(205, 195, 170), side="double", cast_shadow=False,
-                          receive_shadow=True)
+        place.ground(s, terrain, GROUND_FROM, GROUND_TO, (y0, y0 + width))
         s.add_box("/world/start", dimensions=(0.4, width, 0.06), color=(220, 40, 40),
-                  position=(0.0, y0 + width / 2, 0.03))
-        for mark in range(MARK_EVERY, MARKS_TO + 1, MARK_EVERY):
-            h = float(terrain.height(np.array([float(mark)]))[0])
-            s.add_box(f"/world/marks/{mark}", dimensions=(0.15, width, 0.04),
-                      color=(120, 110, 90) if mark % 50 else (60, 55, 45),
-                      position=(float(mark), y0 + width / 2, h + 0.02))
-            s.add_label(f"/world/marks/{mark}/label", f"{mark}", position=(0.0, -width / 2, 0.1))
+                  position=(0.0, y0 + width / 2, float(terrain.height(np.zeros(1))[0]) + 0.03))
         s.add_label("/world/start/label", "start", position=(0.0, -width / 2, 0.1))
+        heights = terrain.height(MARKS.astype(float))
+        self._marks = [s.add_label(f"/world/marks/{m}", f"{m}", position=(
+            float(m), y0, float(h) + 0.1), visible=False) for m, h in zip(MARKS, heights)]
+        self._marks_near: tuple[int, int] | None = None
+
+    def _show_marks(self, x: float) -> None:
+        """Label only the marks near ``x``: far ones would pile up at the horizon."""
+        near = int(np.searchsorted(MARKS, x - MARKS_NEAR)), int(np.searchsorted(
+            MARKS, x + MARKS_NEAR))
+        if near == self._marks_near:
+            return
+        self._marks_near = near
+        for k, label in enumerate(self._marks):
+            visible = near[0] <= k < near[1]
+            if label.visible != visible:
+                label.visible = visible
 
     # --- the creatures ----------------------------------------------------------------------
     def set_creatures(self, config: LabConfig, count: int, grid: bool = False,
@@ -234,13 +229,17 @@ class CreatureScene:
         cq = y_rotations(angle).reshape(-1, 4)
         head = frames[0, lay.head]
         x = float(frames[0, :, 0].mean())
+        follow = follow and not self.grid
+        # up and down too: on a slope, steps or bumps the ground under it stays level in view
+        z = float(self._terrain.height(frames[0, :, 0]).mean()) if follow else 0.0
         assert self.beams is not None and self.circles is not None and self.markers is not None
         with self._atomic():
             self.beams.batched_positions, self.beams.batched_wxyzs = bpos, bq
             self.circles.batched_positions, self.circles.batched_wxyzs = cpos.reshape(-1, 3), cq
             self.markers.batched_positions, self.markers.batched_wxyzs = \
                 mpos.reshape(-1, 3), cq
-            self.world.position = (-x if follow and not self.grid else 0.0, 0.0, 0.0)
+            self.world.position = (-x, 0.0, -z) if follow else (0.0, 0.0, 0.0)
+            self._show_marks(x if follow else 0.0)
             if self.head_label is not None and caption is not None and not self.grid:
                 self.head_label.position = (float(head[0]), 0.0, float(head[1]) + 6.0)
                 self.head_label.text = caption
@@ -265,9 +264,3 @@ class CreatureScene:
         """Where creature ``index`` starts in the scene (x, lane)."""
         return float(self.placement.dx[index]) + 16.0, float(self.placement.lane_y[index])
 
-
-def _sun() -> tuple[float, float, float, float]:
-    """A light from above, in front and to the left, tilted about 40 degrees."""
-    q = np.array([0.93, 0.25, -0.2, 0.15])
-    q = q / np.linalg.norm(q)
-    return float(q[0]), float(q[1]), float(q[2]), float(q[3])

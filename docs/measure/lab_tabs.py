@@ -1,0 +1,100 @@
+"""Every tab of the lab in Chromium, at the sizes a user's window has: a lab evolving the
+default creature (a smaller population, so it gets somewhere in a minute), a second run under
+the same --out written by ``evolve`` (so the Runs tab compares two), the playback paused at
+a fixed time (the same frame every time), then one PNG per tab and size.
+
+    python docs/measure/lab_tabs.py [--out tests/artifacts] [--prefix tab] [--generations 6]
+
+writes OUT/PREFIX-<tab>-<width>.png (e.g. tab-runs-1280.png) for widths 1500 and 1280.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import creepture_lab as cl
+from creepture_lab.lab.server import LabServer
+
+CHROMIUM = "/usr/bin/chromium"
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+SIZES = ((1500, 950), (1280, 720))
+TABS = ("Run", "Settings", "Playback", "Population", "Runs", "Files")
+
+
+def wait(predicate, timeout: float, what: str):  # type: ignore[no-untyped-def]
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if value := predicate():
+            return value
+        time.sleep(0.1)
+    raise TimeoutError(what)
+
+
+def lab_with_runs(root: Path, generations: int) -> LabServer:
+    subprocess.run([sys.executable, "-m", "creepture_lab", "evolve", "--segments", "2",
+                    "--population", "16", "--elites", "4", "--generations", "3", "--seed", "4",
+                    "--workers", "1", "--out", str(root / "by-evolve")], check=True,
+                   capture_output=True)
+    config = cl.LabConfig().with_overrides({"ga.population": 40, "ga.elites": 12})
+    lab = LabServer(config, port=0, out=root, workers=2, fps=10)
+    lab.engine.start()
+    wait(lambda: lab.engine.status.generation >= generations, 600, "generations")
+    lab.engine.pause()
+    wait(lambda: lab.engine.status.state == "paused", 120, "pause")
+    return lab
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="tests/artifacts")
+    parser.add_argument("--prefix", default="tab")
+    parser.add_argument("--generations", type=int, default=6)
+    parser.add_argument("--at", type=float, default=12.0, help="playback time shown (s)")
+    args = parser.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    from playwright.sync_api import sync_playwright
+
+    lab = lab_with_runs(Path(tempfile.mkdtemp()), args.generations)
+    try:
+        pb = lab.lab.playback
+        pb.refresh()
+        wait(lambda: pb.playback.recording is not None, 120, "a recording")
+        pb.playing.value = False
+        pb.playback.playing = False
+        pb.playback.seek(args.at)
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
+            for width, height in SIZES:
+                page = browser.new_page(viewport={"width": width, "height": height})
+                page.goto(lab.url)
+                page.get_by_text(re.compile(r"generation\s+\d+\s*/")).first.wait_for(
+                    timeout=60_000)
+                notice = page.get_by_text("Software WebGL rendering detected").first
+                try:
+                    notice.wait_for(timeout=10_000)
+                    notice.locator("xpath=ancestor::*[.//button][1]//button").first.click()
+                except Exception:
+                    pass
+                for name in TABS:
+                    page.get_by_role("tab", name=name, exact=True).click()
+                    page.wait_for_timeout(1500)  # a screenshot tool: let the page settle
+                    page.mouse.move(5, 5)
+                    path = out / f"{args.prefix}-{name.lower()}-{width}.png"
+                    page.screenshot(path=path)
+                    print(path, flush=True)
+                page.close()
+            browser.close()
+    finally:
+        lab.close()
+
+
+if __name__ == "__main__":
+    main()

@@ -105,6 +105,8 @@ class PlaybackPanel:
                                   hint="Frames a second sent to each page: each is one more "
                                   "frame every open page renders, on the GA's cores")
         self.info = gui.add_markdown("")
+        self.gait_hint = gui.add_markdown("_The shown creature's gait is charted here once it "
+                                          "plays._")
         self.cpg_plot = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="Output")),
             title="CPG outputs (eq. 5) of the shown creature", height=200, padding=PADDING,
@@ -118,6 +120,10 @@ class PlaybackPanel:
             title="Joint angles (circle - beam)", height=200, padding=PADDING,
             axes=(axis("t (s)", size=36), axis("degrees", size=56)))
         self.network = gui.add_html("")
+        self._gait: tuple[Any, ...] = (self.cpg_plot, self.footfall_plot, self.angle_plot,
+                                        self.network)
+        for part in self._gait:  # until there is a gait to chart
+            part.visible = False
 
         checks = [(self.show_mode, lambda v: v in SHOW_MODES),
                   (self.show_generation, lambda v: whole_in(v, 1, 10**6)),
@@ -322,6 +328,10 @@ class PlaybackPanel:
             for j in range(len(angles))), cursor_series())
         self.angle_plot.scales = {"x": scale(ax, pad=0.0), "y": scale(*angles),
                                   "c": CURSOR_SCALE}
+        if self.gait_hint.visible:
+            self.gait_hint.visible = False
+            for part in self._gait:
+                part.visible = True
 
     # --- engine events -------------------------------------------------------------------
     def on_event(self, event: str, payload: Any) -> None:

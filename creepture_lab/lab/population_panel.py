@@ -67,7 +67,7 @@ class PopulationPanel:
                        ).on_click(lambda _: playback.show_population())
         self.member = gui.add_dropdown("Member", (NONE,), initial_value=NONE,
                                        hint="Choose one: the camera goes to it")
-        self.details = gui.add_markdown("_No generation yet._")
+        self.details = gui.add_markdown("_No generation yet: press Start in the Run tab._")
         gui.add_button("Show it in the playback").on_click(self._show_member)
         self.mark = gui.add_button("Mark as favourite", hint="Favourites pass to the next "
                                    "generation as elites and breed, whatever their fitness "
@@ -82,7 +82,7 @@ class PopulationPanel:
             title="Ancestry: the chosen member's line (the best if none)", height=200,
             padding=PADDING,
             scales={"x": generation_scale(np.zeros(0)), "y": scale()},
-            axes=(axis("generation", size=40), axis("fitness")))
+            axes=(axis("generation", size=40), axis("fitness")), visible=False)
         self.ancestry_md = gui.add_markdown("")
         self.member.on_update(self._chosen)
         snap = engine.snapshot()
@@ -142,6 +142,7 @@ class PopulationPanel:
             if scales != self.ancestry_plot.scales:
                 self.ancestry_plot.scales = scales
             self.ancestry_plot.data = (x, y)
+        self.ancestry_plot.visible = bool(line)
         self.ancestry_md.content = ancestry_table(line) if line else ""
 
     # --- actions -------------------------------------------------------------------------
@@ -189,3 +190,4 @@ class PopulationPanel:
                 put(self.member, NONE)
             self.details.content = "_No generation yet._"
             self.ancestry_md.content = ""
+            self.ancestry_plot.visible = False

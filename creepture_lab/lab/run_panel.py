@@ -1,5 +1,6 @@
 """The Run tab: Start / Pause / Resume / Step / Reset, the status line and progress, the
-fitness chart and the diversity chart, all of the current run."""
+fitness chart and the diversity chart, all of the current run (a hint until it has a
+generation: an empty frame reads as a broken chart)."""
 
 from __future__ import annotations
 
@@ -39,6 +40,8 @@ class RunPanel:
                        "the settings that wait for a Reset").on_click(lambda _: engine.reset())
         gui.add_button("Reset (new seed)", hint="New population from seed + 1").on_click(
             lambda _: engine.reset(engine.pending_config().ga.seed + 1))
+        self.hint = gui.add_markdown("_Press **Start**: the fitness and diversity curves grow "
+                                     "here, a point a generation._")
         self.fitness_plot = gui.add_uplot(
             self._fitness_data(()),
             (up.Series(label="generation"),
@@ -77,6 +80,8 @@ class RunPanel:
                                                   "state_spread"))
 
     def show_history(self, history: tuple[GenerationStats, ...]) -> None:
+        self.hint.visible = not history
+        self.fitness_plot.visible = self.diversity_plot.visible = bool(history)
         data = self._fitness_data(history)
         scales = {"x": generation_scale(data[0]), "y": scale(*data[1:4]),
                   "d": scale(data[4])}

@@ -1,8 +1,9 @@
 """The Runs tab: every run directory under the lab's ``--out`` (its own ``run-NNN`` and any
 that ``evolve`` or ``experiment`` wrote there), with status, generations, best fitness and
-distance and how its settings differ from the current ones; ticked runs overlay their curves
-in one chart; a chosen run's settings load into Settings, its best into the playback.
-It rescans every few seconds, so it follows runs as they grow."""
+distance and how its settings differ from the defaults (``runs_table``); ticked runs overlay
+their curves in one chart (a hint stands in for it while none is ticked); a chosen run's
+settings load into Settings, its best into the playback. It rescans every few seconds, so
+it follows runs as they grow."""
 
 from __future__ import annotations
 
@@ -29,6 +30,7 @@ from .. import (
 )
 from .common import PADDING, Notify, axis, colour, generation_scale, scale
 from .playback_panel import PlaybackPanel
+from .runs_table import Row, table
 from .settings_panel import SettingsPanel
 
 log = logging.getLogger(__name__)
@@ -37,6 +39,7 @@ RESCAN_EVERY = 2.0   # s
 MAX_RUNS = 200
 MAX_DEPTH = 4        # directories below --out searched for runs
 NONE = "-"
+HINT = "_Tick a run above to overlay its curves here._"
 
 
 @dataclass
@@ -69,16 +72,6 @@ def find_runs(root: Path) -> list[Path]:
     return found
 
 
-def differences(config: LabConfig | None, current: LabConfig, most: int = 4) -> str:
-    if config is None:
-        return "?"
-    a, b = config.to_dict(), current.to_dict()
-    diff = [f"{s}.{k} {a[s][k]!r}" for s in a for k in a[s] if a[s][k] != b[s][k]]
-    if not diff:
-        return "same settings"
-    return ", ".join(diff[:most]) + (f" (+{len(diff) - most})" if len(diff) > most else "")
-
-
 class RunsPanel:
     def __init__(self, gui: viser.GuiApi, engine: LabEngine, settings: SettingsPanel,
                  playback: PlaybackPanel, notify: Notify) -> None:
@@ -90,15 +83,16 @@ class RunsPanel:
         self._lock = threading.Lock()
         self._stop = threading.Event()
         gui.add_markdown(f"Runs under `{self.root}`: tick them to compare their curves.")
-        self.table = gui.add_markdown("")
+        self.table = gui.add_html("")
         self.overlay_folder = gui.add_folder("Overlay")
+        self.hint = gui.add_markdown(HINT)
         self.chart = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="generation"),
                                          up.Series(label="(tick runs)")),
             title="Best fitness (solid) and best distance (dashed) per generation", height=260,
             padding=PADDING,
             axes=(axis("generation", size=40), axis("best fitness"),
-                  axis("best distance", "d", side=1)))
+                  axis("best distance", "d", side=1)), visible=False)
         self.chosen = gui.add_dropdown("Run", (NONE,), initial_value=NONE)
         gui.add_button("Load its settings", hint="Into Settings: from the next generation; "
                        "segments, engine, terrain and seed at the next Reset"
@@ -154,28 +148,25 @@ class RunsPanel:
 
     def _status(self, run: RunInfo) -> str:
         if run.path == self.engine.snapshot().run:
-            return "this lab's run"
+            return "this lab"
         if RunLock.held_by_other(run.path):
-            return "being written"
+            return "writing"
         generations = run.history[-1].generation if run.history else 0
         if run.config is not None and generations >= run.config.ga.generations:
             return "finished"
         return "stopped" if generations else "empty"
 
     def _table(self, paths: list[Path]) -> None:
-        current = self.engine.pending_config()
-        rows = ["| run | status | generations | best fitness | best distance | settings |",
-                "|---|---|---:|---:|---:|---|"]
+        rows = []
         for p in paths:
             run = self._runs[p]
             h = run.history
-            best = max((r.best_fitness for r in h), default=float("nan"))
-            dist = max((r.best_distance for r in h), default=float("nan"))
-            of = f" / {run.config.ga.generations}" if run.config is not None else ""
-            rows.append(f"| {run.name} | {self._status(run)} | "
-                        f"{h[-1].generation if h else 0}{of} | {best:.2f} | {dist:.2f} | "
-                        f"{differences(run.config, current)} |")
-        content = "\n".join(rows) if paths else "_No runs yet._"
+            of = f"/{run.config.ga.generations}" if run.config is not None else ""
+            rows.append(Row(run.name, self._status(run), f"{h[-1].generation if h else 0}{of}",
+                            max((r.best_fitness for r in h), default=float("nan")),
+                            max((r.best_distance for r in h), default=float("nan")),
+                            run.config))
+        content = table(rows)
         if self.table.content != content:
             self.table.content = content
 
@@ -196,9 +187,8 @@ class RunsPanel:
 
     def _draw(self) -> None:
         runs = self.ticked()
+        self.hint.visible, self.chart.visible = not runs, bool(runs)
         if not runs:
-            self.chart.series = (up.Series(label="generation"), up.Series(label="(tick runs)"))
-            self.chart.data = (np.zeros(0), np.zeros(0))
             return
         length = max((len(r.history) for r in runs), default=0)
         x = np.arange(1, length + 1, dtype=float)

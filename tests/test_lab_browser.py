@@ -186,15 +186,20 @@ def test_table_1_and_2_controls_show_the_papers_values(page):
     page.screenshot(path=ARTIFACTS / "lab-settings.png")
 
 
+RUN_HINT = "the fitness and diversity curves grow"
+
+
 def test_start_makes_the_fitness_chart_gain_points(page, lab):
     tab(page, "Run")
-    before = colour_pixels(chart_png(page, "Fitness per generation"), (214, 118, 31))
+    # before a generation: a hint where the charts will be, not two empty frames
+    page.get_by_text(RUN_HINT).first.wait_for(timeout=30_000)
+    assert not page.locator(".uplot").filter(has_text="Fitness per generation").first.is_visible()
     page.get_by_role("button", name="Start", exact=True).click()
     wait_until(lambda: lab.engine.status.generation >= 4, 120, what="4 generations")
     # the best-fitness line is drawn (the page may take a while to render on a busy machine)
     wait_until(lambda: colour_pixels(chart_png(page, "Fitness per generation"),
-                                     (214, 118, 31)) > before + 150, 60,
-               what=f"the best-fitness line ({before} orange pixels before Start)")
+                                     (214, 118, 31)) > 150, 60, what="the best-fitness line")
+    assert not page.get_by_text(RUN_HINT).first.is_visible()
     assert page.get_by_text("running").first.is_visible()
     page.screenshot(path=ARTIFACTS / "lab-curves.png")
 
@@ -303,6 +308,68 @@ def test_playback_shows_the_creature_moving(page, lab):
     Path(ARTIFACTS / "lab-creature.png").write_bytes(png)
     playing(lab, False)
     page.screenshot(path=ARTIFACTS / "lab-playback.png")
+
+
+def in_view(camera, points: np.ndarray) -> np.ndarray:
+    """Which points lie in the camera's view: its frustum from the position, look-at, up,
+    vertical field of view and aspect the page last reported."""
+    position, forward = np.asarray(camera.position), np.asarray(camera.look_at)
+    forward = (forward - position) / np.linalg.norm(forward - position)
+    right = np.cross(forward, camera.up_direction)
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    rel = points - position
+    depth, x, y = rel @ forward, rel @ right, rel @ up
+    reach = np.tan(camera.fov / 2) * depth
+    return (depth > 0) & (np.abs(y) <= reach) & (np.abs(x) <= reach * camera.aspect)
+
+
+def known_cameras(lab, count: int):
+    """The cameras of ``count`` pages, once each has reported the initial camera (a page's
+    very first report can come before it applied it)."""
+    look = lab.server.initial_camera.look_at
+
+    def cameras():
+        out = [c.camera for c in lab.server.get_clients().values()]
+        ready = len(out) >= count and all(c.update_timestamp > 0 and np.allclose(
+            c.look_at, look, atol=1e-3) for c in out)
+        return out if ready else None
+    return wait_until(cameras, 60, 0.2, f"{count} pages' cameras")
+
+
+def test_the_camera_keeps_the_creature_in_view(page, lab, browser):
+    """Over a long replay, for the page open all along and one opened mid-playback, the
+    creature is in each camera's view and centred where it looks. Asked for the whole
+    population and then, before the grid was shown, for one creature: the camera used to
+    stop following then."""
+    pb, scene = lab.lab.playback, lab.lab.scene
+    tab(page, "Playback")
+    pb.show_population()
+    pb.show_mode.value, pb.length.value = "best so far", "120 s"  # as a page would
+    pb.refresh()
+    rec = wait_until(lambda: (lambda r: r if r is not None and not r.grid and r.seconds == 120
+                              else None)(pb.playback.recording), 180, 0.2, "a 120 s replay")
+    other = browser.new_page()
+    try:
+        other.goto(lab.url)
+        cameras = known_cameras(lab, 2)
+        walked = []
+        for t in np.linspace(0.0, rec.seconds, 25):
+            pb.playback.seek(float(t))  # draws that frame: the scene holds what pages get
+            beams = np.asarray(scene.beams.batched_positions)
+            shown = beams + scene.world.position
+            walked.append(beams[:, 0].mean())
+            for camera in cameras:
+                assert in_view(camera, shown).all(), (t, camera.position, shown)
+                off = shown.mean(axis=0) - camera.look_at
+                assert abs(off[0]) < 3 and abs(off[2]) < 4, (t, off)
+        # far enough that a camera not following would have been off by more
+        assert max(abs(w - walked[0]) for w in walked) > 10, walked
+    finally:
+        other.close()
+        pb.length.value = "20 s"
+        pb.refresh()
+        wait_until(lambda: pb.playback.recording.seconds == 20, 120, 0.2, "the 20 s replay")
 
 
 def test_genome_download_replays_to_the_same_fitness(page, lab, tmp_path):

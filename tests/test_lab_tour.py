@@ -137,15 +137,23 @@ def test_two_runs_overlaid_in_one_chart_with_a_legend(page, lab):
     tab(page, "Runs")
     table = page.get_by_text("by-evolve", exact=True).first
     table.wait_for(timeout=30_000)
+    # nothing ticked: a hint, not an empty chart
+    hint = page.get_by_text("Tick a run above to overlay its curves").first
+    hint.wait_for(timeout=30_000)
+    chart = page.locator(".uplot").filter(has_text="Best fitness (solid)")
+    assert not chart.first.is_visible()
+    # the settings column: the short form, the whole list on hover
+    cell = page.locator("td", has_text="segments 2 · population 16 · +3").first
+    assert "ga.seed 4" in cell.get_attribute("title", timeout=30_000)
     for name in ("by-evolve", "run-001"):
         # viser breaks long labels with <wbr>: match the label's text, not its markup
         label = page.locator("label").filter(has_text=re.compile(rf"^{name}$")).first
         page.locator(f'[id="{label.get_attribute("for")}"]').check()
-    chart = page.locator(".uplot").filter(has_text="Best fitness (solid)")
     for name in ("by-evolve", "run-001"):
         chart.get_by_text(f"{name} fitness").first.wait_for(timeout=30_000)
         chart.get_by_text(f"{name} distance").first.wait_for(timeout=30_000)
     assert {r.name for r in lab.lab.runs.ticked()} == {"by-evolve", "run-001"}
+    hint.wait_for(state="hidden", timeout=30_000)
     page.screenshot(path=ARTIFACTS / "tour-runs.png")
 
 

@@ -44,6 +44,14 @@ def test_the_view_keeps_the_creature_where_the_camera_looks_on_any_ground(server
         assert abs(centre[2] - CAMERA_LOOK_AT[2]) < 4.0, (terrain, dx, centre)
 
 
+def test_before_any_frame_the_creature_waits_at_the_start_in_view(server):
+    scene = CreatureScene(server.scene, LabConfig())
+    beams = np.asarray(scene.beams.batched_positions)
+    assert np.ptp(beams[:, 0]) > 20  # laid out, not heaped at one point
+    centre = (beams + scene.world.position).mean(axis=0)
+    assert abs(centre[0] - CAMERA_LOOK_AT[0]) < 1.0
+
+
 def test_a_grid_does_not_follow(server):
     config = LabConfig()
     scene = CreatureScene(server.scene, config)
@@ -71,4 +79,4 @@ def test_the_settings_column_names_a_few_differences_from_the_defaults():
     # the short form in the cell, the whole list on hover and in the details under the table
     assert '">segments 2 · box2d · +3</td>' in html
     assert f'title="{full(more)}"' in html and f"<b>by-evolve</b>: {full(more)}" in html
-    assert "white-space:nowrap" in html
+    assert "white-space:nowrap" in html and "+3</td>" in html

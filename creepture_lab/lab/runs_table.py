@@ -1,6 +1,6 @@
-"""The Runs tab's table: one line a run, readable at a glance in the narrow panel. Its
-settings column names the few settings that differ from the defaults (the creature's
-first), the whole list on hover and under the table."""
+"""The Runs tab's table, readable at a glance in the narrow panel: a line of numbers a run,
+and under it the few settings that differ from the defaults (the creature's first), the
+whole list on hover and in a details list under the table."""
 
 from __future__ import annotations
 
@@ -56,32 +56,38 @@ def _value(v: object) -> str:
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 
-CELL = "padding:1px 5px 1px 0;white-space:nowrap"
-CLIP = CELL + ";max-width:7.5em;overflow:hidden;text-overflow:ellipsis"
+CELL = "padding:1px 6px 0 0;white-space:nowrap"
+RIGHT = CELL + ";text-align:right"
+CLIP = CELL + ";max-width:8em;overflow:hidden;text-overflow:ellipsis"
+SETTINGS = ("padding:0 0 3px 8px;white-space:nowrap;overflow:hidden;text-overflow:ellipsis;"
+            "max-width:1px;opacity:0.7")  # max-width: the cell takes the row's, no more
 
 
 def table(rows: Sequence[Row]) -> str:
-    """An HTML table (one line a run: cells never wrap) and a details list under it."""
+    """An HTML table, two lines a run that never wrap (its numbers; then its settings,
+    shortened) and a details list under it; padded as viser pads markdown."""
     if not rows:
-        return "<p><em>No runs yet.</em></p>"
-    right = CELL + ";text-align:right"
+        return '<div style="padding:0 12px 10px"><em>No runs yet.</em></div>'
     head = "".join(f'<th style="{style}">{label}</th>' for label, style in (
-        ("run", CELL), ("status", CELL), ("gen.", right), ("fitness", right),
-        ("distance", right), ("settings", CELL)))
+        ("run", CELL), ("status", CELL), ("gen.", RIGHT), ("fitness", RIGHT),
+        ("distance", RIGHT)))
     body = []
     for r in rows:
         name, settings = html.escape(r.name), html.escape(full(r.config))
         body.append(
-            f'<tr><td style="{CLIP}" title="{name}">{name}</td><td style="{CELL}">'
-            f'{html.escape(r.status)}</td><td style="{right}">{r.generations}</td>'
-            f'<td style="{right}">{r.fitness:.2f}</td><td style="{right}">{r.distance:.2f}'
-            f'</td><td style="{CLIP}" title="{settings}">{html.escape(short(r.config))}</td>'
-            '</tr>')
+            f'<tr style="border-top:1px solid rgba(128,128,128,0.25)">'
+            f'<td style="{CLIP}" title="{name}">{name}</td>'
+            f'<td style="{CELL}">{html.escape(r.status)}</td>'
+            f'<td style="{RIGHT}">{r.generations}</td><td style="{RIGHT}">{r.fitness:.2f}</td>'
+            f'<td style="{RIGHT}">{r.distance:.2f}</td></tr>'
+            f'<tr><td colspan="5" style="{SETTINGS}" title="{settings}">'
+            f'{html.escape(short(r.config))}</td></tr>')
     details = "".join(f"<li><b>{html.escape(r.name)}</b>: {html.escape(full(r.config))}</li>"
                       for r in rows)
-    return (f'<table style="width:100%;border-collapse:collapse;font-size:0.82em">'
+    return ('<div style="padding:0 12px 10px;font-size:0.85em">'
+            '<table style="width:100%;border-collapse:collapse">'
             f'<thead><tr style="text-align:left;opacity:0.7">{head}</tr></thead>'
             f'<tbody>{"".join(body)}</tbody></table>'
-            '<details style="font-size:0.82em;margin-top:4px"><summary>Settings that differ '
-            f'from the defaults</summary><ul style="margin:2px 0;padding-left:18px">{details}'
-            '</ul></details>')
+            '<details style="margin-top:4px"><summary>Settings that differ from the defaults'
+            f'</summary><ul style="margin:2px 0;padding-left:18px">{details}</ul></details>'
+            '</div>')

@@ -38,7 +38,7 @@ CAMERA_LOOK_AT = (0.0, 0.0, 2.5)
 MARK_EVERY = 10
 MARKS_TO = 600
 MARKS = np.arange(MARK_EVERY, MARKS_TO + 1, MARK_EVERY)
-MARKS_NEAR = 45.0      # x either side of the view's centre where marks are labelled
+MARKS_NEAR = 36.0      # x either side of the view's centre where marks are labelled
 GROUND_FROM, GROUND_TO = -150.0, 850.0
 
 
@@ -207,6 +207,15 @@ class CreatureScene:
         # last: what the rest of the page (and the tests) read
         self.layout, self.placement = layout, placement
         self.config, self.count, self.grid = config, count, grid
+        if count:  # at the start, not heaped at the origin, until the first frame
+            self.pose(self.at_rest(), follow=not grid)
+
+    def at_rest(self) -> np.ndarray:
+        """Every shown creature as it starts: frames (count, bodies, 3)."""
+        x = np.array([p.x for p in self.layout.bodies])
+        y = np.array([p.y for p in self.layout.bodies]) + self._terrain.height(x)
+        return np.broadcast_to(np.stack([x, y, np.zeros_like(x)], 1),
+                               (self.count, len(x), 3))
 
     def pose(self, frames: np.ndarray, follow: bool = True, trail: np.ndarray | None = None,
              caption: str | None = None) -> float:

@@ -1,11 +1,13 @@
 """Every tab of the lab in Chromium, at the sizes a user's window has: a lab evolving the
 default creature (a smaller population, so it gets somewhere in a minute), a second run under
 the same --out written by ``evolve`` (so the Runs tab compares two), the playback paused at
-a fixed time (the same frame every time), then one PNG per tab and size.
+a fixed time (the same frame every time), then one PNG per tab and size; first, before the
+run starts, the tabs that wait for it, at 1500 wide.
 
     python docs/measure/lab_tabs.py [--out tests/artifacts] [--prefix tab] [--generations 6]
 
-writes OUT/PREFIX-<tab>-<width>.png (e.g. tab-runs-1280.png) for widths 1500 and 1280.
+writes OUT/PREFIX-<tab>-<width>.png (e.g. tab-runs-1280.png) for widths 1500 and 1280, and
+OUT/PREFIX-empty-<tab>-1500.png.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import creepture_lab as cl
 from creepture_lab.lab.server import LabServer
@@ -37,18 +40,42 @@ def wait(predicate, timeout: float, what: str):  # type: ignore[no-untyped-def]
     raise TimeoutError(what)
 
 
-def lab_with_runs(root: Path, generations: int) -> LabServer:
+def lab_with_runs(root: Path) -> LabServer:
     subprocess.run([sys.executable, "-m", "creepture_lab", "evolve", "--segments", "2",
                     "--population", "16", "--elites", "4", "--generations", "3", "--seed", "4",
                     "--workers", "1", "--out", str(root / "by-evolve")], check=True,
                    capture_output=True)
     config = cl.LabConfig().with_overrides({"ga.population": 40, "ga.elites": 12})
-    lab = LabServer(config, port=0, out=root, workers=2, fps=10)
+    return LabServer(config, port=0, out=root, workers=2, fps=10)
+
+
+def evolve(lab: LabServer, generations: int) -> None:
     lab.engine.start()
     wait(lambda: lab.engine.status.generation >= generations, 600, "generations")
     lab.engine.pause()
     wait(lambda: lab.engine.status.state == "paused", 120, "pause")
-    return lab
+
+
+def shoot(browser: Any, lab: LabServer, size: tuple[int, int], tabs: tuple[str, ...],
+          stem: str) -> None:
+    """One screenshot per tab: STEM-<tab>-<width>.png."""
+    page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+    page.goto(lab.url)
+    page.get_by_text(re.compile(r"generation\s+\d+\s*/")).first.wait_for(timeout=60_000)
+    notice = page.get_by_text("Software WebGL rendering detected").first
+    try:
+        notice.wait_for(timeout=10_000)
+        notice.locator("xpath=ancestor::*[.//button][1]//button").first.click()
+    except Exception:
+        pass
+    for name in tabs:
+        page.get_by_role("tab", name=name, exact=True).click()
+        page.wait_for_timeout(1500)  # a screenshot tool: let the page settle
+        page.mouse.move(5, 5)
+        path = f"{stem}-{name.lower()}-{size[0]}.png"
+        page.screenshot(path=path)
+        print(path, flush=True)
+    page.close()
 
 
 def main() -> None:
@@ -62,35 +89,21 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     from playwright.sync_api import sync_playwright
 
-    lab = lab_with_runs(Path(tempfile.mkdtemp()), args.generations)
+    lab = lab_with_runs(Path(tempfile.mkdtemp()))
     try:
-        pb = lab.lab.playback
-        pb.refresh()
-        wait(lambda: pb.playback.recording is not None, 120, "a recording")
-        pb.playing.value = False
-        pb.playback.playing = False
-        pb.playback.seek(args.at)
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
-            for width, height in SIZES:
-                page = browser.new_page(viewport={"width": width, "height": height})
-                page.goto(lab.url)
-                page.get_by_text(re.compile(r"generation\s+\d+\s*/")).first.wait_for(
-                    timeout=60_000)
-                notice = page.get_by_text("Software WebGL rendering detected").first
-                try:
-                    notice.wait_for(timeout=10_000)
-                    notice.locator("xpath=ancestor::*[.//button][1]//button").first.click()
-                except Exception:
-                    pass
-                for name in TABS:
-                    page.get_by_role("tab", name=name, exact=True).click()
-                    page.wait_for_timeout(1500)  # a screenshot tool: let the page settle
-                    page.mouse.move(5, 5)
-                    path = out / f"{args.prefix}-{name.lower()}-{width}.png"
-                    page.screenshot(path=path)
-                    print(path, flush=True)
-                page.close()
+            shoot(browser, lab, SIZES[0], ("Run", "Playback", "Population", "Runs"),
+                  f"{out}/{args.prefix}-empty")
+            evolve(lab, args.generations)
+            pb = lab.lab.playback
+            pb.refresh()
+            wait(lambda: pb.playback.recording is not None, 120, "a recording")
+            pb.playing.value = False
+            pb.playback.playing = False
+            pb.playback.seek(args.at)
+            for size in SIZES:
+                shoot(browser, lab, size, TABS, f"{out}/{args.prefix}")
             browser.close()
     finally:
         lab.close()

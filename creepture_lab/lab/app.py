@@ -28,6 +28,8 @@ from .settings_panel import SettingsPanel
 
 log = logging.getLogger(__name__)
 
+PANEL_WIDTH = 384  # px: viser's "large" control width (24 em)
+
 
 class Lab:
     def __init__(self, server: viser.ViserServer, engine: LabEngine, fps: float = FPS) -> None:
@@ -36,6 +38,9 @@ class Lab:
         server.gui.configure_theme(titlebar_content=assets.titlebar(), control_width="large",
                                    brand_color=(214, 118, 34), show_share_button=False)
         server.gui.main_panel.dock_right()
+        # Said outright: the docked region otherwise sometimes opens at viser's default
+        # 320 px (not the theme's 384), and the Run tab's buttons wrap.
+        server.gui.main_panel.set_width(PANEL_WIDTH)
         server.scene.set_up_direction("+z")
         server.initial_camera.position = CAMERA_POSITION
         server.initial_camera.look_at = CAMERA_LOOK_AT

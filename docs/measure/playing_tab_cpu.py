@@ -1,9 +1,13 @@
 """What a playing tab costs: a lab showing a random default creature (the GA idle), one
 Chromium page on the Playback tab at 1500 x 950, playback playing at the default frame rate;
 the CPU seconds of that Chromium's processes (its whole process tree, nothing else's) and of
-the lab's process over a window, read from /proc.
+the lab's process over a window, read from /proc, and the frames the page drew.
 
-    python docs/measure/playing_tab_cpu.py [--seconds 20] [--windows 3]
+    python docs/measure/playing_tab_cpu.py [--seconds 20] [--windows 3] [--fps 10]
+
+At a cap the page keeps up with (the tests' 10 frames a second), the CPU is what the
+rendering costs; at the default 30 a software renderer on a busy machine may take all it
+gets, and the number says more about the machine than the scene.
 """
 
 from __future__ import annotations
@@ -24,6 +28,10 @@ CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 TICKS = os.sysconf("SC_CLK_TCK")
+# The page's animation frames: a software renderer that takes longer per frame gives fewer
+# (its CPU is near a core either way: viser keeps drawing while updates arrive).
+COUNT_FRAMES = ("() => { window.__frames = 0; const f = () => { window.__frames++; "
+                "requestAnimationFrame(f); }; requestAnimationFrame(f); }")
 
 
 def tree(root: int) -> list[int]:
@@ -61,10 +69,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=20.0)
     parser.add_argument("--windows", type=int, default=3)
+    parser.add_argument("--fps", type=float, default=10.0)
     args = parser.parse_args()
     from playwright.sync_api import sync_playwright
 
-    lab = LabServer(cl.LabConfig(), port=0, out=tempfile.mkdtemp(), workers=1)
+    lab = LabServer(cl.LabConfig(), port=0, out=tempfile.mkdtemp(), workers=1, fps=args.fps)
     try:
         genome = cl.Genome.random(cl.LabConfig().body.segments, np.random.default_rng(3))
         pb = lab.lab.playback
@@ -82,16 +91,21 @@ def main() -> None:
             time.sleep(5)  # past the first frames' shader compiles
             # the driver's children: this browser only, not another one on the machine
             pids = [q for q in tree(os.getpid()) if q != os.getpid()]
-            rates, lab_rates = [], []
+            page.evaluate(COUNT_FRAMES)
+            rates, lab_rates, drawn = [], [], []
             for _ in range(args.windows):
                 before, mine, t0 = cpu_seconds(pids), time.process_time(), time.monotonic()
+                frames = page.evaluate("window.__frames")
                 time.sleep(args.seconds)
                 wall = time.monotonic() - t0
+                drawn.append((page.evaluate("window.__frames") - frames) / wall)
                 rates.append((cpu_seconds(pids) - before) / wall)
                 lab_rates.append((time.process_time() - mine) / wall)
-                print(f"chromium {rates[-1]:.2f} cores, lab process {lab_rates[-1]:.2f} "
-                      f"cores, {pb.playback.fps:g} fps cap", flush=True)
+                print(f"chromium {rates[-1]:.2f} cores, {drawn[-1]:.1f} page frames/s, lab "
+                      f"process {lab_rates[-1]:.2f} cores, {pb.playback.fps:g} fps cap",
+                      flush=True)
             print(f"median: chromium {statistics.median(rates):.2f} cores, "
+                  f"{statistics.median(drawn):.1f} page frames/s, "
                   f"lab {statistics.median(lab_rates):.2f} cores")
             browser.close()
     finally:

@@ -52,6 +52,15 @@ def test_before_any_frame_the_creature_waits_at_the_start_in_view(server):
     assert abs(centre[0] - CAMERA_LOOK_AT[0]) < 1.0
 
 
+def test_ground_changes_with_the_terrain(server):
+    rough = LabConfig().with_value("world.terrain", "rough")
+    scene = CreatureScene(server.scene, rough)
+    assert server.scene.get_handle_by_name("/world/unit-lines") is not None
+    scene.set_creatures(LabConfig(), 1)  # back to flat: the grid's lines, not these
+    assert server.scene.get_handle_by_name("/world/unit-lines") is None
+    assert isinstance(server.scene.get_handle_by_name("/world/ground"), viser.GridHandle)
+
+
 def test_a_grid_does_not_follow(server):
     config = LabConfig()
     scene = CreatureScene(server.scene, config)

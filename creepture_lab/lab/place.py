@@ -18,6 +18,7 @@ from .. import Terrain
 SKY_TOP = (112, 162, 220)
 HORIZON = (222, 230, 236)      # the fog's colour: the far ground fades into the sky
 GROUND = (204, 194, 168)
+GROUND_LIT = (150, 134, 100)   # the same sand under the lights (the grid's plane is unlit)
 CELL_LINE = (188, 177, 150)
 SECTION_LINE = (150, 137, 110)
 FOG_NEAR, FOG_FAR = 80.0, 420.0
@@ -51,6 +52,7 @@ def ground(scene: viser.SceneApi, terrain: Terrain, x_from: float, x_to: float,
     else the profile from ``x_from`` to ``x_to`` extruded wide, with a line across the lanes'
     ``band`` (y from, to) at every unit of x."""
     if terrain.flat:
+        scene.remove_by_name("/world/unit-lines")  # left by a terrain shown before
         scene.add_grid("/world/ground", infinite_grid=True, plane="xy", cell_size=1.0,
                        cell_color=CELL_LINE, cell_thickness=1.0, section_size=10.0,
                        section_color=SECTION_LINE, section_thickness=1.0,
@@ -66,13 +68,14 @@ def ground(scene: viser.SceneApi, terrain: Terrain, x_from: float, x_to: float,
     k = np.arange(n - 1)[:, None] * 2
     faces = np.concatenate([k + [0, 2, 1], k + [1, 2, 3]])
     scene.add_mesh_simple("/world/ground", vertices.astype(np.float32),
-                          faces.astype(np.uint32), color=GROUND, side="double",
+                          faces.astype(np.uint32), color=GROUND_LIT, side="double",
                           flat_shading=True, cast_shadow=False, receive_shadow=False)
     marks = np.arange(np.ceil(x_from), np.floor(x_to) + 1)
     h = terrain.height(marks) + 0.03
     points = np.stack([np.stack([marks, np.full_like(marks, band[0]), h], 1),
                        np.stack([marks, np.full_like(marks, band[1]), h], 1)], 1)
-    colours = np.where((marks % 10 == 0)[:, None, None], SECTION_LINE, CELL_LINE)
+    # darker than the grid's: drawn on lit ground, and thinner where they converge
+    colours = np.where((marks % 10 == 0)[:, None, None], (105, 93, 72), SECTION_LINE)
     scene.add_line_segments("/world/unit-lines", points.astype(np.float32),
                             np.broadcast_to(colours, points.shape).astype(np.uint8),
                             thickness=1.0, thickness_units="screen")

@@ -21,8 +21,6 @@ import time
 from pathlib import Path
 from typing import Any
 
-from PIL import Image
-
 import creepture_lab as cl
 from creepture_lab.lab.server import LabServer
 
@@ -76,7 +74,6 @@ def shoot(browser: Any, lab: LabServer, size: tuple[int, int], tabs: tuple[str, 
         page.mouse.move(5, 5)
         path = f"{stem}-{name.lower()}-{size[0]}.png"
         page.screenshot(path=path)
-        Image.open(path).quantize(256).save(path, optimize=True)  # a third of the bytes
         print(path, flush=True)
     page.close()
 

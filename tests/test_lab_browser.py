@@ -326,13 +326,14 @@ def in_view(camera, points: np.ndarray) -> np.ndarray:
 
 def known_cameras(lab, count: int):
     """The cameras of ``count`` pages, once each has reported the initial camera (a page's
-    very first report can come before it applied it)."""
-    look = lab.server.initial_camera.look_at
+    first reports can come before it applied all of it: three.js's default position)."""
+    initial = lab.server.initial_camera
 
     def cameras():
         out = [c.camera for c in lab.server.get_clients().values()]
-        ready = len(out) >= count and all(c.update_timestamp > 0 and np.allclose(
-            c.look_at, look, atol=1e-3) for c in out)
+        ready = len(out) >= count and all(
+            c.update_timestamp > 0 and np.allclose(c.look_at, initial.look_at, atol=1e-3)
+            and np.allclose(c.position, initial.position, atol=1e-3) for c in out)
         return out if ready else None
     return wait_until(cameras, 60, 0.2, f"{count} pages' cameras")
 

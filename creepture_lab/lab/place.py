@@ -35,10 +35,17 @@ def sky(height: int = 256) -> np.ndarray:
     return np.repeat(column[:, None, :], 2, axis=1).astype(np.uint8)
 
 
+def fog(scene: viser.SceneApi, distance: float | None = None) -> None:
+    """Fog for a camera this far from what it looks at (None: the lanes' camera), so what
+    it looks at stays clear and the far ground still fades."""
+    near, far = (FOG_NEAR, FOG_FAR) if distance is None else (distance, 5 * distance)
+    scene.configure_fog(near, far, color=HORIZON)
+
+
 def light(scene: viser.SceneApi) -> None:
     """Sky, fog and lights, set once for a scene."""
     scene.set_background_image(sky(), format="png")
-    scene.configure_fog(FOG_NEAR, FOG_FAR, color=HORIZON)
+    fog(scene)
     scene.configure_default_lights(enabled=True, cast_shadow=False)
     scene.add_light_hemisphere("/sky", sky_color=(200, 220, 255), ground_color=(120, 105, 80),
                                intensity=0.6)

@@ -29,7 +29,7 @@ from .. import (
     stop_pool,
     worker_pool,
 )
-from . import gait
+from . import gait, place
 from .common import (
     CURSOR_SCALE,
     PADDING,
@@ -255,13 +255,15 @@ class PlaybackPanel:
             return
         self._grid_view = rec.grid
         if rec.grid:
-            place = self.playback.scene.placement
-            width = float(place.dx.max()) + 50.0
-            depth = float(place.lane_y.max()) + 8.0
+            spots = self.playback.scene.placement
+            width = float(spots.dx.max()) + 50.0
+            depth = float(spots.lane_y.max()) + 8.0
             cx, cy, reach = width / 2 - 5.0, depth / 2, max(width, depth)
             look, where = (cx, cy, 0.0), (cx, cy - 0.75 * reach, 0.7 * reach)
+            place.fog(self.playback.scene.scene, float(np.hypot(0.75, 0.7) * reach))
         else:
             look, where = CAMERA_LOOK_AT, CAMERA_POSITION
+            place.fog(self.playback.scene.scene)
         if self._initial_camera is not None:
             self._initial_camera.position, self._initial_camera.look_at = where, look
         for client in list(self._server_clients().values()):

@@ -56,6 +56,15 @@ def evolve(lab: LabServer, generations: int) -> None:
     wait(lambda: lab.engine.status.state == "paused", 120, "pause")
 
 
+def small_png(path: str) -> None:
+    """256 colours, dithered (the sky's gradient bands otherwise): a third of the bytes."""
+    from PIL import Image
+
+    image = Image.open(path).convert("RGB")
+    palette = image.quantize(256, method=Image.Quantize.FASTOCTREE)
+    image.quantize(palette=palette, dither=Image.Dither.FLOYDSTEINBERG).save(path, optimize=True)
+
+
 def shoot(browser: Any, lab: LabServer, size: tuple[int, int], tabs: tuple[str, ...],
           stem: str) -> None:
     """One screenshot per tab: STEM-<tab>-<width>.png."""
@@ -74,6 +83,7 @@ def shoot(browser: Any, lab: LabServer, size: tuple[int, int], tabs: tuple[str, 
         page.mouse.move(5, 5)
         path = f"{stem}-{name.lower()}-{size[0]}.png"
         page.screenshot(path=path)
+        small_png(path)
         print(path, flush=True)
     page.close()
 

@@ -29,7 +29,7 @@ from .. import (
     stop_pool,
     worker_pool,
 )
-from . import gait
+from . import gait, place
 from .common import (
     CURSOR_SCALE,
     PADDING,
@@ -70,9 +70,10 @@ def footfall_series(j: int) -> up.Series:
 
 class PlaybackPanel:
     def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabEngine,
-                 notify: Notify, connections: Any, clients: Any, fps: float = FPS) -> None:
+                 notify: Notify, connections: Any, clients: Any, fps: float = FPS,
+                 initial_camera: Any = None) -> None:
         self.engine, self._notify, self._connections = engine, notify, connections
-        self._server_clients = clients
+        self._server_clients, self._initial_camera = clients, initial_camera
         self._chosen: list[tuple[Genome, LabConfig, str]] | None = None
         self._damage = ""  # body.damage applied to what playback shows
         # One daemon thread records (a pool's threads would hold the process's exit).
@@ -113,6 +114,8 @@ class PlaybackPanel:
                                   hint="Frames a second sent to each page: each is one more "
                                   "frame every open page renders, on the GA's cores")
         self.info = gui.add_markdown("")
+        self.gait_hint = gui.add_markdown("_The shown creature's gait is charted here once it "
+                                          "plays._")
         self.cpg_plot = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="Output")),
             title="CPG outputs (eq. 5) of the shown creature", height=200, padding=PADDING,
@@ -126,6 +129,10 @@ class PlaybackPanel:
             title="Joint angles (circle - beam)", height=200, padding=PADDING,
             axes=(axis("t (s)", size=36), axis("degrees", size=56)))
         self.network = gui.add_html("")
+        self._gait: tuple[Any, ...] = (self.cpg_plot, self.footfall_plot, self.angle_plot,
+                                        self.network)
+        for part in self._gait:  # until there is a gait to chart
+            part.visible = False
 
         checks = [(self.show_mode, lambda v: v in SHOW_MODES),
                   (self.show_generation, lambda v: whole_in(v, 1, 10**6)),
@@ -210,10 +217,10 @@ class PlaybackPanel:
         self.refresh()
 
     def show_population(self) -> None:
+        # Follow is left as the user set it: a grid never follows (the scene knows), and a
+        # flag turned off here stayed off when a newer request replaced the grid's.
         if self.show_mode.value != SHOW_MODES[3]:
             put(self.show_mode, SHOW_MODES[3])
-        put(self.follow, False)
-        self.playback.follow = False
         self.refresh()
 
     # --- recordings ----------------------------------------------------------------------
@@ -288,20 +295,23 @@ class PlaybackPanel:
                 log.exception("playback recording failed")
 
     def _place_cameras(self, rec: Recording) -> None:
-        """Over the grid for a population, back to the lanes' camera otherwise."""
+        """Over the grid for a population, back to the lanes' camera otherwise; for the
+        pages open now and those that open later (the initial camera)."""
         if rec.grid == self._grid_view:
             return
         self._grid_view = rec.grid
         if rec.grid:
-            place = self.playback.scene.placement
-            width = float(place.dx.max()) + 50.0
-            depth = float(place.lane_y.max()) + 8.0
+            spots = self.playback.scene.placement
+            width = float(spots.dx.max()) + 50.0
+            depth = float(spots.lane_y.max()) + 8.0
             cx, cy, reach = width / 2 - 5.0, depth / 2, max(width, depth)
             look, where = (cx, cy, 0.0), (cx, cy - 0.75 * reach, 0.7 * reach)
+            place.fog(self.playback.scene.scene, float(np.hypot(0.75, 0.7) * reach))
         else:
             look, where = CAMERA_LOOK_AT, CAMERA_POSITION
-            put(self.follow, True)
-            self.playback.follow = True
+            place.fog(self.playback.scene.scene)
+        if self._initial_camera is not None:
+            self._initial_camera.position, self._initial_camera.look_at = where, look
         for client in list(self._server_clients().values()):
             try:
                 client.camera.position = where  # then look_at: keeps the new position
@@ -366,6 +376,10 @@ class PlaybackPanel:
             for j in range(len(angles))), cursor_series())
         self.angle_plot.scales = {"x": scale(ax, pad=0.0), "y": scale(*angles),
                                   "c": CURSOR_SCALE}
+        if self.gait_hint.visible:
+            self.gait_hint.visible = False
+            for part in self._gait:
+                part.visible = True
 
     # --- engine events -------------------------------------------------------------------
     def on_event(self, event: str, payload: Any) -> None:

@@ -5,6 +5,7 @@ a fixed time (the same frame every time), then one PNG per tab and size; first, 
 run starts, the tabs that wait for it, at 1500 wide.
 
     python docs/measure/lab_tabs.py [--out tests/artifacts] [--prefix tab] [--generations 6]
+                                    [--algorithm ga|map-elites]
 
 writes OUT/PREFIX-<tab>-<width>.png (e.g. tab-runs-1280.png) for widths 1500 and 1280, and
 OUT/PREFIX-empty-<tab>-1500.png.
@@ -28,7 +29,7 @@ CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 SIZES = ((1500, 950), (1280, 720))
-TABS = ("Run", "Settings", "Playback", "Population", "Runs", "Files")
+TABS = ("Run", "Settings", "Playback", "Population", "Archive", "Runs", "Files")
 
 
 def wait(predicate, timeout: float, what: str):  # type: ignore[no-untyped-def]
@@ -40,12 +41,14 @@ def wait(predicate, timeout: float, what: str):  # type: ignore[no-untyped-def]
     raise TimeoutError(what)
 
 
-def lab_with_runs(root: Path) -> LabServer:
+def lab_with_runs(root: Path, algorithm: str = "ga") -> LabServer:
     subprocess.run([sys.executable, "-m", "creepture_lab", "evolve", "--segments", "2",
                     "--population", "16", "--elites", "4", "--generations", "3", "--seed", "4",
                     "--workers", "1", "--out", str(root / "by-evolve")], check=True,
                    capture_output=True)
-    config = cl.LabConfig().with_overrides({"ga.population": 40, "ga.elites": 12})
+    config = cl.LabConfig().with_overrides({"ga.population": 40, "ga.elites": 12,
+                                            "search.algorithm": algorithm,
+                                            "search.initial": 40, "search.batch": 40})
     return LabServer(config, port=0, out=root, workers=2, fps=10)
 
 
@@ -94,12 +97,14 @@ def main() -> None:
     parser.add_argument("--prefix", default="tab")
     parser.add_argument("--generations", type=int, default=6)
     parser.add_argument("--at", type=float, default=12.0, help="playback time shown (s)")
+    parser.add_argument("--algorithm", default="ga", choices=("ga", "map-elites"),
+                        help="the lab's search (map-elites: the Archive tab has a map)")
     args = parser.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     from playwright.sync_api import sync_playwright
 
-    lab = lab_with_runs(Path(tempfile.mkdtemp()))
+    lab = lab_with_runs(Path(tempfile.mkdtemp()), args.algorithm)
     try:
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)

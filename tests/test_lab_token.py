@@ -360,10 +360,10 @@ def test_loopback_without_a_token_is_as_before(open_lab, browser):
         wait_until(lambda: open_lab.engine.pending_config().ga.mutation_rate == 0.06, 30,
                    what="the setting from the lab's own page")
     # nor can its own open a public tunnel (viser would, on any client's request)
-    lines = open_lab.hostile_log.lines
+    said = open_lab.hostile_log.calls  # (counted: the log may be at its rate limit)
     with _barge_in(open_lab, "/", [_camera(), {"type": "ShareUrlRequest"}]) as (status, _):
         assert status == b"HTTP/1.1 101 Switching Protocols"
-        wait_until(lambda: open_lab.hostile_log.lines > lines, 30, what="the refusal")
+        wait_until(lambda: open_lab.hostile_log.calls > said, 30, what="the refusal")
     assert getattr(open_lab.server, "_share_tunnel", None) is None
     context = browser.new_context()
     try:

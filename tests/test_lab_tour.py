@@ -300,7 +300,7 @@ def test_the_archive_tab_maps_a_map_elites_run_and_a_click_plays_a_cell(page, la
     assert rec.fitness[0] == replay.fitness == rep.fitness[rep.row((i, j))]
     page.screenshot(path=ARTIFACTS / "tab-archive.png")
     # break the body and let the map find a gait that still works, trial by trial
-    box = page.locator('label:text-is("Damage")').first.locator(
+    box = page.locator('label:text-is("Damage to adapt to")').first.locator(
         "xpath=ancestor::div[contains(@class, 'mantine-Flex-root')][1]//input")
     box.fill("dead:1")
     page.get_by_role("button", name="Adapt to the damage").click()

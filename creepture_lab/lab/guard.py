@@ -33,10 +33,12 @@ class RateLimitedLog:
         self._dropped = 0
         self._lock = threading.Lock()
         self.lines = 0  # what was actually written (for tests)
+        self.calls = 0  # every line asked for, written or not
 
     def __call__(self, text: str) -> None:
         now = time.monotonic()
         with self._lock:
+            self.calls += 1
             self._times = [t for t in self._times if now - t < 60.0]
             if len(self._times) >= self.per_minute:
                 self._dropped += 1

@@ -133,8 +133,9 @@ class ArchivePanel:
                     lambda e: self._play(e.client))
         self.damage = gui.add_text(
             "Damage to adapt to", "", hint="Break the body, then Adapt: dead:J, "
-            "stuck:J[@DEG], lost:S, comma-separated, from 1. Adapt searches this map for a gait that still works "
-            "(map-guided trial and error, at most 20 trials), playing each trial.")
+            "stuck:J[@DEG], lost:S, comma-separated, from 1. Adapt searches this map for a "
+            "gait that still works (map-guided trial and error, at most 20 trials), playing "
+            "each trial.")
         guarded(self.damage, lambda v: isinstance(v, str) and len(v) <= 200, notify,
                 lambda e: None)  # used by Adapt, not at every keystroke
         gui.add_button("Adapt to the damage", icon=viser.Icon.BANDAGE).on_click(

@@ -55,9 +55,21 @@ class RateLimitedLog:
 REFUSED = ("ShareUrlRequest",)
 
 
+# Who to tell, by the port a connection came in on: viser's consumer is one function for
+# every server in the process (two labs, or a test module's several, each keep their own).
+_SAYERS: dict[int, Callable[[str], None]] = {}
+
+
+def _sayer(websocket: Any) -> Callable[[str], None]:
+    address = getattr(websocket, "local_address", None)
+    port = address[1] if isinstance(address, tuple) and len(address) > 1 else None
+    return _SAYERS.get(port, log.warning) if port is not None else log.warning
+
+
 def install(server: viser.ViserServer, say: Callable[[str], None]) -> bool:
     """Guard ``server``'s connections; False if this viser's internals are not the ones
     this was written for (then viser's own handling stays)."""
+    _SAYERS[server.get_port()] = say
     try:
         from viser.infra import _infra
     except ImportError:
@@ -79,13 +91,13 @@ def install(server: viser.ViserServer, say: Callable[[str], None]) -> bool:
                     if not reported:
                         reported = True
                         peer = getattr(websocket, "remote_address", None)
-                        say(f"dropped a connection from {peer} that sent a malformed "
-                            f"message ({type(exc).__name__})")
+                        _sayer(websocket)(f"dropped a connection from {peer} that sent a "
+                                          f"malformed message ({type(exc).__name__})")
                     await websocket.close(code=1008, reason="malformed message")
                     continue
                 if type(message).__name__ in REFUSED:
-                    say(f"refused a {type(message).__name__} from a client: the lab is "
-                        "never tunnelled to a public address")
+                    _sayer(websocket)(f"refused a {type(message).__name__} from a client: "
+                                      "the lab is never tunnelled to a public address")
                     continue
                 handle_message(message)
 

@@ -78,7 +78,7 @@ def detrended(rows: np.ndarray) -> np.ndarray:
     centred = rows - rows.mean(axis=-1, keepdims=True)
     denominator = float((t * t).sum())
     if not denominator:
-        return centred
+        return np.asarray(centred)
     return np.asarray(centred - ((centred * t).sum(axis=-1, keepdims=True) / denominator) * t)
 
 
@@ -100,8 +100,8 @@ def mean_height(heights: np.ndarray) -> float:
 
 def swing(angles: np.ndarray, limit_degrees: float) -> float:
     """The joints' mean standard deviation of angle / the limit: angles (ticks, joints)."""
-    spread = _rows(angles).std(axis=-1).tolist()
-    return sum(spread) / len(spread) / math.radians(limit_degrees)
+    spread: list[float] = _rows(angles).std(axis=-1).tolist()
+    return float(sum(spread) / len(spread) / math.radians(limit_degrees))
 
 
 def describe(contacts: np.ndarray, angles: np.ndarray, heights: np.ndarray, dt: float,

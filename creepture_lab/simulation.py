@@ -246,8 +246,12 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
             contacts[tick] = measures.contacts(state)
             angles[tick] = measures.joint_angles(state)
         if recorder is not None and tick <= fit_ticks:
-            recorder.record(tick, measures.contacts(state), measures.joint_angles(state),
-                            measures.beam_heights(state))
+            if keep:  # read once: the recording has them already
+                assert contacts is not None and angles is not None
+                recorder.record(tick, contacts[tick], angles[tick], measures.beam_heights(state))
+            else:
+                recorder.record(tick, measures.contacts(state), measures.joint_angles(state),
+                                measures.beam_heights(state))
         lap("reads")
         if tick in checks:
             reasons = measures.broken(state)

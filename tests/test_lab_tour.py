@@ -84,6 +84,24 @@ def choose(page, label, option, exact=True):
     page.get_by_role("option", name=option, exact=exact).click()
 
 
+def propose_for_reset(page, lab, folder, label, key, option):
+    """On the Settings tab, choose ``option`` for a setting that waits for a Reset; wait
+    until the engine holds it pending."""
+    tab(page, "Settings")
+    page.get_by_text(folder, exact=True).first.click()  # open the folder
+    choose(page, label, option)
+    wait_until(lambda: lab.engine.status.pending.get(key) == option, 30,
+               what=f"the pending {key}")
+
+
+def reset_and_start(page, lab):
+    """Reset (same seed) on the Run tab, wait for the new run directory, and Start it."""
+    before = run_dir(lab)
+    page.get_by_role("button", name="Reset (same seed)", exact=True).click()
+    wait_until(lambda: run_dir(lab) != before, 60, what="a new run")
+    page.get_by_role("button", name="Start", exact=True).click()
+
+
 def shown(lab, labels, timeout=120):
     """Wait until the playback shows a recording of these lanes; return it."""
     pb = lab.lab.playback
@@ -228,18 +246,11 @@ def test_both_engines_side_by_side(page, lab):
 
 
 def test_the_engine_dropdown_waits_for_a_reset_then_the_run_is_on_box2d(page, lab):
-    tab(page, "Settings")
-    page.get_by_text("Body", exact=True).first.click()  # open the folder
-    choose(page, "physics engine", "box2d")
-    wait_until(lambda: lab.engine.status.pending.get("body.engine") == "box2d", 30,
-               what="the pending engine")
-    before = run_dir(lab)
+    propose_for_reset(page, lab, "Body", "physics engine", "body.engine", "box2d")
     tab(page, "Run")
     page.get_by_text(re.compile(r"Pending until Reset: .*body\.engine = box2d")).first.wait_for(
         timeout=30_000)
-    page.get_by_role("button", name="Reset (same seed)", exact=True).click()
-    wait_until(lambda: run_dir(lab) != before, 60, what="a new run")
-    page.get_by_role("button", name="Start", exact=True).click()
+    reset_and_start(page, lab)
     wait_until(lambda: (run_dir(lab) / "best.yaml").exists(), 120, what="a box2d generation")
     saved = SavedGenome.from_yaml((run_dir(lab) / "best.yaml").read_text())
     assert saved.config.body.engine == "box2d"
@@ -272,16 +283,9 @@ def test_the_archive_tab_maps_a_map_elites_run_and_a_click_plays_a_cell(page, la
 
     tab(page, "Archive")
     page.get_by_text("No map: this run is a GA run").first.wait_for(timeout=30_000)
-    tab(page, "Settings")
-    page.get_by_text("Search", exact=True).first.click()  # open the folder
-    choose(page, "search", "map-elites")
-    wait_until(lambda: lab.engine.status.pending.get("search.algorithm") == "map-elites", 30,
-               what="the pending search")
-    before = run_dir(lab)
+    propose_for_reset(page, lab, "Search", "search", "search.algorithm", "map-elites")
     tab(page, "Run")
-    page.get_by_role("button", name="Reset (same seed)", exact=True).click()
-    wait_until(lambda: run_dir(lab) != before, 60, what="a new run")
-    page.get_by_role("button", name="Start", exact=True).click()
+    reset_and_start(page, lab)
     wait_until(lambda: len(read_history(run_dir(lab) / "history.csv")) >= 2, 180,
                what="two map-elites generations")
     page.get_by_role("button", name="Pause", exact=True).click()

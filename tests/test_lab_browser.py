@@ -448,7 +448,7 @@ def test_exported_html_plays_from_disk(page, lab, browser, tmp_path):
     offline.goto(path.as_uri())
     canvas = offline.locator("div[data-camera-controls-version] canvas")
     canvas.wait_for(timeout=30_000)
-    wait_until(lambda: beam_pixels(canvas_png(page)) > 50, 45, 0.5,
+    wait_until(lambda: beam_pixels(canvas_png(offline)) > 50, 45, 0.5,
                "the creature in the exported page")
     dismiss_webgl_notice(offline, timeout=2_000)
     offline.screenshot(path=ARTIFACTS / "export-from-file.png")

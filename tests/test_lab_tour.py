@@ -245,16 +245,19 @@ def test_both_engines_side_by_side(page, lab):
     page.screenshot(path=ARTIFACTS / "tour-engines.png")
 
 
-def test_the_engine_dropdown_waits_for_a_reset_then_the_run_is_on_box2d(page, lab):
+def test_the_engine_dropdown_waits_for_a_reset_then_the_run_is_on_box2d(page, lab, tmp_path):
     propose_for_reset(page, lab, "Body", "physics engine", "body.engine", "box2d")
     tab(page, "Run")
     page.get_by_text(re.compile(r"Pending until Reset: .*body\.engine = box2d")).first.wait_for(
         timeout=30_000)
     reset_and_start(page, lab)
     wait_until(lambda: (run_dir(lab) / "best.yaml").exists(), 120, what="a box2d generation")
-    saved = SavedGenome.from_yaml((run_dir(lab) / "best.yaml").read_text())
+    # the run goes on and rewrites best.yaml: replay the very text read here
+    text = (run_dir(lab) / "best.yaml").read_text()
+    saved = SavedGenome.from_yaml(text)
     assert saved.config.body.engine == "box2d"
-    replay = json.loads(run_cli("replay", run_dir(lab) / "best.yaml", "--json").stdout)
+    (tmp_path / "best.yaml").write_text(text)
+    replay = json.loads(run_cli("replay", tmp_path / "best.yaml", "--json").stdout)
     assert replay["fitness"] == saved.result["fitness"]
 
 

@@ -23,6 +23,7 @@ from .files_panel import FilesPanel
 from .playback import FPS
 from .playback_panel import PlaybackPanel
 from .population_panel import PopulationPanel
+from .relay import EventRelay
 from .run_panel import RunPanel
 from .runs_panel import RunsPanel
 from .scene import CAMERA_LOOK_AT, CAMERA_POSITION, CreatureScene
@@ -68,7 +69,8 @@ class Lab:
         self._notify = notify
         self.panels = (self.run, self.settings, self.playback, self.population, self.archive,
                        self.runs, self.files)
-        engine.subscribe(self._on_event)
+        self._relay = EventRelay(self._on_event)  # the GA never waits for the page
+        engine.subscribe(self._relay)
 
     def _on_event(self, event: str, payload: Any) -> None:
         for panel in self.panels:
@@ -87,5 +89,6 @@ class Lab:
         return len(states) if isinstance(states, dict) else len(self.server.get_clients())
 
     def close(self) -> None:
+        self._relay.close()
         self.runs.close()
         self.playback.close()

@@ -18,6 +18,25 @@ def run_cli(*args: str, timeout: float = 300, input: str | None = None) -> subpr
                           capture_output=True, text=True, timeout=timeout, input=input, cwd=ROOT)
 
 
+def main_cli(*args: str) -> subprocess.CompletedProcess[str]:
+    """The CLI's ``main`` in this process, as ``run_cli`` reports it: for the many bad-input
+    checks, which need no process of their own (a Python and its imports cost more than the
+    check). What a user sees from a real process is checked by run_cli's tests."""
+    import contextlib
+    import io
+
+    from creepture_lab.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main([str(a) for a in args])
+        except SystemExit as exit:  # argparse's own errors
+            code = exit.code if isinstance(exit.code, int) else 2
+    return subprocess.CompletedProcess(["creepture-lab", *map(str, args)], code,
+                                       out.getvalue(), err.getvalue())
+
+
 def assert_clean_error(proc: subprocess.CompletedProcess[str], *fragments: str) -> None:
     """Exit 2, one line on stderr starting 'error:', no traceback, mentioning each fragment."""
     assert proc.returncode == 2, (proc.returncode, proc.stdout, proc.stderr)

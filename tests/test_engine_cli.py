@@ -9,7 +9,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import assert_clean_error, run_cli
+from conftest import assert_clean_error, main_cli, run_cli
 
 from creepture_lab.config import LabConfig
 from creepture_lab.genome import Genome, SavedGenome
@@ -158,7 +158,7 @@ def test_bad_config_file_is_one_line_exit_2(tmp_path, name):
     text, fragment = BAD_CONFIGS[name]
     path = tmp_path / "bad.yaml"
     path.write_text(text)
-    proc = run_cli("evolve", "--config", path, "--out", tmp_path / "run")
+    proc = main_cli("evolve", "--config", path, "--out", tmp_path / "run")
     assert_clean_error(proc, fragment)
     assert not (tmp_path / "run").exists()
 
@@ -166,9 +166,9 @@ def test_bad_config_file_is_one_line_exit_2(tmp_path, name):
 def test_binary_config_and_missing_files(tmp_path):
     path = tmp_path / "bin.yaml"
     path.write_bytes(bytes(range(256)))
-    assert_clean_error(run_cli("evolve", "--config", path, "--out", tmp_path / "r"), "UTF-8")
-    assert_clean_error(run_cli("evolve", "--config", tmp_path / "nope.yaml", "--out",
-                               tmp_path / "r"), "cannot read config")
+    assert_clean_error(main_cli("evolve", "--config", path, "--out", tmp_path / "r"), "UTF-8")
+    assert_clean_error(main_cli("evolve", "--config", tmp_path / "nope.yaml", "--out",
+                                tmp_path / "r"), "cannot read config")
     assert_clean_error(run_cli("replay", tmp_path / "nope.yaml"), "cannot read genome file")
 
 
@@ -184,7 +184,7 @@ def test_binary_config_and_missing_files(tmp_path):
     (["frobnicate"], "invalid choice"),
 ])
 def test_bad_flags_are_one_line_exit_2(args, fragment):
-    assert_clean_error(run_cli(*args), fragment)
+    assert_clean_error(main_cli(*args), fragment)
 
 
 def test_bad_genome_files_are_one_line_exit_2(evolved, tmp_path):
@@ -201,4 +201,4 @@ def test_bad_genome_files_are_one_line_exit_2(evolved, tmp_path):
     for name, (text, fragment) in cases.items():
         path = tmp_path / f"{name.replace(' ', '_')}.yaml"
         path.write_text(text)
-        assert_clean_error(run_cli("replay", path), fragment)
+        assert_clean_error(main_cli("replay", path), fragment)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-from conftest import run_cli
+from conftest import main_cli
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -65,7 +65,9 @@ def test_arbitrary_bytes_load_or_fail_clearly(data):
 def test_the_cli_never_shows_a_traceback(tmp_path_factory, text):
     path = tmp_path_factory.mktemp("h") / "g.yaml"
     path.write_text(text, encoding="utf-8", errors="surrogatepass")
-    proc = run_cli("replay", path, "--seconds", "1", "--json", timeout=120)
+    # in this process: an exception main() does not turn into a one-line error escapes and
+    # fails the test, as a traceback would fail a user (test_engine_cli runs real processes)
+    proc = main_cli("replay", path, "--seconds", "1", "--json")
     assert proc.returncode in (0, 2), proc.stderr
     assert "Traceback" not in proc.stderr
     if proc.returncode == 2:

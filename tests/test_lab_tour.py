@@ -10,7 +10,7 @@ import re
 
 import numpy as np
 import pytest
-from conftest import free_port, run_cli, wait_until
+from conftest import free_port, main_cli, run_cli, wait_until
 from test_lab_browser import (
     ARGS,
     ARTIFACTS,
@@ -47,8 +47,8 @@ def lab(tmp_path_factory):
 
     out = tmp_path_factory.mktemp("tour")
     # another run under the same --out, written by evolve: the Runs tab lists it
-    proc = run_cli("evolve", "--segments", 2, "--population", 16, "--elites", 4,
-                   "--generations", 4, "--seed", 4, "--workers", 1, "--out", out / "by-evolve")
+    proc = main_cli("evolve", "--segments", 2, "--population", 16, "--elites", 4,
+                    "--generations", 4, "--seed", 4, "--workers", 1, "--out", out / "by-evolve")
     assert proc.returncode == 0, proc.stderr
     server = LabServer(CONFIG, host="127.0.0.1", port=free_port(), out=out, workers=2,
                        fps=TEST_FPS)

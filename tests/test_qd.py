@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import ROOT, run_cli, wait_until
+from conftest import ROOT, main_cli, run_cli, wait_until
 from test_faults import checkpoints_seen, fitness_columns, kill_all, start
 from test_stops import rows, stop_and_check
 from test_stops import start as start_in_session
@@ -158,9 +158,9 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
     config = tmp_path / "short.yaml"
     config.write_text("fitness: {seconds: 5.0}\n")
     args = ["evolve", *QD_RUN, "--config", config]
-    reference = tmp_path / "reference"
-    proc = start([*args, "--out", reference])
-    assert proc.wait(timeout=300) == 0, proc.stderr.read()
+    reference = tmp_path / "reference"  # uninterrupted: in this process, the same main()
+    done = main_cli(*args, "--out", reference)
+    assert done.returncode == 0, done.stderr
     out = tmp_path / "killed"
     proc = start([*args, "--out", out])
     checkpoints_seen(out, 3)

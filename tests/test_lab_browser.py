@@ -25,6 +25,9 @@ ARTIFACTS = ROOT / "tests" / "artifacts"
 # Playback frames a second in the test labs: every frame is one the software-rendered page
 # draws on the two cores the GA and the other tests share (the lab's default is 30).
 TEST_FPS = 10
+# The page's size: every frame a software renderer draws costs in proportion to its pixels,
+# and an open page draws one a second even when nothing moves (viser's heartbeat).
+VIEWPORT = {"width": 1200, "height": 760}
 
 pytestmark = pytest.mark.browser
 
@@ -82,7 +85,7 @@ def browser(tmp_path_factory):
     with playwright_api.sync_playwright() as p:
         ctx = p.chromium.launch_persistent_context(
             str(tmp_path_factory.mktemp("chromium-profile")), executable_path=CHROMIUM,
-            headless=True, args=ARGS, viewport={"width": 1400, "height": 900},
+            headless=True, args=ARGS, viewport=VIEWPORT,
             accept_downloads=True)
         yield ctx
         ctx.close()

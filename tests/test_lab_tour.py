@@ -16,6 +16,7 @@ from test_lab_browser import (
     ARTIFACTS,
     CHROMIUM,
     TEST_FPS,
+    VIEWPORT,
     beam_pixels,
     canvas_png,
     chart_png,
@@ -62,7 +63,7 @@ def page(lab, tmp_path_factory):
     with playwright_api.sync_playwright() as p:
         ctx = p.chromium.launch_persistent_context(
             str(tmp_path_factory.mktemp("profile")), executable_path=CHROMIUM, headless=True,
-            args=ARGS, viewport={"width": 1500, "height": 950})
+            args=ARGS, viewport=VIEWPORT)
         page = ctx.new_page()
         page.goto(lab.url)
         page.get_by_text(re.compile(r"generation\s+0\s*/\s*2000")).wait_for(timeout=60_000)

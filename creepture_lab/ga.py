@@ -141,6 +141,32 @@ def mutate_genes(genes: np.ndarray, nw: int, ga: GAConfig, rng: np.random.Genera
     return w, s, mutate
 
 
+def crossover_mask(rows: int, genes: int, ga: GAConfig, rng: np.random.Generator
+                   ) -> np.ndarray:
+    """The ``uniform`` or ``npoint`` crossover's mask, (rows, genes): True where a child
+    takes its partner's gene (every row crossed)."""
+    if ga.crossover == "uniform":
+        return rng.random((rows, genes)) < 0.5
+    points = min(ga.points, genes - 1)
+    # Cut points: distinct positions in 1..genes-1; the child switches parent at each.
+    cuts = np.sort(rng.random((rows, genes - 1)).argsort(axis=1)[:, :points] + 1, axis=1)
+    position = np.arange(genes)
+    switches = (position[None, None, :] >= cuts[:, :, None]).sum(axis=1)
+    return np.asarray(switches % 2 == 1)
+
+
+def partner_mask(rows: int, genes: int, ga: GAConfig, rng: np.random.Generator
+                 ) -> np.ndarray:
+    """The GA's crossover (``ga.crossover``, ``crossover_rate``, ``points``) as a mask over
+    flat genomes, (rows, genes): True where a child takes its partner's gene rather than
+    its own parent's. ``original``: each gene with the original's coin; ``npoint`` and
+    ``uniform``: a row is crossed with probability ``crossover_rate``, else all False."""
+    if ga.crossover == "original":
+        return rng.random((rows, genes)) < original_copy_probability(ga.crossover_rate)
+    crossed = rng.random(rows) < ga.crossover_rate
+    return crossover_mask(rows, genes, ga, rng) & crossed[:, None]
+
+
 class GeneticAlgorithm:
     """Elitist GA over CPG genomes; see the module docstring."""
 
@@ -323,12 +349,7 @@ class GeneticAlgorithm:
         partners = rng.integers(0, min(elites, old), size=children)
         elite_genes = np.concatenate([self.weights[partners].reshape(children, nw),
                                       self.states[partners].reshape(children, 4 * num)], 1)
-        if ga.crossover == "original":
-            from_elite = rng.random((children, base.shape[1])) < original_copy_probability(
-                ga.crossover_rate)
-        else:
-            crossed = rng.random(children) < ga.crossover_rate
-            from_elite = self._crossover_mask(children, base.shape[1]) & crossed[:, None]
+        from_elite = partner_mask(children, base.shape[1], ga, rng)
         genes = np.where(from_elite, elite_genes, base)
 
         w, s, mutate = mutate_genes(genes, nw, ga, rng)
@@ -353,13 +374,5 @@ class GeneticAlgorithm:
         self.lineage = lineage
 
     def _crossover_mask(self, rows: int, genes: int) -> np.ndarray:
-        """True where a child takes the elite's gene."""
-        ga, rng = self.config.ga, self.rng
-        if ga.crossover == "uniform":
-            return rng.random((rows, genes)) < 0.5
-        points = min(ga.points, genes - 1)
-        # Cut points: distinct positions in 1..genes-1; the child switches parent at each.
-        cuts = np.sort(rng.random((rows, genes - 1)).argsort(axis=1)[:, :points] + 1, axis=1)
-        position = np.arange(genes)
-        switches = (position[None, None, :] >= cuts[:, :, None]).sum(axis=1)
-        return np.asarray(switches % 2 == 1)
+        """True where a child takes the elite's gene (``crossover_mask``)."""
+        return crossover_mask(rows, genes, self.config.ga, self.rng)

@@ -102,13 +102,15 @@ def config_from(name_or_path: str | None, overrides: dict[str, Any] | None = Non
     return config
 
 
-_QD_FLAGS = ("descriptors", "cells", "batch", "initial")  # evolve's map-elites settings
+# evolve's map-elites settings
+_QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament")
 
 
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
-                           "search.initial": args.initial}
+                           "search.initial": args.initial, "search.emitter": args.emitter,
+                           "search.tournament": args.tournament}
     if args.descriptors is not None:
         names = args.descriptors.split(",")
         if len(names) != 2:
@@ -183,7 +185,8 @@ def _describe_search(config: LabConfig) -> str:
     if s.algorithm == "map-elites":
         return (f"{config.body.segments} segments by map-elites over {s.descriptor_x} x "
                 f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
-                f"genomes then {s.batch} a generation")
+                f"genomes then {s.batch} a generation ({s.emitter}, tournament "
+                f"{s.tournament})")
     return f"{config.body.segments} segments, population {config.ga.population}"
 
 
@@ -410,6 +413,11 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--batch", type=int, help="map-elites: genomes a generation after the first")
     e.add_argument("--initial", type=int, help="map-elites: random genomes in the first "
                    "generation")
+    e.add_argument("--emitter", metavar="KIND", help="map-elites: how a child is made, "
+                   "mutation (a mutant of one elite) or crossover (two elites crossed, then "
+                   "mutated)")
+    e.add_argument("--tournament", type=int, metavar="K", help="map-elites: each parent is "
+                   "the fittest of K elites drawn uniformly (1: uniform choice)")
     e.add_argument("--out", help="run directory to write")
     e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
     e.set_defaults(func=_evolve)

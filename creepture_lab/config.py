@@ -29,6 +29,13 @@ DRIVES = ("speed", "servo")  # how Output_i drives a joint's motor (simulation.p
 MAX_POPULATION = 10_000
 DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # descriptors.py's
 MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
+EMITTERS = ("mutation", "crossover")  # how map-elites makes a child (mapelites.py)
+# A config file's search section written before the emitter keys existed (every run
+# directory's config.yaml, checkpoint, archive.npz and genome file list each key of the
+# section) holds all of these and none of LEGACY_EMITTER's keys: it meant these values.
+SEARCH_KEYS_BEFORE_EMITTER = ("algorithm", "descriptor_x", "descriptor_y", "cells_x", "cells_y",
+                              "batch", "initial", "qd_offset")
+LEGACY_EMITTER = {"emitter": "mutation", "tournament": 1}
 
 
 def _num(default: float, lo: float, hi: float, doc: str, *, lo_open: bool = False,
@@ -218,8 +225,14 @@ class SearchConfig:
                                 reset=True)
     cells_x: int = _num(10, 1, 1000, "map-elites: cells along the first axis", reset=True)
     cells_y: int = _num(10, 1, 1000, "map-elites: cells along the second axis", reset=True)
-    batch: int = _num(100, 1, MAX_POPULATION, "map-elites: mutants of uniformly chosen "
-                      "elites evaluated per generation, after the first")
+    batch: int = _num(100, 1, MAX_POPULATION, "map-elites: children of elites evaluated "
+                      "per generation, after the first")
+    emitter: str = _choice("mutation", EMITTERS,
+                           "map-elites: how a child is made: mutation (a mutant of one "
+                           "elite) or crossover (two elites crossed by the GA's ga.crossover, "
+                           "then mutated)")
+    tournament: int = _num(1, 1, MAX_CELLS, "map-elites: each parent is the fittest of this "
+                           "many elites drawn uniformly (1: uniform choice)")
     initial: int = _num(100, 1, MAX_POPULATION, "map-elites: random genomes evaluated in "
                         "the first generation")
     qd_offset: float = _num(-100.0, -1e6, 1e6, "map-elites: the QD score is the sum over "
@@ -365,8 +378,10 @@ class LabConfig:
 
     @classmethod
     def from_dict(cls, data: Any) -> LabConfig:
-        """Validate and build from nested mappings; missing keys keep their defaults, and
-        anything wrong raises a one-line ConfigError naming the key and its range."""
+        """Validate and build from nested mappings; missing keys keep their defaults (but a
+        search section written in full before ``search.emitter`` existed keeps the emitter
+        it ran with, ``LEGACY_EMITTER``), and anything wrong raises a one-line ConfigError
+        naming the key and its range."""
         if data is None:
             data = {}
         if not isinstance(data, dict):
@@ -375,6 +390,10 @@ class LabConfig:
         for name in data:
             if name not in _SECTIONS:
                 raise ConfigError(f"unknown section {name!r} (known: {', '.join(_SECTIONS)})")
+        search = data.get("search")
+        if isinstance(search, dict) and all(k in search for k in SEARCH_KEYS_BEFORE_EMITTER) \
+                and not any(k in search for k in LEGACY_EMITTER):
+            data = {**data, "search": {**search, **LEGACY_EMITTER}}  # an old run's config
         return cls(**{name: _build_section(name, sec, data[name])
                       for name, sec in _SECTIONS.items() if name in data})
 

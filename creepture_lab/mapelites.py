@@ -3,9 +3,13 @@
 A grid over two behaviour descriptors (``search.descriptor_x``, ``descriptor_y``, each in
 [0, 1]; ``descriptors.py``) keeps in each cell the fittest genome whose gait fell there.
 The first generation evaluates ``search.initial`` random genomes; every later one
-``search.batch`` mutants of elites chosen uniformly from the archive, mutated by the GA's
-own operator (``ga.mutate_genes``: weights redrawn from {-1, 0, 1}, states moved and
-clipped, each gene with probability ``ga.mutation_rate``).
+``search.batch`` children of elites. Each parent is the fittest of ``search.tournament``
+elites drawn uniformly from the archive (1: an elite chosen uniformly). With
+``search.emitter: crossover`` a child is two such parents crossed by the GA's own operator
+(``ga.partner_mask``: ``ga.crossover``, ``crossover_rate``, ``points``; the first parent's
+genes where the mask is False, the second's where True), with ``mutation`` a copy of one;
+then it is mutated by the GA's own operator (``ga.mutate_genes``: weights redrawn from
+{-1, 0, 1}, states moved and clipped, each gene with probability ``ga.mutation_rate``).
 
 pyribs (the ``[qd]`` extra) holds the archive: a ``GridArchive``, whose insertion rule is
 MAP-Elites' (a cell takes a genome that beats its elite; of several in one batch, the
@@ -36,7 +40,7 @@ from ribs.emitters import EmitterBase
 from .config import LabConfig
 from .descriptors import NAMES
 from .errors import ConfigError
-from .ga import Best, Lineage, mutate_genes, random_states, random_weights
+from .ga import Best, Lineage, mutate_genes, partner_mask, random_states, random_weights
 from .genome import Genome
 from .repertoire import ARCHIVE_FILE, Elites, archive_bytes, qd_score
 from .simulation import Evaluation
@@ -46,7 +50,8 @@ _STATE_PREFIX = "archive_"  # checkpoint keys of the archive's arrays
 
 class GenomeEmitter(EmitterBase):
     """Genomes as flat rows (num x num weights, then num x 4 initial states): random ones
-    while the archive is empty, then mutants of uniformly chosen elites."""
+    while the archive is empty, then children of elites (``search.emitter``, chosen by
+    ``search.tournament``; the module docstring)."""
 
     def __init__(self, archive: GridArchive, config: LabConfig,
                  rng: np.random.Generator) -> None:
@@ -60,11 +65,27 @@ class GenomeEmitter(EmitterBase):
     def ask(self) -> np.ndarray:
         if self.archive.empty:
             return self._random(self.config.search.initial)
-        parents = self.archive.data("solution")[np.argsort(self.archive.data("index"))]
-        picked = parents[self.rng.integers(0, len(parents), size=self.config.search.batch)]
+        order = np.argsort(self.archive.data("index"))
+        parents = self.archive.data("solution")[order]
+        fitness = self.archive.data("objective")[order]
+        search, batch = self.config.search, self.config.search.batch
+        picked = parents[self._choose(fitness, batch)]
+        if search.emitter == "crossover":
+            partners = parents[self._choose(fitness, batch)]
+            picked = np.where(partner_mask(batch, picked.shape[1], self.config.ga, self.rng),
+                              partners, picked)
         nw = self.config.num ** 2
         weights, states, _ = mutate_genes(picked, nw, self.config.ga, self.rng)
         return np.concatenate([weights, states], axis=1)
+
+    def _choose(self, fitness: np.ndarray, count: int) -> np.ndarray:
+        """``count`` parents (rows of the elites in cell-index order): each the fittest of
+        ``search.tournament`` drawn uniformly with replacement (the first drawn on a tie)."""
+        k = self.config.search.tournament
+        if k == 1:  # the draw of the emitter before tournaments existed
+            return self.rng.integers(0, len(fitness), size=count)
+        drawn = self.rng.integers(0, len(fitness), size=(count, k))
+        return drawn[np.arange(count), np.argmax(fitness[drawn], axis=1)]
 
     def _random(self, count: int) -> np.ndarray:
         num = self.config.num

@@ -4,6 +4,8 @@ Repertoire, replay of a cell, and one-line errors for bad settings."""
 
 from __future__ import annotations
 
+import copy
+import io
 import json
 import math
 import signal
@@ -19,6 +21,7 @@ from test_stops import start as start_in_session
 
 import creepture_lab as cl
 from creepture_lab.cli import main
+from creepture_lab.config import LEGACY_EMITTER
 from creepture_lab.descriptors import (
     FREQUENCY_MAX,
     NAMES,
@@ -26,6 +29,9 @@ from creepture_lab.descriptors import (
     dominant_frequency,
     duty_factor,
 )
+from creepture_lab.ga import mutate_genes
+from creepture_lab.simulation import Evaluation
+from creepture_lab.yamlio import dump_yaml
 
 pytest.importorskip("ribs")
 
@@ -248,6 +254,125 @@ def test_a_map_elites_run_keeps_its_grid_and_has_no_favourites(tmp_path):
             run.favour([0])
 
 
+# --- the emitter ----------------------------------------------------------------------------
+
+def filled_map(**overrides: object):
+    """A MapElites whose archive holds elites of made-up fitness and descriptors."""
+    from creepture_lab.mapelites import MapElites
+
+    search = MapElites(small(**{"search.initial": 60, "search.batch": 200, **overrides}))
+    asked = search.ask()
+    rng = np.random.default_rng(5)
+    extras = [Evaluation(float(f), 1.0, 1.0, descriptors=dict(zip(NAMES, rng.random(5))))
+              for f in rng.normal(size=len(asked))]
+    search.tell([e.fitness for e in extras], extras)
+    assert len(search.fitness) >= 15
+    return search
+
+
+def flat(weights: np.ndarray, states: np.ndarray) -> np.ndarray:
+    return np.concatenate([weights.reshape(len(weights), -1).astype(np.float64),
+                           states.reshape(len(states), -1)], axis=1)
+
+
+def asked_rows(search) -> np.ndarray:
+    asked = search.ask()
+    return flat(np.array([g.weights for g in asked]), np.array([g.initial_state for g in asked]))
+
+
+def elite_rows(search) -> tuple[np.ndarray, np.ndarray]:
+    """The elites as flat rows in cell-index order (the emitter's), and their fitness."""
+    elites = search._elites()
+    return flat(elites.weights, elites.states), elites.fitness
+
+
+@pytest.mark.parametrize("kind", ("npoint", "original"))
+def test_a_crossover_child_takes_each_gene_from_one_of_its_two_parents(kind):
+    search = filled_map(**{"search.emitter": "crossover", "ga.mutation_rate": 0.0,
+                           "ga.crossover": kind})
+    parents, _ = elite_rows(search)
+    children = asked_rows(search)
+    crossed = 0
+    for child in children:
+        same = child[None, :] == parents            # (elites, genes)
+        # the states are continuous: each equals the state of one elite only
+        pair = [(a, b) for a in range(len(parents)) for b in range(a, len(parents))
+                if (same[a] | same[b]).all()]
+        assert pair, "a child with a gene from neither of two elites"
+        crossed += not same.all(axis=1).any()      # a copy of no single elite
+    assert crossed > len(children) / 3
+
+
+def test_a_tournament_favours_the_fittest_elites():
+    def parents_of(**overrides: object) -> np.ndarray:
+        search = filled_map(**{"ga.mutation_rate": 0.0, **overrides})
+        parents, fitness = elite_rows(search)
+        children = asked_rows(search)
+        rows = [int(np.flatnonzero((parents == c).all(axis=1))[0]) for c in children]
+        return fitness[rows] - fitness.max()
+
+    uniform, two, eight = (parents_of(**{"search.tournament": k}) for k in (1, 2, 8))
+    assert uniform.mean() < two.mean() < eight.mean()
+    assert len(set(uniform.tolist())) > len(set(eight.tolist()))
+    assert (parents_of(**{"search.tournament": 10_000}) == 0).all()  # always the best
+
+
+def test_the_mutation_emitter_draws_what_it_drew_before_tournaments_existed():
+    search = filled_map(**{"search.emitter": "mutation", "search.tournament": 1,
+                           "ga.mutation_rate": 0.2})
+    parents, _ = elite_rows(search)
+    rng = copy.deepcopy(search.rng)
+    picked = parents[rng.integers(0, len(parents), size=200)]  # the first emitter, by hand
+    weights, states, _ = mutate_genes(picked, search.config.num ** 2, search.config.ga, rng)
+    assert np.array_equal(asked_rows(search), np.concatenate([weights, states], axis=1))
+
+
+def without_emitter_keys(text: str) -> str:
+    """A config file as written before search.emitter and search.tournament existed."""
+    data = cl.LabConfig.from_yaml(text).to_dict()
+    for key in LEGACY_EMITTER:
+        del data["search"][key]
+    return dump_yaml(data)
+
+
+def test_a_config_written_before_the_emitter_keys_keeps_the_emitter_it_ran_with():
+    new = small(**{"search.emitter": "crossover", "search.tournament": 4})
+    old = cl.LabConfig.from_yaml(without_emitter_keys(new.to_yaml()))
+    assert (old.search.emitter, old.search.tournament) == ("mutation", 1)
+    assert old == new.with_overrides({"search.emitter": "mutation", "search.tournament": 1})
+    # a config file that sets some search keys takes the defaults for the others
+    partial = cl.LabConfig.from_yaml("search: {algorithm: map-elites, batch: 70}")
+    default = cl.LabConfig().search
+    assert (partial.search.emitter, partial.search.tournament) == \
+        (default.emitter, default.tournament)
+
+
+def test_a_run_from_before_the_emitter_keys_resumes_bit_for_bit(tmp_path):
+    config = small(**{"search.emitter": "mutation", "search.tournament": 1,
+                      "ga.generations": 5})
+    reference = evolve(config, tmp_path / "reference")
+    out = tmp_path / "old"
+    with cl.Evolution(config, cl.LocalEvaluator(), out) as run:
+        run.step()
+        run.step()
+    # make it a run directory of before: its config.yaml and its checkpoint's configs
+    (out / "config.yaml").write_text(without_emitter_keys((out / "config.yaml").read_text()))
+    with np.load(out / "checkpoint.npz") as data:
+        arrays = {k: data[k] for k in data.files}
+    meta = json.loads(str(arrays["meta"]))
+    meta["config"] = without_emitter_keys(meta["config"])
+    meta["best_config"] = without_emitter_keys(meta["best_config"])
+    arrays["meta"] = np.array(json.dumps(meta))
+    buf = io.BytesIO()
+    np.savez(buf, **arrays)
+    (out / "checkpoint.npz").write_bytes(buf.getvalue())
+    with cl.Evolution.resume(out, cl.LocalEvaluator()) as run:
+        run.run()
+    assert fitness_columns(out) == fitness_columns(reference)
+    for name in ("archive.npz", "best.yaml"):
+        assert (out / name).read_bytes() == (reference / name).read_bytes(), name
+
+
 # --- bad settings ---------------------------------------------------------------------------
 
 def one_line_error(capsys, *args: object) -> str:
@@ -270,6 +395,9 @@ def one_line_error(capsys, *args: object) -> str:
     (["--cells", "3x3"], "--cells must be N"),
     (["--batch", "0"], "search.batch must be in"),
     (["--initial", "100000"], "search.initial must be in"),
+    (["--emitter", "isoline"], "search.emitter must be one of mutation, crossover"),
+    (["--tournament", "0"], "search.tournament must be in [1, 10000]"),
+    (["--tournament", "2.5"], "invalid int value"),
 ])
 def test_bad_map_elites_settings_are_one_line_errors(capsys, tmp_path, args, fragment):
     line = one_line_error(capsys, "evolve", "--algorithm", "map-elites", *args, "--out",
@@ -278,8 +406,9 @@ def test_bad_map_elites_settings_are_one_line_errors(capsys, tmp_path, args, fra
 
 
 def test_other_bad_settings_are_one_line_errors(capsys, tmp_path, run_dir):
-    assert "map-elites settings; add --algorithm map-elites" in \
-        one_line_error(capsys, "evolve", "--batch", "5", "--out", tmp_path / "x")
+    for flag, value in (("--batch", "5"), ("--emitter", "crossover"), ("--tournament", "2")):
+        assert "map-elites settings; add --algorithm map-elites" in \
+            one_line_error(capsys, "evolve", flag, value, "--out", tmp_path / "x")
     config = tmp_path / "random.yaml"
     config.write_text("search: {algorithm: map-elites}\nworld: {terrain_draw: random}\n")
     assert "needs fitness.window and world.terrain_draw fixed" in \

@@ -11,8 +11,13 @@ alike. So the search models f with a Gaussian process whose prior mean is the ma
 over the trials so far (X, y), with a Matern 5/2 kernel of length scale rho on descriptors
 scaled to [0, 1]; it tries next the untried cell that maximises mu + kappa sigma (an upper
 confidence bound), and stops once a trial reaches alpha times the best prediction left
-(alpha = 0.9, kappa = 0.05, rho = 0.4, s^2 = 0.001, as the paper; fitness is divided by the
+(the paper: alpha = 0.9, kappa = 0.05, rho = 0.4, s^2 = 0.001; fitness is divided by the
 map's best so that the kernel's unit variance fits it), or after ``max_trials``.
+
+This lab's defaults are kappa and s^2 as the paper's, alpha = 1 (stop only once a trial is
+as good as every prediction left) and rho = 0.4 cells of the grid: paired pilots on two
+sets of maps and 18 damage cases each chose them (docs/notebook.md, issue 25); the paper's
+0.9 and 1.6 cells (its rho on its grid of 5) stopped after 5 trials where more paid.
 
 The GP is scikit-learn's (the ``[qd]`` extra), with its hyperparameters fixed. The trials
 themselves are a callback, so the search is the same on a simulated body, a test's function
@@ -34,11 +39,13 @@ from .evaluation import Evaluator, LocalEvaluator
 from .genome import Genome
 from .simulation import Evaluation
 
-ALPHA, KAPPA, LENGTH_SCALE, NOISE = 0.9, 0.05, 0.4, 1e-3
+PAPER_ALPHA, KAPPA, LENGTH_SCALE, NOISE = 0.9, 0.05, 0.4, 1e-3  # the paper's
 # The paper's rho = 0.4 was on a grid of 5 values per descriptor (cells 0.25 apart): 1.6 cells.
-# A repertoire's default keeps that in cells, so that one trial informs the cells around it,
-# not the whole of a finer map.
-CELLS_PER_LENGTH = 1.6
+PAPER_CELLS_PER_LENGTH = 1.6
+# This lab's defaults, from the pilots (module docstring): a repertoire's length scale is set
+# in cells, so that one trial informs the cells next to it, not the whole of a finer map.
+ALPHA = 1.0
+CELLS_PER_LENGTH = 0.4
 
 
 @dataclass(frozen=True)

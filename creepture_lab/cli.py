@@ -36,6 +36,7 @@ from . import (
     resolve_measure,
     stop_on_signals,
 )
+from .adapt import ALPHA, CELLS_PER_LENGTH, PAPER_ALPHA, PAPER_CELLS_PER_LENGTH
 
 CONFIG_HELP = f"a preset ({', '.join(PRESETS)}; default paper) or a config YAML file"
 
@@ -461,11 +462,13 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--damage", required=True, metavar="SPEC",
                    help="the damage: dead:J, stuck:J[@DEG], lost:S, comma-separated, from 1")
     a.add_argument("--max-trials", type=_bounded("--max-trials", 1, 10_000), default=20)
-    a.add_argument("--alpha", type=_fraction("--alpha"), default=0.9,
-                   help="stop once a trial reaches this fraction of the best prediction")
+    a.add_argument("--alpha", type=_fraction("--alpha"), default=ALPHA,
+                   help="stop once a trial reaches this fraction of the best prediction "
+                   f"(default {ALPHA:g}, piloted; the paper's {PAPER_ALPHA:g})")
     a.add_argument("--length-scale", type=_fraction("--length-scale"),
                    help="the GP kernel's length scale, on descriptors in [0, 1] (default: "
-                   "1.6 cells of the grid, as the paper's 0.4 on its grid of 5)")
+                   f"{CELLS_PER_LENGTH:g} cells of the grid, piloted; the paper's 0.4 on its "
+                   f"grid of 5 is {PAPER_CELLS_PER_LENGTH:g} cells)")
     a.add_argument("--every-elite", action="store_true",
                    help="the baseline instead: try every elite")
     a.add_argument("--save", metavar="FILE", help="write the gait found as a genome file")

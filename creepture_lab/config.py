@@ -227,11 +227,13 @@ class SearchConfig:
     cells_y: int = _num(10, 1, 1000, "map-elites: cells along the second axis", reset=True)
     batch: int = _num(100, 1, MAX_POPULATION, "map-elites: children of elites evaluated "
                       "per generation, after the first")
-    emitter: str = _choice("mutation", EMITTERS,
+    # the defaults: the emitter the pilots chose (docs/notebook.md, issue 25); a config
+    # written before these keys existed means LEGACY_EMITTER (from_dict)
+    emitter: str = _choice("crossover", EMITTERS,
                            "map-elites: how a child is made: mutation (a mutant of one "
                            "elite) or crossover (two elites crossed by the GA's ga.crossover, "
                            "then mutated)")
-    tournament: int = _num(1, 1, MAX_CELLS, "map-elites: each parent is the fittest of this "
+    tournament: int = _num(8, 1, MAX_CELLS, "map-elites: each parent is the fittest of this "
                            "many elites drawn uniformly (1: uniform choice)")
     initial: int = _num(100, 1, MAX_POPULATION, "map-elites: random genomes evaluated in "
                         "the first generation")

@@ -110,6 +110,12 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
   descriptor_y: back_duty  # the grid's second axis (another of the same list)
   cells_x: 10           # cells along the first axis
   cells_y: 10           # cells along the second axis
-  batch: 100            # mutants of uniformly chosen elites evaluated per generation
+  batch: 100            # children of elites evaluated per generation, after the first
+  emitter: crossover    # how a child is made: crossover (two elites crossed as
+                        # ga.crossover says, then mutated as ga.mutation says) or mutation
+                        # (a mutant of one elite); a search section listing the keys above
+                        # and below but not this one was written before it existed: mutation
+  tournament: 8         # each parent is the fittest of this many elites drawn uniformly
+                        # (1: uniform choice; with the emitter, 1 when missing as above)
   initial: 100          # random genomes evaluated in the first generation
   qd_offset: -100.0     # QD score = sum over filled cells of (fitness - qd_offset)

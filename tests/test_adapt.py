@@ -45,7 +45,7 @@ def test_adapt_stops_at_its_trial_budget_and_on_an_undamaged_body_at_once():
     assert out.count == 7 == len(calls) and out.reason == "7 trials"
     whole = map_guided(GRID, PRIOR, counted(PRIOR)[0])  # no damage: the map is right
     assert whole.count == 1 and whole.best.cell == int(np.argmax(PRIOR))
-    assert whole.reason.startswith("a trial reached 0.9")
+    assert whole.reason.startswith("a trial reached 1 of the best prediction")
 
 
 def test_an_empty_repertoire_is_one_clear_error():

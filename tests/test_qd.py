@@ -305,7 +305,8 @@ def test_a_crossover_child_takes_each_gene_from_one_of_its_two_parents(kind):
 
 def test_a_tournament_favours_the_fittest_elites():
     def parents_of(**overrides: object) -> np.ndarray:
-        search = filled_map(**{"ga.mutation_rate": 0.0, **overrides})
+        search = filled_map(**{"ga.mutation_rate": 0.0, "search.emitter": "mutation",
+                               **overrides})
         parents, fitness = elite_rows(search)
         children = asked_rows(search)
         rows = [int(np.flatnonzero((parents == c).all(axis=1))[0]) for c in children]

@@ -3,9 +3,13 @@
 # `original` preset on Box2D. The GA's runs are Table 3's (docs/results/box2d-original,
 # segments-4: 150 generations of 100 with 30 elites, 10,530 evaluations each); each
 # map-elites run takes the same seed and evaluates as many genomes: 100 random, then 70
-# mutants a generation for 149 generations, on a 10 x 10 grid over the front and back halves'
-# duty factors. Resumable: a finished run is left as it is, an interrupted one continues.
-# Then the damage cases (docs/results/qd_damage.py).
+# children a generation for 149 generations (two elites, each the fittest of 8 drawn, crossed
+# by the GA's operator, then mutated: the emitter the pilots chose, docs/notebook.md), on a
+# 10 x 10 grid over the front and back halves' duty factors. Resumable: a finished run is
+# left as it is, an interrupted one continues. Then the damage cases
+# (docs/results/qd_damage.py). WORKERS (default 2) sets the worker processes; the results
+# are the same for any. The first emitter's runs (mutants of uniformly chosen elites) are in
+# docs/results/qd/mutation-emitter.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 for r in 1 2 3; do
@@ -14,11 +18,12 @@ for r in 1 2 3; do
   seed=$(python3 -c "import json; print(json.load(open('$ga/replay.json'))['seed'])")
   if [ -f "$out/replay.json" ]; then continue; fi
   if [ -f "$out/checkpoint.npz" ]; then
-    creepture-lab evolve --resume "$out" --workers 2
+    creepture-lab evolve --resume "$out" --workers "${WORKERS:-2}"
   else
     creepture-lab evolve --config original --engine box2d --segments 4 --seed "$seed" \
       --generations 150 --algorithm map-elites --descriptors front_duty,back_duty \
-      --cells 10 --initial 100 --batch 70 --workers 2 --out "$out"
+      --cells 10 --initial 100 --batch 70 --emitter crossover --tournament 8 \
+      --workers "${WORKERS:-2}" --out "$out"
   fi
   creepture-lab replay "$out/best.yaml" --seconds 20 60 --json > "$out/replay.json"
 done

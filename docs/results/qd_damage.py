@@ -4,13 +4,17 @@ head's, segment 1 the tail's), on each of the three seeds:
 
 - the GA champion (Table 3's run on that seed) on the damaged body;
 - adapt: map-guided trial and error in the map-elites run's repertoire on the same seed
-  (at most 20 trials), and the baseline, every elite tried;
+  (at most 20 trials; adapt's defaults, alpha 1 and a length scale of 0.4 cells, which
+  the pilots chose on other seeds' maps: docs/notebook.md), and the baseline, every elite
+  tried;
 - re-evolving from scratch on the damaged body (the GA, the champion's settings and seed;
   seed 1 only, to bound the cost): the evaluations it takes to reach what adapt found.
 
 Writes docs/results/qd/damage.csv and damage.md (and the map-elites table, qd.md).
 Resumable: each finished row is kept in damage.jsonl and not redone.
-Run by docs/results/run-qd.sh after the map-elites runs.
+Run by docs/results/run-qd.sh after the map-elites runs; WORKERS (default 2) sets the
+worker processes (the results are the same for any), QD_OUT the directory of the maps and
+the tables (default docs/results/qd).
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
 import statistics
 import sys
 from pathlib import Path
@@ -26,7 +31,7 @@ import creepture_lab as cl
 from creepture_lab.adapt import recover
 
 ROOT = Path(__file__).resolve().parents[2]
-OUT = ROOT / "docs" / "results" / "qd"
+OUT = Path(os.environ.get("QD_OUT", ROOT / "docs" / "results" / "qd")).resolve()
 GA = ROOT / "docs" / "results" / "box2d-original" / "segments-4"
 CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
 TIMES = (20.0, 60.0)
@@ -111,7 +116,7 @@ def main() -> int:
     done = [json.loads(line) for line in done_file.read_text().splitlines()] \
         if done_file.exists() else []
     seen = {(d["seed_run"], d["damage"]) for d in done}
-    with cl.make_evaluator(2) as evaluator:
+    with cl.make_evaluator(int(os.environ.get("WORKERS", "2"))) as evaluator:
         (OUT / "qd.md").write_text(map_table(evaluator))
         for r in (1, 2, 3):
             for damage in CASES:

@@ -9,12 +9,13 @@
 # left as it is, an interrupted one continues. Then the damage cases
 # (docs/results/qd_damage.py). WORKERS (default 2) sets the worker processes; the results
 # are the same for any. The first emitter's runs (mutants of uniformly chosen elites) are in
-# docs/results/qd/mutation-emitter.
+# docs/results/qd/mutation-emitter. The pilots' runner-up, tournament 4, was run for
+# comparison with TOURNAMENT=4 QD=docs/results/qd/tournament-4.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 for r in 1 2 3; do
   ga=docs/results/box2d-original/segments-4/run-$r
-  out=docs/results/qd/map-elites/run-$r
+  out=${QD:-docs/results/qd}/map-elites/run-$r
   seed=$(python3 -c "import json; print(json.load(open('$ga/replay.json'))['seed'])")
   if [ -f "$out/replay.json" ]; then continue; fi
   if [ -f "$out/checkpoint.npz" ]; then
@@ -22,9 +23,9 @@ for r in 1 2 3; do
   else
     creepture-lab evolve --config original --engine box2d --segments 4 --seed "$seed" \
       --generations 150 --algorithm map-elites --descriptors front_duty,back_duty \
-      --cells 10 --initial 100 --batch 70 --emitter crossover --tournament 8 \
+      --cells 10 --initial 100 --batch 70 --emitter crossover --tournament "${TOURNAMENT:-8}" \
       --workers "${WORKERS:-2}" --out "$out"
   fi
   creepture-lab replay "$out/best.yaml" --seconds 20 60 --json > "$out/replay.json"
 done
-python3 docs/results/qd_damage.py "$@"
+QD_OUT=${QD:-docs/results/qd} python3 docs/results/qd_damage.py "$@"

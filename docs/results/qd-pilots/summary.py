@@ -12,20 +12,23 @@ import creepture_lab as cl
 
 
 def main(root: Path, variants: list[str]) -> None:
-    seeds = sorted(p.name for p in (root / "ga").iterdir() if (p / "done").exists())
-    ga = {s: cl.read_history(root / "ga" / s / "history.csv")[-1] for s in seeds}
+    first = root / "ga" if (root / "ga").exists() else root / variants[0]  # no GA: no change
+    seeds = sorted(p.name for p in first.iterdir() if (p / "done").exists())
+    ga = {s: cl.read_history(root / "ga" / s / "history.csv")[-1] for s in seeds
+          if (root / "ga" / s / "done").exists()}
     print("| variant | " + " | ".join(f"{s}: best / cov / QD" for s in seeds) +
           " | mean change vs GA | mean coverage |")
     print("|---|" + "---|" * (len(seeds) + 2))
-    print("| ga | " + " | ".join(f"{ga[s].best_fitness:.1f}" for s in seeds) + " | | |")
+    if ga:
+        print("| ga | " + " | ".join(f"{ga[s].best_fitness:.1f}" for s in seeds) + " | | |")
     for v in variants:
         rows = {s: cl.read_history(root / v / s / "history.csv")[-1] for s in seeds
                 if (root / v / s / "done").exists()}
         if not rows:
             continue
-        assert all(r.evaluations == ga[s].evaluations for s, r in rows.items())
+        assert all(r.evaluations == ga[s].evaluations for s, r in rows.items() if s in ga)
         change = statistics.mean(r.best_fitness / ga[s].best_fitness - 1
-                                 for s, r in rows.items())
+                                 for s, r in rows.items()) if len(ga) == len(seeds) else 0.0
         cover = statistics.mean(r.coverage for r in rows.values())
         print(f"| {v} | " + " | ".join(
             f"{rows[s].best_fitness:.1f} / {100 * rows[s].coverage:.0f} % / "

@@ -97,6 +97,7 @@ def map_table(evaluator: cl.Evaluator) -> str:
     lines = ["| run | evaluations | GA best fitness | map-elites best fitness | change | "
              "coverage | QD score | GA d20 / d60 | map-elites d20 / d60 |",
              "|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+    within, covered = 0, []
     for r in (1, 2, 3):
         ga = cl.read_history(GA / f"run-{r}" / "history.csv")[-1]
         me = cl.read_history(OUT / "map-elites" / f"run-{r}" / "history.csv")[-1]
@@ -107,6 +108,11 @@ def map_table(evaluator: cl.Evaluator) -> str:
                      f"{me.best_fitness:.1f} | {100 * (me.best_fitness / ga.best_fitness - 1):+.0f} % | "
                      f"{100 * me.coverage:.0f} % | {me.qd_score:.0f} | "
                      f"{gd['20']:.1f} / {gd['60']:.1f} | {md['20']:.1f} / {md['60']:.1f} |")
+        within += me.best_fitness >= 0.9 * ga.best_fitness
+        covered.append(me.coverage)
+    lines += ["", f"map-elites' champion is within 10 % of the GA's (or above it) in {within} of 3 "
+              f"runs; the map is {100 * min(covered):.0f} to {100 * max(covered):.0f} % "
+              "filled (the goal: within 10 % on at least 30 %)."]
     return "\n".join(lines) + "\n"
 
 
@@ -154,9 +160,13 @@ def write_tables(rows: list[dict[str, object]]) -> None:
         float(r["adapt_d20"]) for r in rows if r["damage"] == d) > statistics.mean(
         float(r["ga_d20"]) for r in rows if r["damage"] == d))
     recovered = statistics.mean(float(r["adapt_d20"]) / float(r["ga_whole_d20"]) for r in rows)
+    matched = sum(float(r["adapt_fitness"]) >= float(r["every_elite_fitness"]) for r in rows)
+    trials = statistics.mean(int(r["adapt_trials"]) for r in rows)  # type: ignore[call-overload]
     lines += ["", f"adapt's gait goes further than the GA champion on the damaged body (mean "
               f"over the runs, 20 s) in {beats} of {len(CASES)} cases; it recovers on average "
-              f"{100 * recovered:.0f} % of the undamaged champion's 20 s distance."]
+              f"{100 * recovered:.0f} % of the undamaged champion's 20 s distance (the goals: "
+              f"5 of 6 and 60 %). It found the best of every elite in {matched} of "
+              f"{len(rows)} rows, in {trials:.1f} trials on average."]
     (OUT / "damage.md").write_text("\n".join(lines) + "\n")
 
 

@@ -162,9 +162,10 @@ def partner_mask(rows: int, genes: int, ga: GAConfig, rng: np.random.Generator
     its own parent's. ``original``: each gene with the original's coin; ``npoint`` and
     ``uniform``: a row is crossed with probability ``crossover_rate``, else all False."""
     if ga.crossover == "original":
-        return rng.random((rows, genes)) < original_copy_probability(ga.crossover_rate)
+        return np.asarray(rng.random((rows, genes)) < original_copy_probability(
+            ga.crossover_rate))
     crossed = rng.random(rows) < ga.crossover_rate
-    return crossover_mask(rows, genes, ga, rng) & crossed[:, None]
+    return np.asarray(crossover_mask(rows, genes, ga, rng) & crossed[:, None])
 
 
 class GeneticAlgorithm:

@@ -85,7 +85,7 @@ class GenomeEmitter(EmitterBase):
         if k == 1:  # the draw of the emitter before tournaments existed
             return self.rng.integers(0, len(fitness), size=count)
         drawn = self.rng.integers(0, len(fitness), size=(count, k))
-        return drawn[np.arange(count), np.argmax(fitness[drawn], axis=1)]
+        return np.asarray(drawn[np.arange(count), np.argmax(fitness[drawn], axis=1)])
 
     def _random(self, count: int) -> np.ndarray:
         num = self.config.num

@@ -104,7 +104,7 @@ class _Measures:
         """(creatures, joints): 1.0 where joint i's circle touches the ground."""
         gap = self.terrain.clearance(state[:, self.feet, X], state[:, self.feet, Y],
                                      self.radius + CONTACT_MARGIN) - self.radius
-        return (gap < CONTACT_MARGIN).astype(np.float64)
+        return np.asarray(gap < CONTACT_MARGIN, dtype=np.float64)
 
     def broken(self, state: np.ndarray) -> list[str]:
         """Per creature, why its physics is not believable any more, or ''."""

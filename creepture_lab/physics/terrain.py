@@ -102,7 +102,7 @@ class Terrain:
         """Distance from each point to the ground (negative below it), looking at the
         segments within ``reach`` in x."""
         if self.flat:
-            return y - 0.0
+            return np.asarray(y - 0.0)
         x0, y0, x1, y1 = self._segments
         lo = np.searchsorted(self.xs, x - reach, side="left") - 1
         hi = np.searchsorted(self.xs, x + reach, side="right")

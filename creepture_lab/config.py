@@ -233,7 +233,7 @@ class SearchConfig:
                            "map-elites: how a child is made: mutation (a mutant of one "
                            "elite) or crossover (two elites crossed by the GA's ga.crossover, "
                            "then mutated)")
-    tournament: int = _num(8, 1, MAX_CELLS, "map-elites: each parent is the fittest of this "
+    tournament: int = _num(4, 1, MAX_CELLS, "map-elites: each parent is the fittest of this "
                            "many elites drawn uniformly (1: uniform choice)")
     initial: int = _num(100, 1, MAX_POPULATION, "map-elites: random genomes evaluated in "
                         "the first generation")

@@ -115,7 +115,7 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
                         # ga.crossover says, then mutated as ga.mutation says) or mutation
                         # (a mutant of one elite); a search section listing the keys above
                         # and below but not this one was written before it existed: mutation
-  tournament: 8         # each parent is the fittest of this many elites drawn uniformly
+  tournament: 4         # each parent is the fittest of this many elites drawn uniformly
                         # (1: uniform choice; with the emitter, 1 when missing as above)
   initial: 100          # random genomes evaluated in the first generation
   qd_offset: -100.0     # QD score = sum over filled cells of (fitness - qd_offset)

@@ -3,14 +3,14 @@
 # `original` preset on Box2D. The GA's runs are Table 3's (docs/results/box2d-original,
 # segments-4: 150 generations of 100 with 30 elites, 10,530 evaluations each); each
 # map-elites run takes the same seed and evaluates as many genomes: 100 random, then 70
-# children a generation for 149 generations (two elites, each the fittest of 8 drawn, crossed
+# children a generation for 149 generations (two elites, each the fittest of 4 drawn, crossed
 # by the GA's operator, then mutated: the emitter the pilots chose, docs/notebook.md), on a
 # 10 x 10 grid over the front and back halves' duty factors. Resumable: a finished run is
 # left as it is, an interrupted one continues. Then the damage cases
 # (docs/results/qd_damage.py). WORKERS (default 2) sets the worker processes; the results
 # are the same for any. The first emitter's runs (mutants of uniformly chosen elites) are in
-# docs/results/qd/mutation-emitter. The pilots' runner-up, tournament 4, was run for
-# comparison with TOURNAMENT=4 QD=docs/results/qd/tournament-4.
+# docs/results/qd/mutation-emitter; round 1's choice, tournament 8, which round 2 replaced,
+# in docs/results/qd/tournament-8 (TOURNAMENT=8 QD=docs/results/qd/tournament-8).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 for r in 1 2 3; do
@@ -23,7 +23,7 @@ for r in 1 2 3; do
   else
     creepture-lab evolve --config original --engine box2d --segments 4 --seed "$seed" \
       --generations 150 --algorithm map-elites --descriptors front_duty,back_duty \
-      --cells 10 --initial 100 --batch 70 --emitter crossover --tournament "${TOURNAMENT:-8}" \
+      --cells 10 --initial 100 --batch 70 --emitter crossover --tournament "${TOURNAMENT:-4}" \
       --workers "${WORKERS:-2}" --out "$out"
   fi
   creepture-lab replay "$out/best.yaml" --seconds 20 60 --json > "$out/replay.json"

@@ -11,4 +11,4 @@ world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_itera
 fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
   measure: eq6, plugin: ''}
 search: {algorithm: map-elites, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 70, emitter: crossover,
-  tournament: 8, initial: 100, qd_offset: -100.0}
+  tournament: 4, initial: 100, qd_offset: -100.0}

@@ -36,6 +36,7 @@ from . import (
     resolve_measure,
     stop_on_signals,
 )
+from .adapt import ALPHA, CELLS_PER_LENGTH, PAPER_ALPHA, PAPER_CELLS_PER_LENGTH
 
 CONFIG_HELP = f"a preset ({', '.join(PRESETS)}; default paper) or a config YAML file"
 
@@ -102,13 +103,15 @@ def config_from(name_or_path: str | None, overrides: dict[str, Any] | None = Non
     return config
 
 
-_QD_FLAGS = ("descriptors", "cells", "batch", "initial")  # evolve's map-elites settings
+# evolve's map-elites settings
+_QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament")
 
 
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
-                           "search.initial": args.initial}
+                           "search.initial": args.initial, "search.emitter": args.emitter,
+                           "search.tournament": args.tournament}
     if args.descriptors is not None:
         names = args.descriptors.split(",")
         if len(names) != 2:
@@ -183,7 +186,8 @@ def _describe_search(config: LabConfig) -> str:
     if s.algorithm == "map-elites":
         return (f"{config.body.segments} segments by map-elites over {s.descriptor_x} x "
                 f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
-                f"genomes then {s.batch} a generation")
+                f"genomes then {s.batch} a generation ({s.emitter}, tournament "
+                f"{s.tournament})")
     return f"{config.body.segments} segments, population {config.ga.population}"
 
 
@@ -410,6 +414,11 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--batch", type=int, help="map-elites: genomes a generation after the first")
     e.add_argument("--initial", type=int, help="map-elites: random genomes in the first "
                    "generation")
+    e.add_argument("--emitter", metavar="KIND", help="map-elites: how a child is made, "
+                   "mutation (a mutant of one elite) or crossover (two elites crossed, then "
+                   "mutated)")
+    e.add_argument("--tournament", type=int, metavar="K", help="map-elites: each parent is "
+                   "the fittest of K elites drawn uniformly (1: uniform choice)")
     e.add_argument("--out", help="run directory to write")
     e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
     e.set_defaults(func=_evolve)
@@ -453,11 +462,13 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--damage", required=True, metavar="SPEC",
                    help="the damage: dead:J, stuck:J[@DEG], lost:S, comma-separated, from 1")
     a.add_argument("--max-trials", type=_bounded("--max-trials", 1, 10_000), default=20)
-    a.add_argument("--alpha", type=_fraction("--alpha"), default=0.9,
-                   help="stop once a trial reaches this fraction of the best prediction")
+    a.add_argument("--alpha", type=_fraction("--alpha"), default=ALPHA,
+                   help="stop once a trial reaches this fraction of the best prediction "
+                   f"(default {ALPHA:g}, piloted; the paper's {PAPER_ALPHA:g})")
     a.add_argument("--length-scale", type=_fraction("--length-scale"),
                    help="the GP kernel's length scale, on descriptors in [0, 1] (default: "
-                   "1.6 cells of the grid, as the paper's 0.4 on its grid of 5)")
+                   f"{CELLS_PER_LENGTH:g} cells of the grid, piloted; the paper's 0.4 on its "
+                   f"grid of 5 is {PAPER_CELLS_PER_LENGTH:g} cells)")
     a.add_argument("--every-elite", action="store_true",
                    help="the baseline instead: try every elite")
     a.add_argument("--save", metavar="FILE", help="write the gait found as a genome file")

@@ -4,13 +4,17 @@ head's, segment 1 the tail's), on each of the three seeds:
 
 - the GA champion (Table 3's run on that seed) on the damaged body;
 - adapt: map-guided trial and error in the map-elites run's repertoire on the same seed
-  (at most 20 trials), and the baseline, every elite tried;
+  (at most 20 trials; adapt's defaults, alpha 1 and a length scale of 0.4 cells, which
+  the pilots chose on other seeds' maps: docs/notebook.md), and the baseline, every elite
+  tried;
 - re-evolving from scratch on the damaged body (the GA, the champion's settings and seed;
   seed 1 only, to bound the cost): the evaluations it takes to reach what adapt found.
 
 Writes docs/results/qd/damage.csv and damage.md (and the map-elites table, qd.md).
 Resumable: each finished row is kept in damage.jsonl and not redone.
-Run by docs/results/run-qd.sh after the map-elites runs.
+Run by docs/results/run-qd.sh after the map-elites runs; WORKERS (default 2) sets the
+worker processes (the results are the same for any), QD_OUT the directory of the maps and
+the tables (default docs/results/qd).
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
 import statistics
 import sys
 from pathlib import Path
@@ -26,7 +31,7 @@ import creepture_lab as cl
 from creepture_lab.adapt import recover
 
 ROOT = Path(__file__).resolve().parents[2]
-OUT = ROOT / "docs" / "results" / "qd"
+OUT = Path(os.environ.get("QD_OUT", ROOT / "docs" / "results" / "qd")).resolve()
 GA = ROOT / "docs" / "results" / "box2d-original" / "segments-4"
 CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
 TIMES = (20.0, 60.0)
@@ -92,6 +97,7 @@ def map_table(evaluator: cl.Evaluator) -> str:
     lines = ["| run | evaluations | GA best fitness | map-elites best fitness | change | "
              "coverage | QD score | GA d20 / d60 | map-elites d20 / d60 |",
              "|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+    within, covered = 0, []
     for r in (1, 2, 3):
         ga = cl.read_history(GA / f"run-{r}" / "history.csv")[-1]
         me = cl.read_history(OUT / "map-elites" / f"run-{r}" / "history.csv")[-1]
@@ -102,6 +108,11 @@ def map_table(evaluator: cl.Evaluator) -> str:
                      f"{me.best_fitness:.1f} | {100 * (me.best_fitness / ga.best_fitness - 1):+.0f} % | "
                      f"{100 * me.coverage:.0f} % | {me.qd_score:.0f} | "
                      f"{gd['20']:.1f} / {gd['60']:.1f} | {md['20']:.1f} / {md['60']:.1f} |")
+        within += me.best_fitness >= 0.9 * ga.best_fitness
+        covered.append(me.coverage)
+    lines += ["", f"map-elites' champion is within 10 % of the GA's (or above it) in {within} of 3 "
+              f"runs; the map is {100 * min(covered):.0f} to {100 * max(covered):.0f} % "
+              "filled (the goal: within 10 % on at least 30 %)."]
     return "\n".join(lines) + "\n"
 
 
@@ -111,7 +122,7 @@ def main() -> int:
     done = [json.loads(line) for line in done_file.read_text().splitlines()] \
         if done_file.exists() else []
     seen = {(d["seed_run"], d["damage"]) for d in done}
-    with cl.make_evaluator(2) as evaluator:
+    with cl.make_evaluator(int(os.environ.get("WORKERS", "2"))) as evaluator:
         (OUT / "qd.md").write_text(map_table(evaluator))
         for r in (1, 2, 3):
             for damage in CASES:
@@ -149,9 +160,13 @@ def write_tables(rows: list[dict[str, object]]) -> None:
         float(r["adapt_d20"]) for r in rows if r["damage"] == d) > statistics.mean(
         float(r["ga_d20"]) for r in rows if r["damage"] == d))
     recovered = statistics.mean(float(r["adapt_d20"]) / float(r["ga_whole_d20"]) for r in rows)
+    matched = sum(float(r["adapt_fitness"]) >= float(r["every_elite_fitness"]) for r in rows)
+    trials = statistics.mean(int(r["adapt_trials"]) for r in rows)  # type: ignore[call-overload]
     lines += ["", f"adapt's gait goes further than the GA champion on the damaged body (mean "
               f"over the runs, 20 s) in {beats} of {len(CASES)} cases; it recovers on average "
-              f"{100 * recovered:.0f} % of the undamaged champion's 20 s distance."]
+              f"{100 * recovered:.0f} % of the undamaged champion's 20 s distance (the goals: "
+              f"5 of 6 and 60 %). It found the best of every elite in {matched} of "
+              f"{len(rows)} rows, in {trials:.1f} trials on average."]
     (OUT / "damage.md").write_text("\n".join(lines) + "\n")
 
 

@@ -1,23 +1,23 @@
 format: creepture-genome/2
 segments: 4
 weights:
-- [0, -1, 0, 1, -1, -1, 1, 0]
-- [-1, 0, -1, -1, 1, 0, -1, 0]
-- [0, 0, -1, 0, -1, 1, 0, 0]
-- [-1, 1, 1, 0, -1, 1, -1, 0]
-- [-1, -1, 0, -1, 1, 1, -1, 0]
-- [1, 1, 1, -1, 0, -1, 0, 0]
-- [1, 0, 0, 0, 0, 0, -1, -1]
-- [0, 1, 0, 1, -1, 1, 0, -1]
+- [-1, 1, 0, 0, 1, 0, 1, 1]
+- [0, -1, -1, 1, 0, 0, -1, 0]
+- [-1, 0, 1, 1, -1, -1, -1, -1]
+- [1, -1, -1, -1, -1, -1, 0, -1]
+- [0, 0, -1, 1, 1, 1, -1, 0]
+- [0, 0, 0, -1, 0, 1, 0, 0]
+- [0, 1, 0, 1, 0, 1, 0, -1]
+- [0, 1, -1, 0, -1, 1, 1, 1]
 initial_state:
-- [-0.829, -0.681, 0.428, 0.241]
-- [0.685, 0.057, -0.733, 0.491]
-- [-0.022, 0.943, -0.091, 0.459]
-- [0.234, 0.805, -0.067, 0.511]
-- [0.267, -0.176, 0.328, 0.959]
-- [0.034, -0.917, 0.988, 0.687]
-- [0.624, 0.657, -0.392, 0.837]
-- [0.636, -0.034, -0.6266700000000001, -0.488]
+- [-0.39, -0.763, 0.673, -0.225]
+- [-0.319, 0.057, -0.915, -0.837]
+- [-0.022, -0.54, -0.12018999999999999, 0.459]
+- [0.234, 0.805, 0.994, 0.628]
+- [0.267, 0.968, 0.328, 0.366]
+- [0.781, 0.72963, -0.035, 0.382]
+- [0.624, -0.816, -0.475, -0.915]
+- [0.636, 0.59, 0.23364, -0.233]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -31,6 +31,6 @@ config:
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, initial: 100,
-    qd_offset: -100.0}
-result: {fitness: 7.794434853719496, distance: 10.00558090209961, energy: 1768.9168387040904, generation: 2, seed: 560139479038078612}
+  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 8, initial: 100, qd_offset: -100.0}
+result: {fitness: 25.182639250405007, distance: 27.39630126953125, energy: 1770.929615300995, generation: 25, seed: 560139479038078612}

@@ -1,23 +1,23 @@
 format: creepture-genome/2
 segments: 4
 weights:
-- [1, 1, 1, -1, -1, 0, 0, -1]
-- [0, 1, 0, 1, 1, -1, 0, -1]
-- [-1, 1, 1, -1, -1, 0, 1, -1]
-- [-1, 1, 1, 1, -1, -1, 0, -1]
-- [0, 1, 1, 0, -1, -1, 0, 0]
-- [-1, 0, -1, 0, 0, 0, 1, 1]
-- [-1, -1, 1, -1, -1, 1, -1, -1]
-- [-1, 1, 1, 0, 1, 0, 0, 0]
+- [-1, -1, 0, -1, 0, 1, 1, -1]
+- [0, 0, 1, 1, 1, 1, -1, 0]
+- [-1, 0, 1, 1, -1, 0, 0, 0]
+- [0, 1, 0, 0, 1, 1, -1, 0]
+- [1, 0, -1, -1, 1, 0, -1, -1]
+- [0, 0, 1, -1, 0, 1, 0, -1]
+- [-1, -1, 0, -1, -1, -1, 0, 0]
+- [1, 1, 1, -1, -1, -1, 1, 1]
 initial_state:
-- [-0.085, -0.943, 0.744, -0.898]
-- [-0.969, 0.098, 0.735, -0.8]
-- [-0.201, -0.629, -0.222, -0.451]
-- [-0.014, 0.537, 0.433, 0.523]
-- [-0.202, -0.333, -0.338, -0.001]
-- [0.553, 0.753, -0.473, 0.601]
-- [0.361, -0.235, -0.497, -0.436]
-- [0.456, -0.077, 0.409, 0.941]
+- [-0.738, -0.007, -0.273, -0.095]
+- [-0.09, 0.497, 0.358, -0.329]
+- [0.455, 0.261, -0.758, -0.895]
+- [-0.075, 0.527, 0.357, -0.536]
+- [-0.317, 0.519, 0.668, -0.57]
+- [0.116, -0.439, -0.245, -0.89]
+- [0.231, -0.245, -0.977, -0.057]
+- [0.616, 0.253, 0.248, -0.86]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -31,6 +31,6 @@ config:
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, initial: 100,
-    qd_offset: -100.0}
-result: {fitness: 1.9823256353195435, distance: 4.122447967529297, energy: 1712.0978657678027, generation: 1, seed: 560139479038078612}
+  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 8, initial: 100, qd_offset: -100.0}
+result: {fitness: 13.785309506855512, distance: 16.145496368408203, energy: 1888.1494892421533, generation: 2, seed: 560139479038078612}

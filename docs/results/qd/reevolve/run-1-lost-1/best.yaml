@@ -1,23 +1,23 @@
 format: creepture-genome/2
 segments: 4
 weights:
-- [-1, -1, 0, -1, -1, -1, 0, 0]
-- [0, 1, 0, -1, -1, 1, -1, -1]
-- [0, 0, 1, 1, 0, 0, 0, 0]
-- [1, -1, 1, 1, 0, 0, 0, -1]
-- [-1, -1, -1, 1, 0, 1, -1, 1]
-- [-1, 0, 0, -1, 0, 0, -1, -1]
-- [-1, -1, -1, 1, 0, 1, 1, 1]
-- [1, 0, 1, -1, -1, 0, 1, -1]
+- [0, -1, 1, 1, 0, 0, 0, 1]
+- [1, 0, 0, 1, 1, 1, 0, 1]
+- [-1, -1, 1, 1, 0, 0, 1, 1]
+- [1, 0, 1, -1, 1, -1, -1, 0]
+- [-1, -1, -1, 1, 0, 1, -1, 0]
+- [1, -1, 0, -1, 0, 1, 1, -1]
+- [0, 1, -1, -1, -1, -1, -1, 0]
+- [1, 0, -1, 0, -1, -1, 0, 0]
 initial_state:
-- [-0.701, 0.376, -0.705, -0.065]
-- [0.124, -0.657, 0.359, -0.255]
-- [0.004, -0.606, 0.974, -0.999]
-- [-0.028, 0.182, -0.801, 0.475]
-- [-0.794, 0.829, -0.081, -0.239]
-- [0.085, -0.826, -0.487, -0.787]
-- [0.695, 0.164, 0.456, -0.945]
-- [0.893, -0.281, -0.989, 0.785]
+- [-0.701, 0.956, -0.456, 0.376]
+- [0.607, 0.50197, 0.31, -0.438]
+- [-0.891, 0.634, -0.27397260000000007, 0.257]
+- [-0.02828, 0.182, -0.801, -0.526]
+- [-0.794, 0.213, -0.05, -0.239]
+- [-0.679, -0.912, 0.336, 0.092]
+- [0.695, 0.75, -0.977, 0.212]
+- [-0.374, -0.281, 0.927, 0.785]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -31,6 +31,6 @@ config:
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, initial: 100,
-    qd_offset: -100.0}
-result: {fitness: 6.889888616050678, distance: 9.197906494140625, energy: 1846.4143024719579, generation: 2, seed: 560139479038078612}
+  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 8, initial: 100, qd_offset: -100.0}
+result: {fitness: 27.63744442818434, distance: 29.856136322021484, energy: 1774.9535150697143, generation: 26, seed: 560139479038078612}

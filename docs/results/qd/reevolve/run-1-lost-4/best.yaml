@@ -1,23 +1,23 @@
 format: creepture-genome/2
 segments: 4
 weights:
-- [1, -1, 0, 1, -1, -1, 1, 1]
-- [-1, 0, 1, -1, -1, -1, -1, 1]
-- [1, 0, -1, 0, -1, 1, 1, 0]
-- [-1, 0, -1, 1, 0, 0, 1, 1]
-- [0, 1, 1, -1, 1, 0, -1, 1]
-- [1, 1, -1, 0, -1, -1, 1, 0]
-- [1, 1, 0, 0, 1, 1, -1, 1]
-- [-1, 0, 0, -1, 0, -1, 0, 1]
+- [-1, 1, -1, 1, 0, -1, 0, 0]
+- [-1, -1, -1, 0, -1, 0, 1, -1]
+- [0, -1, 1, 1, 1, 1, 1, 0]
+- [-1, 0, 0, -1, 1, -1, 1, 1]
+- [1, 0, -1, 0, 1, 0, -1, 0]
+- [1, 1, 1, -1, 0, -1, 0, 0]
+- [1, 1, -1, 0, 0, 1, 0, 1]
+- [0, 1, 0, 0, 1, 0, -1, -1]
 initial_state:
-- [-0.043, 0.575, -0.225, 0.55]
-- [-0.353, 0.796, -0.047, 0.177]
-- [-0.092, -0.61, 0.973, -0.139]
-- [0.482, 0.93, 0.713, 0.675]
-- [-0.579, -0.514, 0.713, -0.172]
-- [0.389, 0.85, 0.559, -0.711]
-- [0.097, 0.795, 0.158, 0.402]
-- [-0.851, 0.95, 0.758, 0.051]
+- [-0.789, 0.708, -0.647, -0.188]
+- [0.647, 0.409, -0.098, 0.297]
+- [0.924, -0.163, 0.846, 0.442]
+- [-0.979, -0.988, -0.787, 0.945]
+- [0.671, -0.523, -0.637, -0.239]
+- [-0.732, 0.543, 0.051, 0.241]
+- [-0.708, 0.964, -0.475, 0.175]
+- [0.518, -0.018, -0.539, -0.454]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -31,6 +31,6 @@ config:
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, initial: 100,
-    qd_offset: -100.0}
-result: {fitness: -0.7499751703849569, distance: 1.4222183227539062, energy: 1737.7547945110905, generation: 1, seed: 560139479038078612}
+  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 8, initial: 100, qd_offset: -100.0}
+result: {fitness: 2.7161826462954695, distance: 4.923671722412109, energy: 1765.9912608933118, generation: 14, seed: 560139479038078612}

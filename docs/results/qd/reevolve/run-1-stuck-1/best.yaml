@@ -1,23 +1,23 @@
 format: creepture-genome/2
 segments: 4
 weights:
-- [-1, 1, -1, 0, -1, -1, -1, 0]
-- [-1, -1, 0, 1, 1, 0, 0, 1]
-- [1, 0, 1, 0, 0, -1, 1, -1]
-- [1, -1, 0, -1, 0, -1, -1, -1]
-- [1, 0, 0, -1, -1, 0, 1, 0]
-- [1, 1, -1, 1, 0, 1, 1, 1]
-- [0, 1, -1, -1, -1, 0, 0, -1]
-- [-1, 1, 0, 0, -1, 1, 0, 1]
+- [1, 1, -1, 0, 1, 1, -1, -1]
+- [-1, 0, 1, 1, 1, -1, 0, 1]
+- [1, 1, -1, 0, 0, -1, 1, 1]
+- [1, 0, -1, -1, -1, -1, -1, -1]
+- [1, 0, 0, -1, -1, 0, -1, 0]
+- [1, 0, -1, 0, 0, 1, 1, 0]
+- [0, 1, -1, 0, -1, 0, 1, 0]
+- [-1, 1, 0, 0, 0, 1, 0, 1]
 initial_state:
-- [0.63, -0.503, 0.582, 0.691]
-- [-0.841, -0.553, 0.026, -0.345]
+- [0.63, -0.503, 0.582, -0.914]
+- [0.701, -0.553, 0.026, -0.345]
 - [-0.681, 0.479, 0.324, -0.068]
-- [-0.209, 0.289, 0.424, -0.912]
-- [0.086, 0.505, 0.707, 0.778]
-- [0.461, -0.681, -0.138, 0.651]
+- [-0.209, 0.736, 0.175, -0.912]
+- [-0.663, -0.176, 0.707, -0.606]
+- [-0.317, -0.681, -0.509, 0.65751]
 - [0.881, 0.891, 0.623, 0.321]
-- [0.258, 0.338, -0.921, 0.491]
+- [0.556, 0.719, -0.921, 0.94]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -31,6 +31,6 @@ config:
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, initial: 100,
-    qd_offset: -100.0}
-result: {fitness: 19.525839836128824, distance: 21.751388549804688, energy: 1780.438970940689, generation: 7, seed: 560139479038078612}
+  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 8, initial: 100, qd_offset: -100.0}
+result: {fitness: 23.813443121964756, distance: 26.13547134399414, energy: 1857.6225776235076, generation: 10, seed: 560139479038078612}

@@ -1,23 +1,23 @@
 format: creepture-genome/2
 segments: 4
 weights:
-- [1, 0, -1, 0, 0, 1, 1, 0]
-- [-1, -1, 1, 1, -1, 1, 1, 1]
-- [-1, -1, -1, 1, 1, -1, -1, 1]
-- [-1, -1, 0, 1, -1, 1, -1, -1]
-- [0, 0, -1, 1, 0, -1, 0, -1]
-- [1, 0, 1, -1, -1, 1, -1, -1]
-- [1, 1, 1, -1, 0, 0, 1, 1]
-- [1, 1, -1, -1, -1, -1, 0, 0]
+- [1, -1, 0, -1, 0, -1, 0, 0]
+- [1, 0, 0, -1, 1, -1, 0, -1]
+- [-1, 0, -1, 1, 0, 0, -1, 0]
+- [1, 1, 0, 1, 0, -1, -1, 0]
+- [1, 0, 0, -1, -1, 1, 1, -1]
+- [1, -1, -1, 0, 0, 1, 0, -1]
+- [-1, 1, 1, 0, 0, 0, 1, 1]
+- [0, 0, -1, 0, 0, 0, 0, 1]
 initial_state:
-- [-0.083, 0.91, -0.194, 0.928]
-- [-0.886, -0.708, -0.491, 0.957]
-- [0.979, 0.2, 0.346, -0.081]
-- [-0.6, -0.159, 0.529, -0.002]
-- [-0.837, 0.955, 0.331, -0.212]
-- [-0.264, -0.472, 0.122, 0.053]
-- [-0.038, 0.398, -0.888, 0.532]
-- [-0.433, 0.392, 0.77, -0.51]
+- [-0.597, -0.90981, -0.166, -0.90486]
+- [-0.615, 0.007, 0.329, -0.179]
+- [0.731, 0.215, 0.305, -0.134]
+- [0.101, 0.397, 0.992, 0.075]
+- [-0.579, 0.278, -0.874, 0.734]
+- [-0.79, 0.85, -0.639, -0.609]
+- [0.642, -0.875, 0.964, 0.007]
+- [-0.096, 0.712, -0.206, -0.816]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -31,6 +31,6 @@ config:
     terrain_seed: 0, terrain_draw: fixed}
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: ''}
-  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, initial: 100,
-    qd_offset: -100.0}
-result: {fitness: 2.2666669311061542, distance: 4.472389221191406, energy: 1764.5778320682016, generation: 1, seed: 560139479038078612}
+  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 8, initial: 100, qd_offset: -100.0}
+result: {fitness: 9.720480083566159, distance: 11.875709533691406, energy: 1724.1835601001972, generation: 8, seed: 560139479038078612}

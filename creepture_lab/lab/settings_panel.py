@@ -86,6 +86,8 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("search.cells_x", "cells along I", "number", 1, 100, 1),
         Control("search.cells_y", "cells along J", "number", 1, 100, 1),
         Control("search.batch", "map-elites batch", "number", 1, 2000, 1),
+        Control("search.emitter", "map-elites children", "dropdown"),
+        Control("search.tournament", "parent tournament", "number", 1, 100, 1),
     )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),

@@ -29,7 +29,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any, NamedTuple, Protocol
 
 import numpy as np
 
@@ -46,6 +46,18 @@ PAPER_CELLS_PER_LENGTH = 1.6
 # in cells, so that one trial informs the cells next to it, not the whole of a finer map.
 ALPHA = 1.0
 CELLS_PER_LENGTH = 0.4
+
+
+class AdaptDefaults(NamedTuple):
+    """adapt's defaults (piloted, docs/notebook.md) beside Cully et al.'s."""
+
+    alpha: float                   # stop once a trial reaches alpha x the best prediction
+    cells_per_length: float        # the GP's length scale, in cells of the grid
+    paper_alpha: float
+    paper_cells_per_length: float
+
+
+ADAPT_DEFAULTS = AdaptDefaults(ALPHA, CELLS_PER_LENGTH, PAPER_ALPHA, PAPER_CELLS_PER_LENGTH)
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from . import (
+    ADAPT_DEFAULTS,
     DESCRIPTORS,
     ENGINES,
     MAX_POPULATION,
@@ -36,7 +37,6 @@ from . import (
     resolve_measure,
     stop_on_signals,
 )
-from .adapt import ALPHA, CELLS_PER_LENGTH, PAPER_ALPHA, PAPER_CELLS_PER_LENGTH
 
 CONFIG_HELP = f"a preset ({', '.join(PRESETS)}; default paper) or a config YAML file"
 
@@ -462,13 +462,15 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--damage", required=True, metavar="SPEC",
                    help="the damage: dead:J, stuck:J[@DEG], lost:S, comma-separated, from 1")
     a.add_argument("--max-trials", type=_bounded("--max-trials", 1, 10_000), default=20)
-    a.add_argument("--alpha", type=_fraction("--alpha"), default=ALPHA,
+    a.add_argument("--alpha", type=_fraction("--alpha"), default=ADAPT_DEFAULTS.alpha,
                    help="stop once a trial reaches this fraction of the best prediction "
-                   f"(default {ALPHA:g}, piloted; the paper's {PAPER_ALPHA:g})")
+                   f"(default {ADAPT_DEFAULTS.alpha:g}, piloted; the paper's "
+                   f"{ADAPT_DEFAULTS.paper_alpha:g})")
     a.add_argument("--length-scale", type=_fraction("--length-scale"),
                    help="the GP kernel's length scale, on descriptors in [0, 1] (default: "
-                   f"{CELLS_PER_LENGTH:g} cells of the grid, piloted; the paper's 0.4 on its "
-                   f"grid of 5 is {PAPER_CELLS_PER_LENGTH:g} cells)")
+                   f"{ADAPT_DEFAULTS.cells_per_length:g} cells of the grid, piloted; the paper's "
+                   "0.4 on its "
+                   f"grid of 5 is {ADAPT_DEFAULTS.paper_cells_per_length:g} cells)")
     a.add_argument("--every-elite", action="store_true",
                    help="the baseline instead: try every elite")
     a.add_argument("--save", metavar="FILE", help="write the gait found as a genome file")

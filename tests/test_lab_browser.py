@@ -196,7 +196,7 @@ def test_table_1_and_2_controls_show_the_papers_values(page):
     for label, value in PAPER_VALUES.items():
         box = number_box(page, label)
         assert float(box.input_value().replace(",", "")) == pytest.approx(value), label
-    assert page.get_by_text("crossover", exact=True).is_visible()
+    assert page.locator('label:text-is("crossover")').first.is_visible()
     page.screenshot(path=ARTIFACTS / "lab-settings.png")
 
 

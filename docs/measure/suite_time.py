@@ -42,8 +42,9 @@ def one_run(command: str) -> dict[str, object]:
     summary = next((line.strip("= ") for line in reversed(out) if " in " in line and
                     ("passed" in line or "failed" in line)), "")
     slowest = [line for line in out if re.match(r"^\d+\.\d+s (setup|call|teardown) ", line)]
+    failed = [line for line in out if line.startswith(("FAILED ", "ERROR "))]
     return {"wall_seconds": round(wall, 1), "returncode": proc.returncode,
-            "summary": summary, "slowest": slowest[:10]}
+            "summary": summary, "failed": failed, "slowest": slowest[:10]}
 
 
 def main() -> None:

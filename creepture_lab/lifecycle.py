@@ -14,9 +14,11 @@
 
 from __future__ import annotations
 
+import _thread
 import contextlib
 import os
 import signal
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -56,8 +58,11 @@ def stop_on_signals(deadline: float | None = None,
     stderr, every descendant is killed and the process exits 128 + the signal's number.
     Safe because every run directory commit is all or nothing."""
     received: list[int] = []
+    swallowed: list[int] = []  # a Stopped that a finalizer swallowed, to raise again
 
     def handler(signum: int, frame: FrameType | None) -> None:
+        if swallowed:  # our own re-delivery (below), not a second signal
+            raise Stopped(signum)
         if received:  # asked twice: stop now, still leaving no process behind
             kill_descendants()
             os._exit(128 + signum)
@@ -69,10 +74,26 @@ def stop_on_signals(deadline: float | None = None,
             return
         raise Stopped(signum)
 
+    def unraisable(info: sys.UnraisableHookArgs) -> None:
+        # A signal that lands while a finalizer runs (pymunk frees its chipmunk objects in
+        # cffi gc callbacks) raises Stopped there, where Python prints it as "Exception
+        # ignored" with a traceback and carries on: say nothing, and raise it again in the
+        # main thread as soon as the finalizer is done.
+        if isinstance(info.exc_value, Stopped):
+            signum = signal.Signals(info.exc_value.signum)
+            swallowed.append(signum)
+            # from another thread, so that it lands after this hook and the finalizer
+            threading.Timer(0.001, _thread.interrupt_main, args=(signum,)).start()
+            return
+        hook(info)
+
+    hook = sys.unraisablehook
     previous = {s: signal.signal(s, handler) for s in SIGNALS}
+    sys.unraisablehook = unraisable
     try:
         yield
     finally:
+        sys.unraisablehook = hook
         for s, h in previous.items():
             signal.signal(s, h)
 

@@ -22,8 +22,10 @@ from creepture_lab import (
     LabConfig,
     LocalEvaluator,
     RunError,
+    Stopped,
     read_history,
     read_steering,
+    stop_on_signals,
 )
 from creepture_lab import rundir as rundir_module
 
@@ -130,6 +132,22 @@ def test_experiment_and_bench_stop_on_signals(tmp_path):
     wait_until(lambda: "repeat 1/20" in err.read_text(), 120, 0.1,
                "the first timed repeat")  # stopped inside the timed repeats
     assert "nothing to resume" in stop_and_check(proc, err, signal.SIGHUP)
+
+
+def test_a_stop_that_lands_in_a_finalizer_is_raised_after_it_with_nothing_printed(capsys):
+    # as when pymunk frees a world's constraints in a cffi gc callback (seen in CI: the
+    # SIGHUP to a bench printed "Exception ignored ... Traceback" and the bench went on)
+    class Dropped:
+        def __del__(self) -> None:
+            signal.raise_signal(signal.SIGTERM)
+            sum(range(1000))  # the handler runs here, inside the finalizer
+
+    with pytest.raises(Stopped) as stop, stop_on_signals():
+        Dropped()  # finalized at once
+        for _ in range(1000):
+            time.sleep(0.001)
+    assert stop.value.signum == signal.SIGTERM
+    assert "Traceback" not in capsys.readouterr().err
 
 
 STUCK = """

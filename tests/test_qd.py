@@ -20,7 +20,6 @@ from test_stops import rows, stop_and_check
 from test_stops import start as start_in_session
 
 import creepture_lab as cl
-from creepture_lab.cli import main
 from creepture_lab.config import LEGACY_EMITTER
 from creepture_lab.descriptors import (
     FREQUENCY_MAX,
@@ -377,12 +376,9 @@ def test_a_run_from_before_the_emitter_keys_resumes_bit_for_bit(tmp_path):
 # --- bad settings ---------------------------------------------------------------------------
 
 def one_line_error(capsys, *args: object) -> str:
-    try:
-        code = main([str(a) for a in args])
-    except SystemExit as exit:  # argparse's own errors
-        code = exit.code
-    assert code == 2
-    err = capsys.readouterr().err.strip().splitlines()
+    proc = main_cli(*args)
+    assert proc.returncode == 2
+    err = proc.stderr.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: "), err
     return err[0]
 

@@ -9,7 +9,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import ROOT, assert_clean_error
+from conftest import ROOT, assert_clean_error, main_cli
 from PIL import Image
 
 import creepture_lab as cl
@@ -104,11 +104,8 @@ def test_bad_input_is_one_line(args, fragment, tmp_path, capsys):
     argv = ["render", *map(str, args(tmp_path))]
     if "--out" not in argv:
         argv += ["--out", str(tmp_path / "gait.gif")]
-    try:
-        code = cli.main(argv)
-    except SystemExit as exit:  # argparse's own refusals
-        code = exit.code
-    err = capsys.readouterr().err
+    proc = main_cli(*argv)
+    code, err = proc.returncode, proc.stderr
     assert code == 2 and err.count("\n") == 1 and err.startswith("error: "), err
     assert fragment in err and not list(tmp_path.glob("*.gif"))
 

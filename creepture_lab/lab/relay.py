@@ -54,7 +54,6 @@ class EventRelay:
                 left = end - time.monotonic()
                 if left <= 0:
                     return False
-                self._ready.notify()
                 self._ready.wait(min(left, 0.05))
         return True
 

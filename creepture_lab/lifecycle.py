@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import _thread
 import contextlib
+import multiprocessing
 import os
 import signal
 import sys
@@ -63,6 +64,12 @@ def stop_on_signals(deadline: float | None = None,
     def handler(signum: int, frame: FrameType | None) -> None:
         if swallowed:  # our own re-delivery (below), not a second signal
             raise Stopped(signum)
+        if _in_multiprocessing_bookkeeping(frame):
+            # e.g. a semaphore's finalizer between sem_unlink and telling the resource
+            # tracker: interrupted there, the tracker warns of a "leaked semaphore" as the
+            # process exits. Deliver the signal again in a millisecond, outside it.
+            threading.Timer(0.001, _thread.interrupt_main, args=(signum,)).start()
+            return
         if received:  # asked twice: stop now, still leaving no process behind
             kill_descendants()
             os._exit(128 + signum)
@@ -96,6 +103,21 @@ def stop_on_signals(deadline: float | None = None,
         sys.unraisablehook = hook
         for s, h in previous.items():
             signal.signal(s, h)
+
+
+_BOOKKEEPING = tuple(os.path.join(os.path.dirname(multiprocessing.__file__), name)
+                     for name in ("synchronize.py", "util.py", "resource_tracker.py"))
+
+
+def _in_multiprocessing_bookkeeping(frame: FrameType | None) -> bool:
+    """Whether the main thread is inside multiprocessing's semaphore, finalizer or resource
+    tracker code, whose steps must not be cut in two. (Not its waits: a thread blocked on a
+    result is in concurrent.futures or threading, which a stop may interrupt.)"""
+    while frame is not None:
+        if frame.f_code.co_filename in _BOOKKEEPING:
+            return True
+        frame = frame.f_back
+    return False
 
 
 def _force_exit_after(seconds: float, signum: int,

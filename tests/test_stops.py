@@ -150,6 +150,34 @@ def test_a_stop_that_lands_in_a_finalizer_is_raised_after_it_with_nothing_printe
     assert "Traceback" not in capsys.readouterr().err
 
 
+SEMAPHORE_FINALIZED = """
+import multiprocessing, multiprocessing.synchronize as sync, os, signal, time
+from creepture_lab import Stopped, stop_on_signals
+unlink = sync.sem_unlink
+def unlink_then_signal(name):  # the signal lands between the unlink and the tracker's word
+    unlink(name)
+    os.kill(os.getpid(), signal.SIGTERM)
+    sum(range(1000))
+sync.sem_unlink = unlink_then_signal
+lock = multiprocessing.get_context("forkserver").Lock()  # registered with the tracker
+try:
+    with stop_on_signals():
+        del lock  # its finalizer unlinks the semaphore and unregisters it
+        time.sleep(1)
+except Stopped:
+    print("stopped", flush=True)
+"""
+
+
+def test_a_stop_never_cuts_a_semaphores_cleanup_in_two():
+    # seen once in the suite: a SIGHUP to serve, then at its exit multiprocessing's resource
+    # tracker printed "leaked semaphore objects" and "No such file or directory"
+    proc = subprocess.run([sys.executable, "-c", SEMAPHORE_FINALIZED], capture_output=True,
+                          text=True, timeout=60)
+    assert proc.stdout == "stopped\n", proc.stderr
+    assert proc.stderr == ""
+
+
 STUCK = """
 import threading, time
 from creepture_lab import stop_on_signals
@@ -188,7 +216,7 @@ def test_serve_with_a_client_and_a_run_going_stops_on_a_signal(tmp_path, sig):
         last = stop_and_check(proc, err, sig)
     finally:
         client.close()
-    assert f"continue it with: creepture-lab serve --out {out}" in last
+    assert f"continue it with: creepture-lab serve --out {out}" in last, err.read_text()
     assert resumable(run) >= 3
 
 

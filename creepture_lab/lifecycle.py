@@ -61,15 +61,32 @@ def stop_on_signals(deadline: float | None = None,
     received: list[int] = []
     swallowed: list[int] = []  # a Stopped that a finalizer swallowed, to raise again
 
+    def unsafe(frame: FrameType | None) -> bool:
+        # Where a Stopped must not be raised: inside this hook (it would be lost), or in
+        # multiprocessing's bookkeeping, e.g. a semaphore's finalizer between sem_unlink and
+        # telling the resource tracker (which then warns of a "leaked semaphore" at exit).
+        while frame is not None:
+            if frame.f_code is unraisable.__code__ or frame.f_code.co_filename in _BOOKKEEPING:
+                return True
+            frame = frame.f_back
+        return False
+
+    def redeliver(signum: int) -> None:
+        """The signal again, from another thread, once the main thread is out of there."""
+        def later() -> None:
+            main = threading.main_thread().ident
+            while unsafe(sys._current_frames().get(main or 0)):
+                time.sleep(0.0005)
+            _thread.interrupt_main(signal.Signals(signum))
+
+        threading.Thread(target=later, name="creepture-redeliver", daemon=True).start()
+
     def handler(signum: int, frame: FrameType | None) -> None:
+        if unsafe(frame):
+            redeliver(signum)
+            return
         if swallowed:  # our own re-delivery (below), not a second signal
             raise Stopped(signum)
-        if _in_multiprocessing_bookkeeping(frame):
-            # e.g. a semaphore's finalizer between sem_unlink and telling the resource
-            # tracker: interrupted there, the tracker warns of a "leaked semaphore" as the
-            # process exits. Deliver the signal again in a millisecond, outside it.
-            threading.Timer(0.001, _thread.interrupt_main, args=(signum,)).start()
-            return
         if received:  # asked twice: stop now, still leaving no process behind
             kill_descendants()
             os._exit(128 + signum)
@@ -85,12 +102,11 @@ def stop_on_signals(deadline: float | None = None,
         # A signal that lands while a finalizer runs (pymunk frees its chipmunk objects in
         # cffi gc callbacks) raises Stopped there, where Python prints it as "Exception
         # ignored" with a traceback and carries on: say nothing, and raise it again in the
-        # main thread as soon as the finalizer is done.
+        # main thread as soon as the finalizer and this hook are done.
         if isinstance(info.exc_value, Stopped):
             signum = signal.Signals(info.exc_value.signum)
             swallowed.append(signum)
-            # from another thread, so that it lands after this hook and the finalizer
-            threading.Timer(0.001, _thread.interrupt_main, args=(signum,)).start()
+            redeliver(signum)
             return
         hook(info)
 
@@ -107,17 +123,6 @@ def stop_on_signals(deadline: float | None = None,
 
 _BOOKKEEPING = tuple(os.path.join(os.path.dirname(multiprocessing.__file__), name)
                      for name in ("synchronize.py", "util.py", "resource_tracker.py"))
-
-
-def _in_multiprocessing_bookkeeping(frame: FrameType | None) -> bool:
-    """Whether the main thread is inside multiprocessing's semaphore, finalizer or resource
-    tracker code, whose steps must not be cut in two. (Not its waits: a thread blocked on a
-    result is in concurrent.futures or threading, which a stop may interrupt.)"""
-    while frame is not None:
-        if frame.f_code.co_filename in _BOOKKEEPING:
-            return True
-        frame = frame.f_back
-    return False
 
 
 def _force_exit_after(seconds: float, signum: int,

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from pymunk._chipmunk import lib
 
 from creepture_lab import physics, simulation
 from creepture_lab.config import LabConfig
@@ -77,7 +78,7 @@ def test_batched_struct_views_agree_with_the_bindings(engine):
     world.set_rates(rates)
     if engine == "pymunk":
         assert world._rates is not None and world._poses is not None  # vectorised
-        got = [m.rate for c in world._creatures for m in c.motors]
+        got = [lib.cpSimpleMotorGetRate(m) for c in world._creatures for m in c.motors]
         assert got == rates.ravel().tolist()
         slow = world._read_slow().reshape(3, 6, 6)
     else:

@@ -18,10 +18,12 @@ order, so the contact solver sees the same thing in any process or batch.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 import pymunk
@@ -47,79 +49,129 @@ def mass_properties(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     return mass, inertia
 
 
-class _Creature:
-    """One creature's space, bodies (layout order), motors (joint order), settle joints."""
+@dataclass(frozen=True)
+class _Plan:
+    """What every creature of a batch shares: the ground's points, the bodies' masses and
+    inertias, and the order in which Box2D's island solver visits the joints."""
 
-    def __init__(self, layout: Layout, world: WorldConfig) -> None:
-        body = layout.body
-        space = pymunk.Space()
-        space.gravity = (0.0, world.gravity)
-        space.iterations = world.iterations
-        space.collision_slop = SLOP
-        shapes: list[pymunk.Shape] = []
+    ground: list[tuple[float, float]]
+    mass: list[float]
+    inertia: list[float]
+    order: list[tuple[str, int]]
+
+    @classmethod
+    def of(cls, layout: Layout, world: WorldConfig) -> _Plan:
         ground = Terrain.of(world, layout)
-        points = list(zip(ground.xs.tolist(), ground.ys.tolist()))
-        for k, (start, end) in enumerate(itertools.pairwise(points)):
-            edge = pymunk.Segment(space.static_body, start, end, SKIN)
-            edge.friction = math.sqrt(world.ground_friction)
-            if len(points) > 2:  # no bumps where two edges meet
-                edge.set_neighbors(points[max(k - 1, 0)], points[min(k + 2, len(points) - 1)])
-            shapes.append(edge)
         mass, inertia = mass_properties(layout)
-        self.bodies: list[pymunk.Body] = []
-        for part, m, i in zip(layout.bodies, mass, inertia):
-            b = pymunk.Body(float(m), float(i))
-            b.position = (part.x, part.y)
-            shape: pymunk.Shape
+        return cls(list(zip(ground.xs.tolist(), ground.ys.tolist())), mass.tolist(),
+                   inertia.tolist(), list(layout.box2d_solve_order()))
+
+
+class _Creature:
+    """One creature's space, bodies (layout order), motors (joint order), settle joints.
+
+    Built with chipmunk's own calls, the very ones pymunk's classes make, in the same order
+    (so the same bits), without pymunk's Python objects: those cost about 1 ms a creature
+    in attribute checks, weak references and handles, and nothing here reads them. The
+    pointers are freed together, space first (see ``_free``)."""
+
+    def __init__(self, layout: Layout, world: WorldConfig,
+                 plan: _Plan | None = None) -> None:
+        body = layout.body
+        plan = plan or _Plan.of(layout, world)
+        space = lib.cpSpaceNew()
+        lib.cpSpaceSetGravity(space, (0.0, world.gravity))
+        lib.cpSpaceSetIterations(space, world.iterations)
+        lib.cpSpaceSetCollisionSlop(space, SLOP)
+        static = lib.cpBodyNewStatic()  # pymunk's space.static_body
+        lib.cpSpaceAddBody(space, static)
+        shapes: list[object] = []
+        points = plan.ground
+        for k, (start, end) in enumerate(itertools.pairwise(points)):
+            edge = lib.cpSegmentShapeNew(static, start, end, SKIN)
+            lib.cpShapeSetFriction(edge, math.sqrt(world.ground_friction))
+            if len(points) > 2:  # no bumps where two edges meet
+                lib.cpSegmentShapeSetNeighbors(edge, points[max(k - 1, 0)],
+                                               points[min(k + 2, len(points) - 1)])
+            shapes.append(edge)
+        self.bodies: list[object] = []
+        for part, m, i in zip(layout.bodies, plan.mass, plan.inertia):
+            b = lib.cpBodyNew(m, i)
+            lib.cpBodySetPosition(b, (part.x, part.y))
             if part.kind == "beam":
-                shape = pymunk.Poly.create_box(b, (body.beam_width, body.beam_height), SKIN)
+                shape = lib.cpBoxShapeNew(b, body.beam_width, body.beam_height, SKIN)
             else:
-                shape = pymunk.Circle(b, body.radius)
-            shape.friction = math.sqrt(part.friction)
-            shape.elasticity = 0.0
+                shape = lib.cpCircleShapeNew(b, body.radius, (0.0, 0.0))
+            lib.cpShapeSetFriction(shape, math.sqrt(part.friction))
+            lib.cpShapeSetElasticity(shape, 0.0)
             shapes.append(shape)
             self.bodies.append(b)
 
         joints = layout.joint_settings
-        self.motors: list[pymunk.SimpleMotor | None] = [None] * len(layout.hinges)
-        self.settled: list[pymunk.Constraint] = []  # joint corrections off while settling
-        constraints: list[pymunk.Constraint] = []
-        for kind, i in layout.box2d_solve_order():
+        self.motors: list[object | None] = [None] * len(layout.hinges)
+        self.settled: list[object] = []  # joint corrections off while settling
+        constraints: list[object] = []
+        for kind, i in plan.order:
             if kind == "hinge":
                 h = layout.hinges[i]
                 beam, circle = self.bodies[h.beam], self.bodies[h.circle]
                 # SimpleMotor(a, b, rate) drives spin(b) - spin(a) to -rate: with a = circle,
                 # b = beam, a positive rate turns the circle counter-clockwise (paper's sign).
-                motor = pymunk.SimpleMotor(circle, beam, 0.0)
+                motor = lib.cpSimpleMotorNew(circle, beam, 0.0)
                 j = joints[i]
-                motor.max_force = j.torque
-                pivot = pymunk.PivotJoint(beam, circle, h.beam_anchor, h.circle_anchor)
-                group: tuple[pymunk.Constraint, ...] = (
-                    motor, pymunk.RotaryLimitJoint(beam, circle, j.lower, j.upper), pivot)
+                lib.cpConstraintSetMaxForce(motor, j.torque)
+                pivot = lib.cpPivotJointNew2(beam, circle, h.beam_anchor, h.circle_anchor)
+                group: tuple[object, ...] = (
+                    motor, lib.cpRotaryLimitJointNew(beam, circle, j.lower, j.upper), pivot)
                 self.motors[i] = motor
                 self.settled.append(pivot)
             else:
                 w = layout.welds[i]
                 a, b = self.bodies[w.a], self.bodies[w.b]
-                pivot = pymunk.PivotJoint(a, b, a.world_to_local(w.anchor),
-                                          b.world_to_local(w.anchor))
-                gear = pymunk.GearJoint(a, b, 0.0, 1.0)
+                pivot = lib.cpPivotJointNew2(a, b, lib.cpBodyWorldToLocal(a, w.anchor),
+                                             lib.cpBodyWorldToLocal(b, w.anchor))
+                gear = lib.cpGearJointNew(a, b, 0.0, 1.0)
                 group = (pivot, gear)
                 self.settled += [pivot, gear]
             for c in group:
-                c.collide_bodies = False
+                lib.cpConstraintSetCollideBodies(c, False)
                 constraints.append(c)
         for c in self.settled:
-            c.max_bias = 0.0
+            lib.cpConstraintSetMaxBias(c, 0.0)
         for index, s in enumerate(shapes):
-            s._hashid = index
-        space.add(*self.bodies, *shapes, *constraints)
-        self.space = space
-        self.pointer = space._space
+            lib.cpShapeSetHashID(s, index)
+        # pymunk's space.add: the bodies, then the shapes and constraints in turn
+        for b in self.bodies:
+            lib.cpSpaceAddBody(space, b)
+        for s in shapes:
+            lib.cpSpaceAddShape(space, s)
+        for c in constraints:
+            lib.cpSpaceAddConstraint(space, c)
+        self.pointer = ffi.gc(space, functools.partial(
+            _free, shapes=shapes, constraints=constraints, bodies=[static, *self.bodies]))
 
     def end_settling(self) -> None:
         for c in self.settled:
-            c.max_bias = math.inf
+            lib.cpConstraintSetMaxBias(c, math.inf)
+
+
+def _free(space: object, shapes: list[object], constraints: list[object],
+          bodies: list[object]) -> None:
+    """Free a creature: out of the space, the space (which still touches its bodies), then
+    each shape, constraint and body."""
+    for s in shapes:
+        lib.cpSpaceRemoveShape(space, s)
+    for c in constraints:
+        lib.cpSpaceRemoveConstraint(space, c)
+    for b in bodies:
+        lib.cpSpaceRemoveBody(space, b)
+    lib.cpSpaceFree(space)
+    for s in shapes:
+        lib.cpShapeFree(s)
+    for c in constraints:
+        lib.cpConstraintFree(c)
+    for b in bodies:
+        lib.cpBodyFree(b)
 
 
 class PymunkCreatures:
@@ -128,16 +180,16 @@ class PymunkCreatures:
     def __init__(self, layout: Layout, world: WorldConfig, count: int) -> None:
         self.layout, self.count = layout, count
         self._dt = world.step
-        self._creatures = [_Creature(layout, world) for _ in range(count)]
+        plan = _Plan.of(layout, world)
+        self._creatures = [_Creature(layout, world, plan) for _ in range(count)]
         self._running = [c.pointer for c in self._creatures]
         self._alive = np.ones(count, dtype=bool)
         self._steps = 0
         self.settle_seconds = 0.0  # spent in _settle (bench's breakdown)
         mass, inertia = mass_properties(layout)
         self._solver = JointSolver(layout, 1.0 / mass, 1.0 / inertia, world.position_iterations)
-        motors = [m for c in self._creatures for m in c.motors if m is not None]
-        self._motor_ptrs = [m._constraint for m in motors]
-        self._body_ptrs = [b._body for c in self._creatures for b in c.bodies]
+        self._motor_ptrs = [m for c in self._creatures for m in c.motors if m is not None]
+        self._body_ptrs = [b for c in self._creatures for b in c.bodies]
         self._rates = _fields(self._motor_ptrs, _rate_offsets())
         self._poses = _fields(self._body_ptrs, _body_offsets())
         self._moves = _fields(self._body_ptrs, _translation_offsets())
@@ -288,12 +340,13 @@ def build(layout: Layout, world: WorldConfig, count: int) -> PymunkCreatures:
 
 def floor_seconds(layout: Layout, world: WorldConfig, count: int, ticks: int) -> float:
     """Bare ``cpSpaceStep`` calls for ``count`` creatures, motor rates held constant."""
-    creatures = [_Creature(layout, world) for _ in range(count)]
+    plan = _Plan.of(layout, world)
+    creatures = [_Creature(layout, world, plan) for _ in range(count)]
     for c in creatures:
         c.end_settling()
         for i, motor in enumerate(c.motors):
             if motor is not None:
-                motor.rate = 5.0 if i % 2 else -5.0
+                lib.cpSimpleMotorSetRate(motor, 5.0 if i % 2 else -5.0)
     step, dt = lib.cpSpaceStep, world.step
     start = time.perf_counter()
     for c in creatures:

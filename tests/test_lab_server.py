@@ -195,3 +195,19 @@ def test_loopback_by_default_and_a_warning_otherwise(lab):
     assert lab.url.startswith("http://127.0.0.1:")
     assert host_warning("127.0.0.1") is None and host_warning("localhost") is None
     assert "token" in host_warning("0.0.0.0")  # the rest: tests/test_lab_token.py
+
+
+def test_closing_leaves_no_lab_thread_that_could_still_draw(tmp_path):
+    # seen in CI: a SIGHUP to serve, then viser's "Queued a BatchedMeshesMessage on a closed
+    # connection" on stderr after the lab's last words: the playback had drawn a recording
+    # after the server stopped
+    config = LabConfig().with_overrides({"body.segments": 2, "fitness.seconds": 5.0})
+    server = LabServer(config, port=free_port(), out=tmp_path, workers=1)
+    try:
+        panel = server.lab.playback
+        panel.refresh()  # a recording on its way as the lab closes
+        server.lab.close()  # the panels, before the engine and the server go
+        assert not panel._recorder.is_alive() and not panel.playback._thread.is_alive()
+    finally:
+        server.close()
+

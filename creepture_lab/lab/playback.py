@@ -120,7 +120,10 @@ class Playback:
         self._thread.start()
 
     def stop(self) -> None:
+        """Stop the clock; once this returns, it sends nothing more to the scene."""
         self._stop.set()
+        if self._thread.is_alive() and self._thread is not threading.current_thread():
+            self._thread.join(timeout=5.0)
 
     def show(self, recording: Recording) -> None:
         with self._lock:

@@ -279,8 +279,8 @@ class PlaybackPanel:
             if grid:
                 self._population_at = time.monotonic()
             rec = self._simulator.submit(record, items, seconds, grid, elites).result()
-            if ticket != self._ticket:
-                return  # a newer request is on its way
+            if ticket != self._ticket or self._closing:
+                return  # a newer request is on its way, or the lab is closing
             self.scrubber.max = rec.seconds
             self._charts_for = None  # before show(), whose first frame draws the charts
             self.playback.show(rec)
@@ -408,3 +408,7 @@ class PlaybackPanel:
         self.playback.stop()
         self._requests.put(None)
         stop_pool(self._simulator)
+        # Its last recording must not reach the scene after the server has stopped (viser
+        # then warns "Queued a BatchedMeshesMessage on a closed connection" on stderr).
+        if self._recorder.is_alive() and self._recorder is not threading.current_thread():
+            self._recorder.join(timeout=5.0)

@@ -14,7 +14,6 @@
 
 from __future__ import annotations
 
-import _thread
 import contextlib
 import multiprocessing
 import os
@@ -26,6 +25,7 @@ from collections.abc import Callable, Iterator
 from types import FrameType
 
 WATCH_EVERY = 0.25  # s
+REDELIVER_WITHIN = 1.0  # s a stop waits at most for the main thread to leave unsafe code
 SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
 
@@ -60,6 +60,7 @@ def stop_on_signals(deadline: float | None = None,
     Safe because every run directory commit is all or nothing."""
     received: list[int] = []
     swallowed: list[int] = []  # a Stopped that a finalizer swallowed, to raise again
+    insist: list[int] = []     # a re-delivery that waited long enough: raise wherever it lands
 
     def unsafe(frame: FrameType | None) -> bool:
         # Where a Stopped must not be raised: inside this hook (it would be lost), or in
@@ -72,17 +73,24 @@ def stop_on_signals(deadline: float | None = None,
         return False
 
     def redeliver(signum: int) -> None:
-        """The signal again, from another thread, once the main thread is out of there."""
+        """The signal again, from another thread, once the main thread is out of there
+        (or after ``REDELIVER_WITHIN`` seconds whatever it is doing: a stop is never lost)."""
         def later() -> None:
-            main = threading.main_thread().ident
+            main, end = threading.main_thread().ident, time.monotonic() + REDELIVER_WITHIN
             while unsafe(sys._current_frames().get(main or 0)):
+                if time.monotonic() > end:
+                    insist.append(signum)
+                    break
                 time.sleep(0.0005)
-            _thread.interrupt_main(signal.Signals(signum))
+            # a real signal, to the main thread: it also wakes a blocking wait there
+            signal.pthread_kill(main or 0, signum)
 
         threading.Thread(target=later, name="creepture-redeliver", daemon=True).start()
 
     def handler(signum: int, frame: FrameType | None) -> None:
-        if unsafe(frame):
+        if insist:
+            insist.pop()
+        elif unsafe(frame):
             redeliver(signum)
             return
         if swallowed:  # our own re-delivery (below), not a second signal

@@ -178,6 +178,38 @@ def test_a_stop_never_cuts_a_semaphores_cleanup_in_two():
     assert proc.stderr == ""
 
 
+BLOCKED_IN_A_LOCK = """
+import multiprocessing, sys, threading, time
+from creepture_lab import Stopped, stop_on_signals
+lock = multiprocessing.get_context("forkserver").Lock()
+lock.acquire()  # held for good: the main thread waits inside multiprocessing's code
+def ready():  # once the main thread is waiting there
+    main = threading.main_thread().ident
+    while not sys._current_frames()[main].f_code.co_filename.endswith("synchronize.py"):
+        time.sleep(0.001)
+    print("ready", flush=True)
+threading.Thread(target=ready, daemon=True).start()
+try:
+    with stop_on_signals():
+        with lock:
+            pass
+except Stopped:
+    print("stopped", flush=True)
+"""
+
+
+def test_a_stop_is_never_held_back_for_long_by_multiprocessing_code():
+    proc = subprocess.Popen([sys.executable, "-c", BLOCKED_IN_A_LOCK], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    assert proc.stdout is not None and proc.stdout.readline() == "ready\n"
+    os.kill(proc.pid, signal.SIGTERM)
+    try:
+        out, err = proc.communicate(timeout=30)
+    finally:
+        proc.kill()
+    assert out == "stopped\n", err
+
+
 STUCK = """
 import threading, time
 from creepture_lab import stop_on_signals

@@ -4,6 +4,11 @@
 class CreeptureError(Exception):
     """Base class of every error the CLI and the lab report as one line."""
 
+    def __str__(self) -> str:
+        # one line whatever the message quotes: a key or a value read from a file may hold
+        # a line break, which is shown escaped
+        return super().__str__().replace("\r", "\\r").replace("\n", "\\n")
+
 
 class ConfigError(CreeptureError, ValueError):
     """A configuration value is missing, unknown, of the wrong type or out of range."""

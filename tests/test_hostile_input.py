@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from conftest import main_cli
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -39,6 +40,13 @@ def loads_or_clear_error(load, text: str) -> None:
     except CreeptureError as exc:
         message = str(exc)
         assert message and "\n" not in message and "Traceback" not in message
+
+
+def test_a_key_with_a_line_break_is_named_on_one_line():
+    # found by the test below in CI: YAML folds "f<newline><newline> shared" into one key
+    with pytest.raises(CreeptureError) as error:
+        LabConfig.from_yaml("cpg: {tau: 0.6, f\n\n shared, feedback_tau: 0.1}\n")
+    assert str(error.value).startswith("unknown key cpg.f\\nshared (known: tau, ")
 
 
 @settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -75,10 +75,8 @@ class _Creature:
     in attribute checks, weak references and handles, and nothing here reads them. The
     pointers are freed together, space first (see ``_free``)."""
 
-    def __init__(self, layout: Layout, world: WorldConfig,
-                 plan: _Plan | None = None) -> None:
+    def __init__(self, layout: Layout, world: WorldConfig, plan: _Plan) -> None:
         body = layout.body
-        plan = plan or _Plan.of(layout, world)
         space = lib.cpSpaceNew()
         lib.cpSpaceSetGravity(space, (0.0, world.gravity))
         lib.cpSpaceSetIterations(space, world.iterations)

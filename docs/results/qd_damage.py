@@ -14,7 +14,9 @@ Writes docs/results/qd/damage.csv and damage.md (and the map-elites table, qd.md
 Resumable: each finished row is kept in damage.jsonl and not redone.
 Run by docs/results/run-qd.sh after the map-elites runs; WORKERS (default 2) sets the
 worker processes (the results are the same for any), QD_OUT the directory of the maps and
-the tables (default docs/results/qd).
+the tables (default docs/results/qd), QD_MAPS the maps' directory in it (default
+map-elites; its tables are named after it when another: damage-map-elites-4x.md, ...), and
+QD_REEVOLVE=0 skips re-evolving.
 """
 
 from __future__ import annotations
@@ -35,7 +37,9 @@ OUT = Path(os.environ.get("QD_OUT", ROOT / "docs" / "results" / "qd")).resolve()
 GA = ROOT / "docs" / "results" / "box2d-original" / "segments-4"
 CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
 TIMES = (20.0, 60.0)
-REEVOLVE_SEEDS = (1,)
+MAPS = os.environ.get("QD_MAPS", "map-elites")
+TAG = "" if MAPS == "map-elites" else f"-{MAPS}"  # the tables' names: damage{TAG}.md, ...
+REEVOLVE_SEEDS = (1,) if os.environ.get("QD_REEVOLVE", "1") != "0" else ()
 
 
 def distances(genome: cl.Genome, config: cl.LabConfig) -> dict[str, float]:
@@ -66,7 +70,7 @@ def reevolve(config: cl.LabConfig, target: float, out: Path,
 
 def one_row(r: int, damage: str, evaluator: cl.Evaluator) -> dict[str, object]:
     champion = cl.load_genome(GA / f"run-{r}" / "best.yaml")
-    rep = cl.Repertoire.load(OUT / "map-elites" / f"run-{r}")
+    rep = cl.Repertoire.load(OUT / MAPS / f"run-{r}")
     hurt = champion.config.with_value("body.damage", damage)
     ga_hurt = cl.simulate([champion.genome], hurt, times=TIMES)[0]
     found = recover(rep, damage, evaluator)
@@ -97,12 +101,12 @@ def map_table(evaluator: cl.Evaluator) -> str:
     lines = ["| run | evaluations | GA best fitness | map-elites best fitness | change | "
              "coverage | QD score | GA d20 / d60 | map-elites d20 / d60 |",
              "|---:|---:|---:|---:|---:|---:|---:|---|---|"]
-    within, covered = 0, []
+    within, covered, equal = 0, [], True
     for r in (1, 2, 3):
         ga = cl.read_history(GA / f"run-{r}" / "history.csv")[-1]
-        me = cl.read_history(OUT / "map-elites" / f"run-{r}" / "history.csv")[-1]
+        me = cl.read_history(OUT / MAPS / f"run-{r}" / "history.csv")[-1]
         gd = json.loads((GA / f"run-{r}" / "replay.json").read_text())["distance"]
-        md = json.loads((OUT / "map-elites" / f"run-{r}" / "replay.json").read_text())
+        md = json.loads((OUT / MAPS / f"run-{r}" / "replay.json").read_text())
         md = md["distance"]
         lines.append(f"| {r} | {ga.evaluations} / {me.evaluations} | {ga.best_fitness:.1f} | "
                      f"{me.best_fitness:.1f} | {100 * (me.best_fitness / ga.best_fitness - 1):+.0f} % | "
@@ -110,7 +114,9 @@ def map_table(evaluator: cl.Evaluator) -> str:
                      f"{gd['20']:.1f} / {gd['60']:.1f} | {md['20']:.1f} / {md['60']:.1f} |")
         within += me.best_fitness >= 0.9 * ga.best_fitness
         covered.append(me.coverage)
-    lines += ["", f"map-elites' champion is within 10 % of the GA's (or above it) in {within} of 3 "
+        equal &= ga.evaluations == me.evaluations
+    lines += ["", ("" if equal else "Not at equal evaluations (see the column): ") +
+              f"map-elites' champion is within 10 % of the GA's (or above it) in {within} of 3 "
               f"runs; the map is {100 * min(covered):.0f} to {100 * max(covered):.0f} % "
               "filled (the goal: within 10 % on at least 30 %)."]
     return "\n".join(lines) + "\n"
@@ -118,12 +124,12 @@ def map_table(evaluator: cl.Evaluator) -> str:
 
 def main() -> int:
     OUT.mkdir(parents=True, exist_ok=True)
-    done_file = OUT / "damage.jsonl"
+    done_file = OUT / f"damage{TAG}.jsonl"
     done = [json.loads(line) for line in done_file.read_text().splitlines()] \
         if done_file.exists() else []
     seen = {(d["seed_run"], d["damage"]) for d in done}
     with cl.make_evaluator(int(os.environ.get("WORKERS", "2"))) as evaluator:
-        (OUT / "qd.md").write_text(map_table(evaluator))
+        (OUT / f"qd{TAG}.md").write_text(map_table(evaluator))
         for r in (1, 2, 3):
             for damage in CASES:
                 if (r, damage) in seen:
@@ -142,10 +148,12 @@ def write_tables(rows: list[dict[str, object]]) -> None:
     w = csv.DictWriter(buf, fieldnames=list(rows[0]))
     w.writeheader()
     w.writerows(rows)
-    (OUT / "damage.csv").write_text(buf.getvalue())
+    (OUT / f"damage{TAG}.csv").write_text(buf.getvalue())
+    again_column = bool(REEVOLVE_SEEDS)
     lines = ["| damage | GA champion on the damaged body: d20 (each run) | adapt: trials | "
-             "adapt: d20 | every elite: best fitness vs adapt's | re-evolved (run 1): "
-             "evaluations to reach adapt's fitness |", "|---|---|---|---|---|---|"]
+             "adapt: d20 | every elite: best fitness vs adapt's |" +
+             (" re-evolved (run 1): evaluations to reach adapt's fitness |" if again_column
+              else ""), "|---|---|---|---|---|" + ("---|" if again_column else "")]
     for damage in CASES:
         rs = [r for r in rows if r["damage"] == damage]
         re_ = [r for r in rs if r["reevolve_best"] is not None]
@@ -155,7 +163,8 @@ def write_tables(rows: list[dict[str, object]]) -> None:
         every = ", ".join(f"{r['every_elite_fitness']:.1f} vs {r['adapt_fitness']:.1f}"
                           for r in rs)
         again = ", ".join(str(r["reevolve_evaluations"] or "> 10530") for r in re_)
-        lines.append(f"| {damage} | {ga_d20} | {trials} | {adapt_d20} | {every} | {again} |")
+        lines.append(f"| {damage} | {ga_d20} | {trials} | {adapt_d20} | {every} |" +
+                     (f" {again} |" if again_column else ""))
     beats = sum(1 for d in CASES if statistics.mean(
         float(r["adapt_d20"]) for r in rows if r["damage"] == d) > statistics.mean(
         float(r["ga_d20"]) for r in rows if r["damage"] == d))
@@ -167,7 +176,7 @@ def write_tables(rows: list[dict[str, object]]) -> None:
               f"{100 * recovered:.0f} % of the undamaged champion's 20 s distance (the goals: "
               f"5 of 6 and 60 %). It found the best of every elite in {matched} of "
               f"{len(rows)} rows, in {trials:.1f} trials on average."]
-    (OUT / "damage.md").write_text("\n".join(lines) + "\n")
+    (OUT / f"damage{TAG}.md").write_text("\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,10 @@ benchmark's business). On the lab's default run (the paper's 4 segments, populat
 - Start to generation 1, against generation 1's own compute time, with the pool warmed at
   start-up as ``serve`` does.
 
+After a tab closes, Chromium's GPU process goes on working for a few seconds (on the cores
+the GA uses); the window after it starts once that process is idle again, and how long that
+took is recorded (``chromium_busy_after_close_s``).
+
     python docs/measure/lab_throughput.py [--windows 3] [--seconds 8] [--out FILE.json]
 """
 
@@ -17,6 +21,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
+import os
 import socket
 import statistics
 import subprocess
@@ -27,6 +32,9 @@ from pathlib import Path
 
 from creepture_lab import LabConfig, run_bench
 from creepture_lab.lab.server import LabServer
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from playing_tab_cpu import TICKS, tree
 
 ROOT = Path(__file__).resolve().parents[2]
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
@@ -61,6 +69,31 @@ def rate(lab: LabServer, seconds: float) -> float:
     rows = history[max(start - 1, 0):]
     return statistics.median((b.evaluations - a.evaluations) / (b.wall_seconds - a.wall_seconds)
                              for a, b in itertools.pairwise(rows))
+
+
+def chromium_cpu() -> float:
+    """CPU seconds used so far by this process's Chromium processes."""
+    total = 0.0
+    for pid in tree(os.getpid()):
+        try:
+            if "chrom" not in Path(f"/proc/{pid}/cmdline").read_text():
+                continue
+            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        total += (int(fields[11]) + int(fields[12])) / TICKS
+    return total
+
+
+def chromium_settles(timeout: float = 60.0) -> float:
+    """Wait until Chromium uses under 5 % of a core over half a second; return how long."""
+    start = time.monotonic()
+    while time.monotonic() - start < timeout:
+        before, t0 = chromium_cpu(), time.monotonic()
+        time.sleep(0.5)
+        if (chromium_cpu() - before) / (time.monotonic() - t0) < 0.05:
+            break
+    return time.monotonic() - start
 
 
 def start_to_first(workers: int, config: LabConfig) -> dict[str, float]:
@@ -104,7 +137,7 @@ def main() -> None:
         try:
             lab.engine.start()
             wait(lambda: len(lab.engine.evolution.history) >= 2, 300, "two generations")
-            none, tab, crowd, fps, ages = [], [], [], [], []
+            none, tab, crowd, fps, ages, tails = [], [], [], [], [], []
             browser = p.chromium.launch(executable_path="/usr/bin/chromium", headless=True,
                                         args=ARGS)
             for _ in range(args.windows):
@@ -117,6 +150,7 @@ def main() -> None:
                 fps.append((lab.lab.playback.playback.frames_shown - frames)
                            / (time.monotonic() - t0))
                 page.close()
+                tails.append(chromium_settles())
                 none.append(rate(lab, args.seconds))
                 swarm = subprocess.Popen([sys.executable, str(ROOT / "tests/swarm.py"),
                                           lab.url.replace("http", "ws"), "20",
@@ -143,6 +177,7 @@ def main() -> None:
         "evals_per_s_20_clients": statistics.median(crowd),
         "20_clients_over_none": statistics.median(crowd) / baseline,
         "20_clients_oldest_message_s": max(ages),
+        "chromium_busy_after_close_s": tails,
         "windows": {"none": none, "one_tab": tab, "20_clients": crowd},
     })
     print(json.dumps(record, indent=2))

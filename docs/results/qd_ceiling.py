@@ -21,6 +21,8 @@ import statistics
 import sys
 from pathlib import Path
 
+from rowlog import RowLog
+
 import creepture_lab as cl
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -86,21 +88,13 @@ def table(rows: list[dict[str, object]]) -> str:
 
 def main() -> int:
     OUT.mkdir(parents=True, exist_ok=True)
-    done_file = OUT / "ceiling.jsonl"
-    done = [json.loads(x) for x in done_file.read_text().splitlines()] \
-        if done_file.exists() else []
-    seen = {(d["seed_run"], d["damage"]) for d in done}
+    log = RowLog(OUT / "ceiling.jsonl")
     with cl.make_evaluator(int(os.environ.get("WORKERS", "1"))) as evaluator:
         for r in (1, 2, 3):
             for damage in CASES:
-                if (r, damage) in seen:
-                    continue
-                x = row(r, damage, evaluator)
-                print(json.dumps(x), flush=True)
-                with done_file.open("a") as f:
-                    f.write(json.dumps(x) + "\n")
-                done.append(x)
-    (OUT / "ceiling.md").write_text(table(done))
+                if not log.has(seed_run=r, damage=damage):
+                    log.add(row(r, damage, evaluator))
+    (OUT / "ceiling.md").write_text(table(log.rows))
     return 0
 
 

@@ -29,6 +29,8 @@ import statistics
 import sys
 from pathlib import Path
 
+from rowlog import RowLog
+
 import creepture_lab as cl
 from creepture_lab.adapt import recover
 
@@ -124,22 +126,14 @@ def map_table(evaluator: cl.Evaluator) -> str:
 
 def main() -> int:
     OUT.mkdir(parents=True, exist_ok=True)
-    done_file = OUT / f"damage{TAG}.jsonl"
-    done = [json.loads(line) for line in done_file.read_text().splitlines()] \
-        if done_file.exists() else []
-    seen = {(d["seed_run"], d["damage"]) for d in done}
+    log = RowLog(OUT / f"damage{TAG}.jsonl")
     with cl.make_evaluator(int(os.environ.get("WORKERS", "2"))) as evaluator:
         (OUT / f"qd{TAG}.md").write_text(map_table(evaluator))
         for r in (1, 2, 3):
             for damage in CASES:
-                if (r, damage) in seen:
-                    continue
-                row = one_row(r, damage, evaluator)
-                print(json.dumps(row), flush=True)
-                with done_file.open("a") as f:
-                    f.write(json.dumps(row) + "\n")
-                done.append(row)
-    write_tables(done)
+                if not log.has(seed_run=r, damage=damage):
+                    log.add(one_row(r, damage, evaluator))
+    write_tables(log.rows)
     return 0
 
 

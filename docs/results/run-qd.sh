@@ -10,22 +10,25 @@
 # (docs/results/qd_damage.py). WORKERS (default 2) sets the worker processes; the results
 # are the same for any. The first emitter's runs (mutants of uniformly chosen elites) are in
 # docs/results/qd/mutation-emitter; round 1's choice, tournament 8, which round 2 replaced,
-# in docs/results/qd/tournament-8 (TOURNAMENT=8 QD=docs/results/qd/tournament-8).
+# in docs/results/qd/tournament-8 (TOURNAMENT=8 QD=docs/results/qd/tournament-8). The maps
+# at four times the budget, built once as Cully et al. build theirs (600 generations, 42,030
+# evaluations), in docs/results/qd/map-elites-4x: GENERATIONS=600 MAPS=map-elites-4x
+# QD_REEVOLVE=0 (its tables are named after it: damage-map-elites-4x.md, ...).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 for r in 1 2 3; do
   ga=docs/results/box2d-original/segments-4/run-$r
-  out=${QD:-docs/results/qd}/map-elites/run-$r
+  out=${QD:-docs/results/qd}/${MAPS:-map-elites}/run-$r
   seed=$(python3 -c "import json; print(json.load(open('$ga/replay.json'))['seed'])")
   if [ -f "$out/replay.json" ]; then continue; fi
   if [ -f "$out/checkpoint.npz" ]; then
     creepture-lab evolve --resume "$out" --workers "${WORKERS:-2}"
   else
     creepture-lab evolve --config original --engine box2d --segments 4 --seed "$seed" \
-      --generations 150 --algorithm map-elites --descriptors front_duty,back_duty \
+      --generations "${GENERATIONS:-150}" --algorithm map-elites --descriptors front_duty,back_duty \
       --cells 10 --initial 100 --batch 70 --emitter crossover --tournament "${TOURNAMENT:-4}" \
       --workers "${WORKERS:-2}" --out "$out"
   fi
   creepture-lab replay "$out/best.yaml" --seconds 20 60 --json > "$out/replay.json"
 done
-QD_OUT=${QD:-docs/results/qd} python3 docs/results/qd_damage.py "$@"
+QD_OUT=${QD:-docs/results/qd} QD_MAPS=${MAPS:-map-elites} python3 docs/results/qd_damage.py "$@"

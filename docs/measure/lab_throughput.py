@@ -34,11 +34,9 @@ from creepture_lab import LabConfig, run_bench
 from creepture_lab.lab.server import LabServer
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from playing_tab_cpu import TICKS, tree
+from playing_tab_cpu import ARGS, cpu_seconds, tree
 
 ROOT = Path(__file__).resolve().parents[2]
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
 
 def free_port() -> int:
@@ -73,16 +71,12 @@ def rate(lab: LabServer, seconds: float) -> float:
 
 def chromium_cpu() -> float:
     """CPU seconds used so far by this process's Chromium processes."""
-    total = 0.0
-    for pid in tree(os.getpid()):
+    def is_chromium(pid: int) -> bool:
         try:
-            if "chrom" not in Path(f"/proc/{pid}/cmdline").read_text():
-                continue
-            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+            return "chrom" in Path(f"/proc/{pid}/cmdline").read_text()
         except OSError:
-            continue
-        total += (int(fields[11]) + int(fields[12])) / TICKS
-    return total
+            return False
+    return cpu_seconds([pid for pid in tree(os.getpid()) if is_chromium(pid)])
 
 
 def chromium_settles(timeout: float = 60.0) -> float:

@@ -16,6 +16,7 @@ import statistics
 import sys
 from pathlib import Path
 
+import numpy as np
 from rowlog import RowLog
 
 import creepture_lab as cl
@@ -28,10 +29,10 @@ OUT = QD / "history-bound.jsonl"
 CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
 
 
-def search_history(run: Path, evaluator: cl.Evaluator
-                   ) -> tuple[list[cl.Genome], list[cl.Evaluation], cl.Repertoire]:
+def search_history(run: Path, evaluator: cl.Evaluator) -> tuple[
+        list[cl.Genome], list[cl.Evaluation], list[tuple[int, int]], cl.Repertoire]:
     """Every genome the run at ``run`` evaluated, in order, their results on the whole
-    body, and its final map."""
+    body, the map's cell each fell in, and its final map."""
     config = cl.load_config(run / "config.yaml")
     search = make_search(config)
     seen: list[cl.Genome] = []
@@ -45,13 +46,10 @@ def search_history(run: Path, evaluator: cl.Evaluator
     stored = cl.read_history(run / "history.csv")[-1].best_fitness
     if search.best is None or search.best.fitness != stored:
         raise SystemExit(f"{run}: the rerun's best {search.best} is not the stored {stored}")
-    return seen, whole, cl.Repertoire.load(run)
-
-
-def cell_of(result: cl.Evaluation, rep: cl.Repertoire) -> tuple[int, int]:
-    """The grid cell a result falls in (descriptors in [0, 1], as the archive's ranges)."""
-    x, y = (result.descriptors[a] for a in rep.axes)
-    return (min(int(x * rep.dims[0]), rep.dims[0] - 1), min(int(y * rep.dims[1]), rep.dims[1] - 1))
+    rep = cl.Repertoire.load(run)
+    measures = np.array([[e.descriptors[a] for a in rep.axes] for e in whole])
+    grid = search.archive.int_to_grid_index(search.archive.index_of(measures))
+    return seen, whole, [(int(i), int(j)) for i, j in grid], rep
 
 
 def d20(genome: cl.Genome, config: cl.LabConfig) -> float:
@@ -66,8 +64,8 @@ def main() -> int:
                 continue
             champion = cl.load_genome(GA / f"run-{r}" / "best.yaml")
             whole = d20(champion.genome, champion.config)
-            history, whole_results, rep = search_history(QD / "map-elites" / f"run-{r}",
-                                                         evaluator)
+            history, whole_results, cells, rep = search_history(
+                QD / "map-elites" / f"run-{r}", evaluator)
             elites = [cl.Genome(w, s) for w, s in zip(rep.weights, rep.states)]
             cell_fitness = rep.fitness_map()
             for damage in CASES:
@@ -83,9 +81,8 @@ def main() -> int:
                        "history_best_d20": d20(history[best], hurt),
                        "history_best_index": best,
                        "history_best_whole_fitness": whole_results[best].fitness,
-                       "history_best_cell": ",".join(map(str, cell := cell_of(
-                           whole_results[best], rep))),
-                       "its_cell_elite_fitness": float(cell_fitness[cell]),
+                       "history_best_cell": ",".join(map(str, cells[best])),
+                       "its_cell_elite_fitness": float(cell_fitness[cells[best]]),
                        "elites": len(elites),
                        "elite_best_fitness": efit[ebest],
                        "elite_best_d20": d20(elites[ebest], hurt)}

@@ -21,15 +21,14 @@ import statistics
 import sys
 from pathlib import Path
 
+from qd_damage import CASES, GA  # the experiment's damage cases and champions
 from rowlog import RowLog
 
 import creepture_lab as cl
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "docs" / "results" / "qd" / "ceiling"
-GA = ROOT / "docs" / "results" / "box2d-original" / "segments-4"
 DAMAGE = ROOT / "docs" / "results" / "qd" / "damage.jsonl"
-CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
 
 
 def evolve(config: cl.LabConfig, out: Path, evaluator: cl.Evaluator) -> None:

@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from qd_damage import CASES, GA  # the experiment's damage cases and champions
 from rowlog import RowLog
 
 import creepture_lab as cl
@@ -24,9 +25,7 @@ from creepture_lab.search import make_search
 
 ROOT = Path(__file__).resolve().parents[2]
 QD = ROOT / "docs" / "results" / "qd"
-GA = ROOT / "docs" / "results" / "box2d-original" / "segments-4"
 OUT = QD / "history-bound.jsonl"
-CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
 
 
 def search_history(run: Path, evaluator: cl.Evaluator) -> tuple[

@@ -24,6 +24,7 @@ __version__ = "0.2.0"
 from .adapt import ADAPT_DEFAULTS, Adaptation, AdaptDefaults, Attempt, Recovery, recover
 from .animation import render, render_gif
 from .bench import run_bench
+from .changes import Change, describe_changes, describe_stretch, read_changes, stretch_file
 from .config import (
                      MAX_POPULATION,
                      MAX_SEGMENTS,
@@ -41,7 +42,7 @@ from .config import (
 )
 from .cpg import CPGBatch, trace
 from .descriptors import DESCRIPTORS, Descriptor
-from .engine import LabEngine, Snapshot, Status, reset_keys
+from .engine import LabEngine, Snapshot, Status, StretchSummary, reset_keys
 from .errors import ConfigError, CreeptureError, GenomeError, RunError
 from .evaluation import (
                      Evaluator,
@@ -60,7 +61,15 @@ from .measures import resolve as resolve_measure
 from .physics import ENGINES, TERRAINS, Layout, Terrain, check_engine
 from .progress import ProgressBar
 from .repertoire import Repertoire
-from .run import Ancestor, Evolution, GenerationStats, Population, history_csv, read_history
+from .run import (
+                     Ancestor,
+                     Evolution,
+                     GenerationStats,
+                     Population,
+                     StretchBest,
+                     history_csv,
+                     read_history,
+)
 from .rundir import RunLock, read_records, read_steering
 from .simulation import Evaluation, simulate
 
@@ -80,6 +89,7 @@ __all__ = [
                      "BodyConfig",
                      "CPGBatch",
                      "CPGConfig",
+                     "Change",
                      "ConfigError",
                      "CreeptureError",
                      "Descriptor",
@@ -109,11 +119,15 @@ __all__ = [
                      "Snapshot",
                      "Status",
                      "Stopped",
+                     "StretchBest",
+                     "StretchSummary",
                      "Terrain",
                      "Trial",
                      "WorldConfig",
                      "__version__",
                      "check_engine",
+                     "describe_changes",
+                     "describe_stretch",
                      "diversity",
                      "field_info",
                      "fitness_measures",
@@ -122,6 +136,7 @@ __all__ = [
                      "load_genome",
                      "make_evaluator",
                      "preset_text",
+                     "read_changes",
                      "read_history",
                      "read_records",
                      "read_steering",
@@ -137,6 +152,7 @@ __all__ = [
                      "simulate",
                      "stop_on_signals",
                      "stop_pool",
+                     "stretch_file",
                      "trace",
                      "worker_pool",
 ]

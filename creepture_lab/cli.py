@@ -13,6 +13,7 @@ import os
 import signal
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -34,8 +35,10 @@ from . import (
     check_engine,
     load_config,
     load_genome,
+    read_changes,
     resolve_measure,
     stop_on_signals,
+    stretch_file,
 )
 
 CONFIG_HELP = f"a preset ({', '.join(PRESETS)}; default paper) or a config YAML file"
@@ -154,7 +157,7 @@ def _evolve(args: argparse.Namespace) -> int:
         if args.resume:
             run = Evolution.resume(args.resume, evaluator)
             if args.generations is not None:
-                run.set_config(run.config.with_value("ga.generations", args.generations))
+                run.set_config(run.config.with_value("ga.generations", args.generations), "cli")
         else:
             assert config is not None
             run = Evolution(config, evaluator, args.out)
@@ -223,13 +226,16 @@ def _replay(args: argparse.Namespace) -> int:
     from . import simulate
 
     path = Path(args.genome)
+    if (args.cell is not None or args.stretch is not None) and not path.is_dir():
+        what = "--cell needs a map-elites" if args.cell is not None else "--stretch needs a"
+        raise ConfigError(f"{what} run directory; {path} is not a directory")
     if args.cell is not None:
-        if not path.is_dir():
-            raise ConfigError(f"--cell needs a map-elites run directory; {path} is not a "
-                              "directory")
         saved = Repertoire.load(path).saved(args.cell)
+    elif args.stretch is not None:
+        saved = _stretch_best(path, args.stretch)
     else:
         saved = load_genome(path / "best.yaml" if path.is_dir() else path)
+    changes = read_changes(path) if path.is_dir() else []
     config = saved.config
     if saved.legacy and not args.config:
         print(f"note: {args.genome} was written by creepture-lab 0.1 for its earlier body "
@@ -254,6 +260,7 @@ def _replay(args: argparse.Namespace) -> int:
         print(json.dumps({"fitness": finite(result.fitness),
                           "distance": {label[t]: finite(result.distances[t]) for t in times},
                           "valid": result.valid,
+                          **({"changes": [asdict(c) for c in changes]} if changes else {}),
                           **({"descriptors": {k: finite(v) for k, v in
                                               result.descriptors.items()}}
                              if result.descriptors else {})}))
@@ -273,7 +280,24 @@ def _replay(args: argparse.Namespace) -> int:
         print(f"stored fitness: {stored!r} ({same})")
     elif stored is not None:
         print(f"stored fitness: {stored!r} (under the genome's own config)")
+    if changes:
+        stretch = saved.result.get("stretch")
+        print(f"settings changed {len(changes)} times in {path}" +
+              (f" (this genome is the best of stretch {stretch:g})" if stretch else "") + ":")
+        for c in changes:
+            print(f"  {c.describe()}, stretch {c.stretch}")
     return 0
+
+
+def _stretch_best(run: Path, stretch: int) -> SavedGenome:
+    """The best of one stretch of a run's settings (bests/stretch-N.yaml)."""
+    path = run / stretch_file(stretch)
+    if not path.is_file():
+        known = sorted({1, *(c.stretch for c in read_changes(run))})
+        raise ConfigError(f"{run} has no best of stretch {stretch} (its stretches: "
+                          f"{', '.join(map(str, known))}; a run whose settings never changed "
+                          "has only best.yaml)")
+    return load_genome(path)
 
 
 def _bench(args: argparse.Namespace) -> int:
@@ -382,10 +406,19 @@ def _serve(args: argparse.Namespace) -> int:
     elif os.environ.get(access.ENV):  # set but empty counts as unset
         token = access.check_token(os.environ[access.ENV], access.ENV)
     config = config_from(args.config, {"body.engine": args.engine})
-    _RESUME_HINT[:] = [f"start the lab again with --out {args.out} to continue its newest run"]
+    asked = args.config is not None or args.engine is not None
+    if args.resume is not None and not (Path(args.resume) / "checkpoint.npz").is_file():
+        raise ConfigError(f"--resume {args.resume}: not a run directory with a generation "
+                          "(no checkpoint.npz)")
+    where = args.resume or args.out
+    _RESUME_HINT[:] = [f"start the lab again with --resume {where} to continue"
+                       if args.resume else f"start the lab again with --out {args.out} to "
+                       "continue its newest run"]
     return serve(config, host=args.host, port=args.port, out=args.out, workers=args.workers,
                  scheduler=args.scheduler, start=args.start, fps=args.fps, token=token,
-                 on_stop=lambda hint: _RESUME_HINT.__setitem__(slice(None), [hint]))
+                 on_stop=lambda hint: _RESUME_HINT.__setitem__(slice(None), [hint]),
+                 resume=args.resume, adopt=not asked,
+                 changes=config if args.resume is not None and asked else None)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -446,6 +479,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "(its best.yaml, or with --cell a cell of its archive)")
     r.add_argument("--cell", type=_cell, metavar="I,J", help="replay the elite of this cell "
                    "of a map-elites run's archive")
+    r.add_argument("--stretch", type=_bounded("--stretch", 1, 1_000_000), metavar="N",
+                   help="replay the best of stretch N of a run's settings (each change of "
+                   "settings starts the next; a run directory's changes are listed after "
+                   "the replay)")
     r.add_argument("--config", help=f"evaluate under this instead: {CONFIG_HELP}")
     r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
     r.add_argument("--terrain", choices=TERRAINS, help="evaluate on this terrain (its other "
@@ -518,7 +555,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--port", type=_bounded("--port", 0, 65535), default=8080)
     s.add_argument("--config", help=CONFIG_HELP)
     s.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
-    s.add_argument("--out", default="runs/lab", help="run directory (default: runs/lab)")
+    s.add_argument("--out", default="runs/lab", help="where the lab's runs go (default: "
+                   "runs/lab); its newest run is continued if it was made under the config "
+                   "asked for (any, if no --config or --engine is given)")
+    s.add_argument("--resume", metavar="RUN", help="continue this run directory (what serve "
+                   "prints when stopped) under its own settings; with --config, that "
+                   "config's settings apply from its next generation, on its record")
     s.add_argument("--workers", type=_workers)
     s.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
     s.add_argument("--start", action="store_true", help="start evolving at once")

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
+from .changes import Change
 from .config import LabConfig, field_info
 from .errors import ConfigError, CreeptureError, RunError
 from .evaluation import Evaluator
@@ -51,6 +52,7 @@ class Status:
     done: int = 0                    # evaluations finished in the current generation
     asked: int = 0                   # evaluations in the current generation
     pending: dict[str, Any] = field(default_factory=dict)  # settings waiting for Reset
+    stretch: int = 1                 # the stretch of settings the next generation runs in
 
 
 Listener = Callable[[str, Any], None]  # (event, payload)
@@ -66,16 +68,36 @@ class Snapshot:
     best: tuple[Genome, LabConfig] | None   # the best so far and the config it scored under
     population: Population | None           # the last evaluated generation
     favourites: tuple[int, ...]             # ranks marked for the next generation
+    changes: tuple[Change, ...] = ()        # the run's settings changes, oldest first
+    stretches: tuple[StretchSummary, ...] = ()  # each stretch's best, oldest first
+
+
+@dataclass(frozen=True)
+class StretchSummary:
+    """One stretch of settings and its best genome, as the page lists them."""
+
+    stretch: int
+    first: int          # its first generation
+    last: int           # its last generation so far
+    fitness: float      # of its best genome
+    distance: float
+    generation: int     # when that genome was found
 
 
 class LabEngine:
     """Events: ``status`` (Status), ``generation`` (GenerationStats), ``population``
-    (Population), ``best`` (Genome, LabConfig), ``config`` (LabConfig applied), ``reset``
-    (run directory), ``favourites`` (ranks), ``error`` (message)."""
+    (Population), ``best`` (Genome, LabConfig), ``config`` (LabConfig applied), ``changes``
+    (the Changes just applied), ``reset`` (run directory), ``favourites`` (ranks),
+    ``error`` (message).
 
-    def __init__(self, config: LabConfig, evaluator: Evaluator, out: str | Path) -> None:
+    It continues ``resume`` (a run directory) if given; else the newest run under ``out``
+    if it was made under ``config`` (or under any config with ``adopt``: no config was
+    asked for), else it starts a new one."""
+
+    def __init__(self, config: LabConfig, evaluator: Evaluator, out: str | Path,
+                 resume: str | Path | None = None, adopt: bool = False) -> None:
         self.evaluator = evaluator
-        self.root = Path(out)
+        self.root = Path(resume).parent if resume is not None else Path(out)
         self._lock = threading.RLock()
         self._listeners: list[Listener] = []
         self._commands: queue.Queue[tuple[str, Any]] = queue.Queue()
@@ -89,7 +111,9 @@ class LabEngine:
         # (time, key, value) of the latest proposals: when the server saw each change.
         self.received: deque[tuple[float, str, Any]] = deque(maxlen=1000)
         self._favourites: tuple[int, ...] = ()  # for the generation after the current one
-        self.evolution = self._open_run(config, resume=True)
+        self._source = "lab"         # where the pending settings came from
+        self.evolution = self._resume(Path(resume)) if resume is not None else \
+            self._open_run(config, resume=True, adopt=adopt)
         self._population = self.evolution.population() if self.evolution.generation else None
         self._thread = threading.Thread(target=self._loop, name="creepture-engine", daemon=True)
 
@@ -124,6 +148,17 @@ class LabEngine:
     def step(self) -> None:
         self._commands.put(("step", None))
 
+    def extend(self, generations: int) -> None:
+        """Give the run ``generations`` more (a finished run goes on), and run them."""
+        if isinstance(generations, bool) or not isinstance(generations, int) or \
+                not 1 <= generations <= 100_000:
+            raise ConfigError(f"extend by a whole number of generations in [1, 100000]; got "
+                              f"{generations!r}")
+        with self._lock:
+            total = max(self._config.ga.generations, self.evolution.generation) + generations
+        self.propose("ga.generations", total)
+        self.start()
+
     def reset(self, seed: int | None = None) -> None:
         self._commands.put(("reset", seed))
 
@@ -137,10 +172,7 @@ class LabEngine:
                 raise ConfigError(f"generation {generation} is over (the run is at "
                                   f"{ev.generation}): pause, then choose again")
             chosen = sorted({int(r) for r in ranks})
-            if chosen and not (chosen[0] >= 0 and chosen[-1] < len(ev.ga.fitness)):
-                raise ConfigError(f"favourites must be ranks in [1, {len(ev.ga.fitness)}]")
-            if len(chosen) > ev.config.ga.elites:
-                raise ConfigError(f"at most {ev.config.ga.elites} favourites (ga.elites)")
+            ev.check_favourites(chosen)
             self._favourites = tuple(chosen)
         self._emit("favourites", self._favourites)
 
@@ -159,11 +191,12 @@ class LabEngine:
         self._commands.put(("config", None))
         return candidate
 
-    def load_config(self, config: LabConfig) -> None:
+    def load_config(self, config: LabConfig, source: str = "lab") -> None:
         """Take a whole config (an upload, a preset, another run's): the settings that can
         change mid-run from the next generation; the others (segments, engine, terrain,
-        seed) at the next Reset."""
+        seed) at the next Reset. ``source`` goes on the record (lab, or resume)."""
         with self._lock:
+            self._source = source
             current = self.evolution.config
             keep = {}
             for key in reset_keys():
@@ -198,7 +231,8 @@ class LabEngine:
             ev = self.evolution
             return Snapshot(ev.out, ev.config, tuple(ev.history),
                             None if ev.best is None else (ev.best.genome, ev.best_config),
-                            self._population, self._favourites)
+                            self._population, self._favourites, tuple(ev.changes),
+                            stretch_summaries(ev))
 
     def ancestry(self, rank: int = 0) -> list[Ancestor]:
         """The line of a member of the current generation (0: the best), from the record."""
@@ -209,10 +243,11 @@ class LabEngine:
         with self._lock:
             return self.evolution.generation_best(generation)
 
-    def best_yaml(self) -> str | None:
-        """The best genome file of the current run (serialised only when asked for)."""
+    def best_yaml(self, stretch: int | None = None) -> str | None:
+        """The best genome file of the current run, or of one stretch of its settings
+        (serialised only when asked for)."""
         with self._lock:
-            return self.evolution.best_yaml()
+            return self.evolution.best_yaml(stretch)
 
     # --- the engine thread -------------------------------------------------------------
     def _loop(self) -> None:
@@ -248,7 +283,11 @@ class LabEngine:
         elif cmd == "pause":
             self._running, self._steps = False, 0
         elif cmd == "step":
-            self._steps += 1
+            if self.evolution.finished:
+                self._emit("error", f"the run is finished at generation "
+                           f"{self.evolution.generation}: extend it to go on")
+            else:
+                self._steps += 1
         elif cmd == "config":
             self._apply_config()
         elif cmd == "reset":
@@ -259,11 +298,12 @@ class LabEngine:
     def _apply_config(self) -> None:
         with self._lock:
             config = self._config
-            changed = config != self.evolution.config
-            if changed:
-                self.evolution.set_config(config)
-        if changed:
+            changes = self.evolution.set_config(config, self._source) \
+                if config != self.evolution.config else []
+            self._source = "lab"
+        if changes:
             self._emit("config", config)
+            self._emit("changes", changes)
 
     def _do_reset(self, seed: int | None) -> None:
         with self._lock:
@@ -319,26 +359,40 @@ class LabEngine:
         self._publish_status(rate=asked / max(elapsed, 1e-6), seconds=elapsed)
 
     # --- helpers -----------------------------------------------------------------------
-    def _open_run(self, config: LabConfig, resume: bool = False) -> Evolution:
+    def _resume(self, path: Path) -> Evolution:
+        """Continue the run in ``path`` under its own settings (the ones changed last
+        included); a one-line RunError if it cannot be."""
+        ev = Evolution.resume(path, self.evaluator)
+        self._config = ev.config
+        self.resumed = True
+        return ev
+
+    def _open_run(self, config: LabConfig, resume: bool = False,
+                  adopt: bool = False) -> Evolution:
         """A new numbered run; with ``resume``, continue the newest one if it was made under
-        this same config (another config starts a new run beside it: nothing is mixed)."""
+        this same config, or under any with ``adopt`` (another config starts a new run
+        beside it: nothing is mixed). A newest run with no generation is started afresh in
+        its own directory, so no empty runs pile up."""
         self.root.mkdir(parents=True, exist_ok=True)
         numbers = [int(m.group(1)) for p in self.root.iterdir()
                    if (m := re.fullmatch(r"run-(\d{3,})", p.name))]
         latest = self.root / f"run-{max(numbers):03d}" if numbers else None
-        if latest is not None and resume:
+        if latest is not None and resume and (latest / "checkpoint.npz").exists():
             try:
                 ev = Evolution.resume(latest, self.evaluator)
-                if ev.config.evaluation_key() == config.evaluation_key() and \
-                        ev.config.body.segments == config.body.segments:
+                if adopt or (ev.config.evaluation_key() == config.evaluation_key() and
+                             ev.config.body.segments == config.body.segments):
                     self._config = ev.config
                     self.resumed = True
                     return ev
                 ev.close()
-                log.warning("%s was made under another config: starting a new run", latest)
+                log.warning("%s was made under another config: starting a new run (continue "
+                            "it with: creepture-lab serve --resume %s)", latest, latest)
             except CreeptureError as exc:  # e.g. another process is writing it
                 log.warning("not resuming %s: %s", latest, exc)
         number = max(numbers) + 1 if numbers else 1
+        if latest is not None and resume and not (latest / "checkpoint.npz").exists():
+            number = max(numbers)  # the newest never ran a generation: use its directory
         while True:  # the next number no other process has taken
             path = self.root / f"run-{number:03d}"
             if not RunLock.held_by_other(path):
@@ -363,7 +417,7 @@ class LabEngine:
             best_fitness=None if best is None else best.fitness,
             best_distance=None if best is None else best.extra.distance,
             evals_per_s=rate, eta_seconds=eta, done=self._status.done,
-            asked=self._status.asked, pending=dict(self._reset_pending))
+            asked=self._status.asked, pending=dict(self._reset_pending), stretch=ev.stretch)
         self._emit("status", self._status)
 
     def _emit(self, event: str, payload: Any) -> None:
@@ -374,6 +428,20 @@ class LabEngine:
             except Exception:  # a broken observer must not stop the run
                 log.exception("listener failed on %s", event)
 
+
+
+def stretch_summaries(ev: Evolution) -> tuple[StretchSummary, ...]:
+    """Each stretch of the run that has a best, with its generations."""
+    first = {1: 1} | {c.stretch: c.generation for c in reversed(ev.changes)}
+    ran = sorted(ev.stretches)
+    out = []
+    for i, k in enumerate(ran):
+        last = first.get(ran[i + 1], ev.generation + 1) - 1 if i + 1 < len(ran) \
+            else ev.generation
+        kept = ev.stretches[k].best
+        out.append(StretchSummary(k, first.get(k, 1), last, kept.fitness, kept.extra.distance,
+                                  kept.generation))
+    return tuple(out)
 
 
 def reset_keys() -> tuple[str, ...]:

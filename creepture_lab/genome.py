@@ -20,7 +20,7 @@ from .yamlio import dump_yaml, load_yaml, read_text
 
 GENOME_FORMAT = "creepture-genome/2"
 LEGACY_FORMAT = "creepture-genome/1"  # creepture-lab 0.1: its config is for the old body
-RESULT_KEYS = ("fitness", "distance", "energy", "generation", "seed")
+RESULT_KEYS = ("fitness", "distance", "energy", "generation", "seed", "stretch")
 
 
 @dataclass(eq=False)
@@ -121,7 +121,7 @@ class SavedGenome:
                               f"says {self.config.body.segments}")
         result = {k: self.result[k] for k in RESULT_KEYS if k in self.result}
         for k, v in result.items():
-            result[k] = int(v) if k in ("generation", "seed") else float(v)
+            result[k] = int(v) if k in ("generation", "seed", "stretch") else float(v)
         return dump_yaml({
             "format": GENOME_FORMAT,
             "segments": self.genome.segments,

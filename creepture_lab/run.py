@@ -16,7 +16,7 @@ import math
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
-from dataclasses import astuple, dataclass, fields
+from dataclasses import dataclass, fields
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -24,6 +24,15 @@ from typing import Any
 import numpy as np
 
 from . import __version__
+from .changes import (
+    BESTS_DIR,
+    CHANGES_FILE,
+    LENGTH_KEYS,
+    Change,
+    config_diff,
+    parse_changes,
+    stretch_file,
+)
 from .config import LabConfig
 from .errors import ConfigError, RunError
 from .evaluation import Evaluator, Progress
@@ -64,12 +73,13 @@ class GenerationStats:
     window_seconds: float = math.nan
     coverage: float = math.nan
     qd_score: float = math.nan
+    stretch: int = 1  # the settings in force (changes.jsonl): 1 = the run's first
 
 
 _ALL_COLUMNS = tuple(f.name for f in fields(GenerationStats))
-HISTORY_COLUMNS = _ALL_COLUMNS[:_ALL_COLUMNS.index("coverage")]  # a GA run's
-QD_HISTORY_COLUMNS = _ALL_COLUMNS  # a map-elites run's
-_INT_COLUMNS = {"generation", "evaluations"}
+HISTORY_COLUMNS = (*_ALL_COLUMNS[:_ALL_COLUMNS.index("coverage")], "stretch")  # a GA run's
+QD_HISTORY_COLUMNS = (*HISTORY_COLUMNS, "coverage", "qd_score")  # a map-elites run's
+_INT_COLUMNS = {"generation", "evaluations", "stretch"}
 
 
 def history_csv(rows: Iterable[GenerationStats]) -> str:
@@ -86,8 +96,18 @@ def history_header(columns: tuple[str, ...] = HISTORY_COLUMNS) -> str:
 
 
 def history_line(row: GenerationStats, columns: tuple[str, ...] = HISTORY_COLUMNS) -> str:
-    values = astuple(row)[:len(columns)]
-    return ",".join(repr(v) for v in values) + "\n"
+    return ",".join(repr(getattr(row, c)) for c in columns) + "\n"
+
+
+def header_columns(path: Path) -> tuple[str, ...] | None:
+    """The columns a history.csv was written with (an older run's lack the newer ones)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            first = f.readline()
+    except FileNotFoundError:
+        return None
+    names = tuple(first.strip().split(","))
+    return names if first.endswith("\n") and set(names) <= set(_ALL_COLUMNS) else None
 
 
 def read_history(path: Path, limit: int | None = None) -> list[GenerationStats]:
@@ -152,11 +172,25 @@ class Ancestor:
     favourite: bool      # ... because it was chosen by hand
 
 
+@dataclass(frozen=True)
+class StretchBest:
+    """The fittest genome evaluated in one stretch of settings (``changes``), with the
+    config it was scored under (so it replays to its fitness)."""
+
+    stretch: int
+    best: Best
+    config: LabConfig
+
+
 class Evolution:
     """One run under a config, evaluated by an evaluator, optionally kept in a directory
     (which it locks: use it as a context manager, or call ``close``). The search is the
     config's ``search.algorithm``: the GA, or MAP-Elites (whose directory also keeps
-    ``archive.npz``, read by ``Repertoire``)."""
+    ``archive.npz``, read by ``Repertoire``).
+
+    Settings changed mid-run (``set_config``) are recorded in ``changes.jsonl``; each
+    change starts a new stretch, whose best genome is kept (``bests/``). ``best`` is the
+    fittest of them all, so best.yaml never gets worse when settings change."""
 
     def __init__(self, config: LabConfig, evaluator: Evaluator,
                  out: str | Path | None = None, *, _resuming: bool = False) -> None:
@@ -168,7 +202,9 @@ class Evolution:
         self.history: list[GenerationStats] = []
         self.evaluations = 0
         self.wall_seconds = 0.0
-        self.best_config = config
+        self.stretch = 1               # the stretch the next generation runs in
+        self.changes: list[Change] = []
+        self.stretches: dict[int, StretchBest] = {}
         self.out = Path(out) if out is not None else None
         self._lock: RunLock | None = None
         self._unsaved: list[tuple[bytes, bytes]] = []  # (history line, record) not on disk
@@ -182,8 +218,10 @@ class Evolution:
                     from None
             self._lock_directory()
             for name in ("history.csv", "generations.bin", "steering.jsonl", "checkpoint.npz",
-                         "best.yaml", ARCHIVE_FILE):
+                         "best.yaml", ARCHIVE_FILE, CHANGES_FILE):
                 (self.out / name).unlink(missing_ok=True)  # a fresh run in an old directory
+            for old in self.out.glob(f"{BESTS_DIR}/stretch-*.yaml"):
+                old.unlink(missing_ok=True)
             write_group([(self.out / "config.yaml", config.to_yaml().encode()),
                          (self.out / "history.csv", history_header(self._columns).encode())])
 
@@ -223,31 +261,60 @@ class Evolution:
 
     @property
     def best(self) -> Best | None:
-        return self.ga.best
+        """The fittest genome of the run, over every stretch of settings."""
+        top = self.top_stretch()
+        return None if top is None else top.best
+
+    @property
+    def best_config(self) -> LabConfig:
+        """The config ``best`` was scored under."""
+        top = self.top_stretch()
+        return self.config if top is None else top.config
+
+    def top_stretch(self) -> StretchBest | None:
+        """The stretch whose best is the run's (the earlier one on a tie)."""
+        return max(self.stretches.values(), key=lambda s: s.best.fitness, default=None)
 
     @property
     def saved(self) -> bool:
         """Whether every finished generation is on disk (False after a failed write)."""
         return not self._unsaved
 
-    def set_config(self, config: LabConfig) -> None:
-        """New settings from the next generation (see GeneticAlgorithm.set_config)."""
+    def set_config(self, config: LabConfig, source: str = "lab") -> list[Change]:
+        """New settings from the next generation (see GeneticAlgorithm.set_config), on the
+        record: each changed key goes to changes.jsonl, from ``source`` (lab, cli,
+        resume). The changes start a new stretch, unless the current one has not run yet."""
+        diff = config_diff(self.config, config)
+        if not diff:
+            return []
         self.ga.set_config(config)
+        ran = bool(self.history) and self.history[-1].stretch == self.stretch
+        if ran and any(key not in LENGTH_KEYS for key, _, _ in diff):
+            self.stretch += 1
+        changes = [Change(self.generation + 1, key, old, new, source, self.stretch)
+                   for key, old, new in diff]
         self.config = config
+        self.changes.extend(changes)
         if self.out is not None:
+            AppendFile(self.out / CHANGES_FILE).append(b"".join(c.line() for c in changes))
             write_atomic(self.out / "config.yaml", config.to_yaml())
+        return changes
 
     def favour(self, ranks: Iterable[int]) -> None:
         """Carry these members of the current generation (ranks, 0 = best) into the next one
         as elites, whatever their fitness; recorded in steering.jsonl when applied."""
         chosen = sorted({int(r) for r in ranks})
+        self.check_favourites(chosen)
+        self._pending_favourites = chosen or None
+
+    def check_favourites(self, chosen: list[int]) -> None:
+        """Refuse favourites the next generation cannot carry (a one-line ConfigError)."""
         if chosen and self.config.search.algorithm != "ga":
             self.ga.favour(chosen)  # a search without favourites says so
         if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.ga.fitness)):
             raise ConfigError(f"favourites must be ranks in [0, {len(self.ga.fitness) - 1}]")
         if len(chosen) > self.config.ga.elites:
             raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
-        self._pending_favourites = chosen or None
 
     # --- the loop -----------------------------------------------------------------------
     def step(self, progress: Progress | None = None) -> GenerationStats:
@@ -261,15 +328,15 @@ class Evolution:
         results = self.evaluator.evaluate(genomes, config, progress)
         previous_best = self.ga.best
         self.ga.tell([r.fitness for r in results], results)
-        if self.ga.best is not previous_best:
-            self.best_config = config
+        self._keep_best(config, changed=self.ga.best is not previous_best)
         self.evaluations += len(genomes)
         self.wall_seconds += time.perf_counter() - start
         best, mean, worst, distance = population_stats(self.ga.fitness, self.ga.extras)
         hamming, spread = diversity(self.ga.weights, self.ga.states)
         stats = GenerationStats(self.ga.generation, best, mean, worst, distance,
                                 self.evaluations, round(self.wall_seconds, 3), hamming, spread,
-                                config.fitness.seconds, **self.ga.columns())
+                                config.fitness.seconds, **self.ga.columns(),
+                                stretch=self.stretch)
         self.history.append(stats)
         self._lineage.append((self.ga.generation, {"fitness": self.ga.fitness.copy(),
                                                    **self.ga.lineage.arrays()}))
@@ -277,6 +344,24 @@ class Evolution:
             self._unsaved.append((history_line(stats, self._columns).encode(), self._record()))
             self.save()
         return stats
+
+    def _keep_best(self, config: LabConfig, changed: bool) -> None:
+        """The search's best becomes its stretch's when it is new, or when the stretch has
+        none yet (a best carried over keeps its fitness: the evaluation did not change)."""
+        best = self.ga.best
+        kept = self.stretches.get(self.stretch)
+        if best is None or (kept is not None and not changed):
+            return
+        if kept is None or best.fitness > kept.best.fitness:
+            scored = config if changed else self._config_of(best, config)
+            self.stretches[self.stretch] = StretchBest(self.stretch, best, scored)
+
+    def _config_of(self, best: Best, fallback: LabConfig) -> LabConfig:
+        """The config a carried-over best was scored under: its earlier stretch's."""
+        for kept in self.stretches.values():
+            if kept.best is best:
+                return kept.config
+        return fallback
 
     def run(self, progress: Progress | None = None,
             on_generation: Callable[[GenerationStats], None] | None = None) -> None:
@@ -339,14 +424,30 @@ class Evolution:
         return line
 
     # --- files ---------------------------------------------------------------------------
-    def best_yaml(self) -> str | None:
-        best = self.ga.best
-        if best is None:
+    def best_yaml(self, stretch: int | None = None) -> str | None:
+        """best.yaml's text: the run's best, or the best of ``stretch``; it names its
+        stretch, and its config is the one it was scored under."""
+        kept = self.top_stretch() if stretch is None else self.stretches.get(stretch)
+        if kept is None:
             return None
-        extra: Evaluation = best.extra
+        best, extra = kept.best, kept.best.extra
         result = {"fitness": best.fitness, "distance": extra.distance, "energy": extra.energy,
-                  "generation": best.generation, "seed": self.best_config.ga.seed}
-        return SavedGenome(best.genome, self.best_config, result).to_yaml()
+                  "generation": best.generation, "seed": kept.config.ga.seed,
+                  "stretch": kept.stretch}
+        return SavedGenome(best.genome, kept.config, result).to_yaml()
+
+    def _best_files(self) -> list[tuple[Path, bytes]]:
+        """best.yaml, and each stretch's best once the settings have changed."""
+        assert self.out is not None
+        text = self.best_yaml()
+        if text is None:
+            return []
+        files = [(self.out / "best.yaml", text.encode())]
+        if len(self.stretches) > 1 or self.stretch > 1:
+            (self.out / BESTS_DIR).mkdir(exist_ok=True)
+            files += [(self.out / stretch_file(k), (self.best_yaml(k) or "").encode())
+                      for k in sorted(self.stretches)]
+        return files
 
     def _record(self) -> bytes:
         ga = self.ga
@@ -371,10 +472,8 @@ class Evolution:
             for line, record in self._unsaved:
                 history.append(line)
                 journal.append(record)
-            files = [(self.out / name, data) for name, data in self.ga.files().items()]
-            text = self.best_yaml()
-            if text is not None:
-                files.insert(0, (self.out / "best.yaml", text.encode()))
+            files = [*self._best_files(),
+                     *((self.out / name, data) for name, data in self.ga.files().items())]
             files.append((self.out / "checkpoint.npz", self._checkpoint(history.size(),
                                                                          journal.size())))
             write_group(files)  # the checkpoint last: it says what the directory holds
@@ -395,13 +494,19 @@ class Evolution:
             "rng": ga.rng.bit_generator.state, "generation": ga.generation,
             "evaluations": self.evaluations, "wall_seconds": self.wall_seconds,
             "history_bytes": history_bytes, "journal_bytes": journal_bytes,
-            "best": None if best is None else {
-                "fitness": best.fitness, "generation": best.generation,
-                "distance": best.extra.distance, "energy": best.extra.energy},
+            "changes_bytes": AppendFile(self.out / CHANGES_FILE).size() if self.out else 0,
+            "best": None if best is None else _best_meta(best),
+            "stretch": self.stretch,
+            "stretches": [{"stretch": k, "config": kept.config.to_yaml(), **_best_meta(kept.best)}
+                          for k, kept in sorted(self.stretches.items())],
         }
         arrays: dict[str, Any] = dict(meta=np.array(json.dumps(meta)), **ga.state_arrays())
         if best is not None:
             arrays.update(best_weights=best.genome.weights, best_states=best.genome.initial_state)
+        kept_bests = [kept.best.genome for _, kept in sorted(self.stretches.items())]
+        if kept_bests:
+            arrays.update(stretch_weights=np.stack([g.weights for g in kept_bests]),
+                          stretch_states=np.stack([g.initial_state for g in kept_bests]))
         buf = io.BytesIO()
         np.savez(buf, **arrays)
         return buf.getvalue()
@@ -440,13 +545,19 @@ class Evolution:
             raise RunError(f"{out} was written by creepture-lab {meta.get('version')}; this is "
                            f"{__version__}: start a new run")
         config = LabConfig.from_yaml(meta["config"])
+        changes = AppendFile(out / CHANGES_FILE)
+        committed = meta.get("changes_bytes", changes.size())
+        waiting = parse_changes(_tail(changes.path, committed))  # made after the checkpoint
         on_disk = LabConfig.from_yaml(read_text(out / "config.yaml", "config", ConfigError))
-        if on_disk != config:
+        if on_disk != config and (not waiting or on_disk != config.with_overrides(
+                {c.key: c.new for c in waiting})):
             raise RunError(f"{out}/config.yaml differs from the config its checkpoint was "
                            "written under: refusing to mix runs")
         run = cls(config, evaluator, out, _resuming=True)
-        run.best_config = LabConfig.from_yaml(meta["best_config"])
+        run._columns = header_columns(out / "history.csv") or run._columns
         run.evaluations, run.wall_seconds = meta["evaluations"], meta["wall_seconds"]
+        run.changes = parse_changes(_head(changes.path, committed))
+        run.stretch = meta.get("stretch", 1)
         # What was appended after the checkpoint (a crash in between) is not part of the run.
         AppendFile(out / "history.csv").cut(meta["history_bytes"])
         AppendFile(out / "generations.bin").cut(meta["journal_bytes"])
@@ -459,15 +570,66 @@ class Evolution:
         ga.generation = meta["generation"]
         ga.load_state(arrays)
         if meta["best"] is not None:
-            b = meta["best"]
-            ga.best = Best(Genome(arrays["best_weights"], arrays["best_states"]), b["fitness"],
-                           Evaluation(b["fitness"], b["distance"], b["energy"]), b["generation"])
+            ga.best = _best_from(meta["best"], arrays["best_weights"], arrays["best_states"])
+        run._load_stretches(meta, arrays)
         for stale in out.glob(".*.tmp"):  # a write that a crash interrupted
             stale.unlink(missing_ok=True)
-        files = [(out / name, data) for name, data in ga.files().items()]
-        text = run.best_yaml()
-        if text is not None:  # best.yaml (and the archive) as of the checkpoint
-            files.insert(0, (out / "best.yaml", text.encode()))
+        # best.yaml (and the archive) as of the checkpoint
+        files = [*run._best_files(), *((out / name, data) for name, data in ga.files().items())]
         if files:
             write_group(files)
+        if waiting:  # set after the last generation, before the stop: in force, as recorded
+            pending = config.with_overrides({c.key: c.new for c in waiting})
+            ga.set_config(pending)
+            run.config, run.stretch = pending, waiting[-1].stretch
+            run.changes += waiting
         return run
+
+    def _load_stretches(self, meta: dict[str, Any], arrays: dict[str, np.ndarray]) -> None:
+        """Each stretch's best, from the checkpoint (a checkpoint from before stretches:
+        the search's best is stretch 1's, under the best config it names)."""
+        ga = self.ga
+        kept = meta.get("stretches")
+        if kept is None:
+            if ga.best is not None:
+                self.stretches[1] = StretchBest(1, ga.best,
+                                                LabConfig.from_yaml(meta["best_config"]))
+            return
+        for i, item in enumerate(kept):
+            best = _best_from(item, arrays["stretch_weights"][i], arrays["stretch_states"][i])
+            if ga.best is not None and _same_best(best, ga.best):
+                best = ga.best  # one object, as in the run that wrote the checkpoint
+            self.stretches[item["stretch"]] = StretchBest(item["stretch"], best,
+                                                          LabConfig.from_yaml(item["config"]))
+
+
+def _best_meta(best: Best) -> dict[str, Any]:
+    return {"fitness": best.fitness, "generation": best.generation,
+            "distance": best.extra.distance, "energy": best.extra.energy}
+
+
+def _best_from(item: dict[str, Any], weights: np.ndarray, states: np.ndarray) -> Best:
+    return Best(Genome(weights, states), item["fitness"],
+                Evaluation(item["fitness"], item["distance"], item["energy"]),
+                item["generation"])
+
+
+def _same_best(a: Best, b: Best) -> bool:
+    return a.fitness == b.fitness and a.generation == b.generation and a.genome == b.genome
+
+
+def _head(path: Path, size: int) -> bytes:
+    try:
+        with open(path, "rb") as f:
+            return f.read(size)
+    except FileNotFoundError:
+        return b""
+
+
+def _tail(path: Path, start: int) -> bytes:
+    try:
+        with open(path, "rb") as f:
+            f.seek(start)
+            return f.read()
+    except FileNotFoundError:
+        return b""

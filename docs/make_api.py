@@ -38,7 +38,9 @@ GROUPS = [
               "read_history", "read_records", "read_steering", "RunLock"]),
     ("The paper's experiment and the benchmark", ["run_experiment", "replay_distances",
                                                   "PAPER_TABLE3", "run_bench"]),
-    ("The lab's engine", ["LabEngine", "Snapshot", "Status", "reset_keys"]),
+    ("Settings changed mid-run", ["Change", "read_changes", "describe_changes", "StretchBest",
+                                  "describe_stretch", "stretch_file"]),
+    ("The lab's engine", ["LabEngine", "Snapshot", "Status", "StretchSummary", "reset_keys"]),
     ("Stopping cleanly", ["stop_on_signals", "Stopped", "ProgressBar"]),
     ("Errors", ["CreeptureError", "ConfigError", "GenomeError", "RunError"]),
 ]

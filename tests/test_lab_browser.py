@@ -149,7 +149,13 @@ def input_for(page, label):
 
 
 def number_box(page, label):
-    el = input_for(page, label)
+    """The box a number is typed into: a slider's own box, a number input, or a text box
+    (which viser gives no id: the input in the label's row)."""
+    name = page.locator(f'label:text-is("{label}")').first
+    el = page.locator(f'[id="{name.get_attribute("for")}"]')
+    if el.count() == 0:
+        return name.locator("xpath=ancestor::div[contains(@class,'mantine-Flex-root')][1]"
+                            ).locator("input").first
     if el.evaluate("e => e.tagName") == "INPUT":
         return el
     return page.locator(f'[id="{el.get_attribute("id")}"] + .mantine-NumberInput-root input')
@@ -250,7 +256,7 @@ def test_refused_value_reverts_and_notifies(page, lab):
     page.get_by_text("Setting refused").first.wait_for(timeout=20_000)
     box.press("Tab")  # a focused input keeps what was typed; the page shows the revert after
     wait_until(lambda: number_box(page, "elites").input_value() == "30", 20, what="revert")
-    assert lab.engine.config.ga.elites == 30 and lab.lab.settings.handles["ga.elites"].value == 30
+    assert lab.engine.config.ga.elites == 30 and lab.lab.settings.handles["ga.elites"].value == "30"
 
 
 def _upload(page, label, name, content: bytes):

@@ -18,6 +18,7 @@ from websockets.sync.client import connect
 
 from creepture_lab.config import LabConfig
 from creepture_lab.lab.server import LabServer
+from creepture_lab.lab.settings_panel import number_text, value_of
 
 PROTOCOL = f"viser-v{viser.__version__}"
 
@@ -65,6 +66,11 @@ class RawClient:
         self.ws.send(msgspec.msgpack.encode({"type": "GuiUpdateMessage", "uuid": uuid,
                                              "updates": {"value": value}}))
 
+    def submit(self, form_uuid: str) -> None:
+        """Commit a form, as Enter in one of its boxes does."""
+        self.ws.send(msgspec.msgpack.encode({"type": "GuiFormSubmitMessage",
+                                             "uuid": form_uuid}))
+
     def close(self) -> None:
         try:
             self.ws.close()
@@ -98,17 +104,21 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
         client.register()
         wait_until(lambda: len(lab.server.get_clients()) >= 1)
         before = lab.engine.pending_config()
+        settings = lab.lab.settings
         for key, value in HOSTILE:
-            handle = lab.lab.settings.handles[key]
-            client.send_value(handle._impl.uuid, value)
+            client.send_value(settings.handles[key]._impl.uuid, value)
+            if key in settings.fields:  # a draft until committed (Enter, or leaving the box)
+                client.submit(settings.fields[key].form._impl.uuid)
         # one notification per refusal that reaches the lab (viser drops the values it
         # cannot cast to the control's type, without a word)
         wait_until(lambda: client.texts().count("Setting refused") >= 8, 60,
                    what="the refusals")
         assert lab.engine.pending_config() == before
         for key, _ in HOSTILE:
-            section, name = key.split(".")
-            assert lab.lab.settings.handles[key].value == getattr(getattr(before, section), name)
+            value = value_of(before, key)
+            shown = number_text(value) if settings.controls[key].kind == "number" else value
+            wait_until(lambda key=key, shown=shown: settings.handles[key].value == shown, 20,
+                       what=f"{key} shown as before")
         # playback controls: a length of a billion seconds, a NaN scrub, an unknown speed
         pb = lab.lab.playback
         for handle, value in ((pb.length, "1000000000 s"), (pb.scrubber, float("nan")),
@@ -117,8 +127,10 @@ def test_hostile_values_from_a_modified_client_are_refused(lab):
                               (lab.lab.population.member, "#1000"),
                               (lab.lab.settings.preset, "mine")):
             client.send_value(handle._impl.uuid, value)
+        client.submit(pb.show_k._impl.parent_container_id)
         wait_until(lambda: client.texts().count("Value refused") >= 5, 60,
                    what="the playback refusals")
+        wait_until(lambda: pb.show_k.value == 4, 20, what="Top K shown as before")
         assert pb.length.value == "20 s" and pb.speed.value == "1x"
         assert pb.fps.value == 30 and pb.playback.fps == 30.0
         assert pb.playback.speed == 1.0 and pb.show_k.value == 4

@@ -244,10 +244,16 @@ def _update(handle, value) -> dict:
     return {"type": "GuiUpdateMessage", "uuid": handle._impl.uuid, "updates": {"value": value}}
 
 
+def _set(handle, value) -> list[dict]:
+    """A setting typed and committed (the Settings boxes apply a value on Enter)."""
+    return [_update(handle, value),
+            {"type": "GuiFormSubmitMessage", "uuid": handle._impl.parent_container_id}]
+
+
 @pytest.mark.browser
 def test_a_websocket_without_the_token_cannot_change_anything(token_lab):
-    run_buttons = next(h for h in token_lab.server.gui._gui_input_handle_from_uuid.values()
-                       if isinstance(h, viser.GuiButtonGroupHandle) and "Start" in h.options)
+    start = token_lab.lab.run.primary
+    assert start.label == "Start"
     rate = token_lab.lab.settings.handles["ga.mutation_rate"]
     ws = f"ws://127.0.0.1:{token_lab.server.get_port()}/"
     for headers in ({}, {"Cookie": f"{token_lab.gate.cookie}=wrong-{TOKEN}"}):
@@ -256,13 +262,13 @@ def test_a_websocket_without_the_token_cannot_change_anything(token_lab):
         assert refused.value.response.status_code == 403
     # Start and a setting, sent right behind the handshake: the connection is closed
     # unread, so they never reach viser
-    with _barge_in(token_lab, "/", [_camera(), _update(run_buttons, "Start"),
-                                    _update(rate, 0.31)]) as (status, s):
+    with _barge_in(token_lab, "/", [_camera(), _update(start, True),
+                                    *_set(rate, 0.31)]) as (status, s):
         assert status == b"HTTP/1.1 403 Forbidden"
         wait_until(lambda: _closed(s), 30, what="the server to close")
     _untouched(token_lab)
     # the same with the token: the setting arrives (so the refusal above was no accident)
-    with _barge_in(token_lab, f"/?token={TOKEN}", [_camera(), _update(rate, 0.07)]) as (status,
+    with _barge_in(token_lab, f"/?token={TOKEN}", [_camera(), *_set(rate, 0.07)]) as (status,
                                                                                         _):
         assert status == b"HTTP/1.1 101 Switching Protocols"
         wait_until(lambda: [v for _, k, v in token_lab.engine.received
@@ -345,16 +351,16 @@ def test_loopback_without_a_token_is_as_before(open_lab, browser):
     # another site's page, open in the same browser, cannot steer it (its handshake says
     # where it comes from)
     before = open_lab.engine.pending_config()
-    with _barge_in(open_lab, "/", [_camera(), _update(rate, 0.08)],
+    with _barge_in(open_lab, "/", [_camera(), *_set(rate, 0.08)],
                    origin="https://elsewhere.example") as (status, s):
         assert status == b"HTTP/1.1 403 Forbidden" and _closed(s)
     assert open_lab.engine.pending_config() == before
     # any client of its own steers it, as before: a script, or the lab's own page
-    with _barge_in(open_lab, "/", [_camera(), _update(rate, 0.07)]) as (status, _):
+    with _barge_in(open_lab, "/", [_camera(), *_set(rate, 0.07)]) as (status, _):
         assert status == b"HTTP/1.1 101 Switching Protocols"
         wait_until(lambda: open_lab.engine.pending_config().ga.mutation_rate == 0.07, 30,
                    what="the setting")
-    with _barge_in(open_lab, "/", [_camera(), _update(rate, 0.06)],
+    with _barge_in(open_lab, "/", [_camera(), *_set(rate, 0.06)],
                    origin=f"http://127.0.0.1:{port}") as (status, _):
         assert status == b"HTTP/1.1 101 Switching Protocols"
         wait_until(lambda: open_lab.engine.pending_config().ga.mutation_rate == 0.06, 30,

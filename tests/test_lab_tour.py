@@ -20,14 +20,17 @@ from test_lab_browser import (
     beam_pixels,
     canvas_png,
     chart_png,
+    colour_pixels,
     dismiss_webgl_notice,
+    in_view,
     input_for,
     playing,
     tab,
 )
 
 from creepture_lab.config import LabConfig
-from creepture_lab.genome import SavedGenome
+from creepture_lab.genome import Genome, SavedGenome
+from creepture_lab.lab.scene import CAMERA_LOOK_AT, LANE_WIDTH, PICKED_COLOUR
 from creepture_lab.run import read_history
 from creepture_lab.rundir import read_records, read_steering
 from creepture_lab.simulation import simulate
@@ -190,6 +193,48 @@ def test_the_whole_population_is_in_the_scene(page, lab):
     wait_until(lambda: beam_pixels(canvas_png(page)) > 50, 60, 0.5,
                "the population drawn")
     page.screenshot(path=ARTIFACTS / "tour-population.png")
+    # the next test picks a member in this grid, then goes back to one creature
+
+
+def page_camera(lab):
+    """The camera of the module's one page."""
+    return wait_until(lambda: next(iter(lab.server.get_clients().values()), None), 30,
+                      what="the page's client").camera
+
+
+def test_a_picked_member_is_framed_in_the_grid_and_the_camera_goes_to_it(page, lab):
+    scene = lab.lab.scene
+    tab(page, "Population")
+    if not (scene.grid and scene.count == POPULATION):
+        page.get_by_role("button", name="Show the whole population", exact=True).click()
+        wait_until(lambda: scene.grid and scene.count == POPULATION, 120,
+                   what="the population view")
+    camera = page_camera(lab)
+    page.set_viewport_size({"width": 1500, "height": 950})  # the docs' size
+    try:
+        for rank in (2, 6):  # the second pick moves the frame
+            choose(page, "Member", re.compile(rf"^#{rank + 1}\s"), exact=None)
+            wait_until(lambda: scene.picked == rank, 30, what=f"#{rank + 1} picked")
+            frame = lab.server.scene.get_handle_by_name("/world/picked")
+            points = np.asarray(frame.points).reshape(-1, 3)
+            lane, dx = scene.placement.lane_y[rank], scene.placement.dx[rank]
+            assert lane - LANE_WIDTH / 2 < points[:, 1].min() < lane  # its lane alone
+            assert lane < points[:, 1].max() < lane + LANE_WIDTH / 2
+            assert points[:, 0].min() < dx < points[:, 0].max()
+            look = scene.close_view(rank)[1]
+            wait_until(lambda: np.allclose(camera.look_at, look, atol=0.5), 30,
+                       what="the camera at the member")
+            # what the page draws: the frame's colour (unlit lines) round the member
+            wait_until(lambda: colour_pixels(canvas_png(page), PICKED_COLOUR, 60) > 300, 60,
+                       0.5, "the frame drawn")
+        page.mouse.move(5, 5)  # no tooltip in the screenshot
+        page.screenshot(path=ARTIFACTS / "tab-population-picked.png")
+        choose(page, "Member", "-")
+        wait_until(lambda: lab.server.scene.get_handle_by_name("/world/picked") is None, 30,
+                   what="the frame gone")
+        assert scene.picked is None
+    finally:
+        page.set_viewport_size(VIEWPORT)
     # Back to one creature, set from the server: a software-rendered page drawing 100
     # creatures takes most of a minute to answer clicks (the dropdown is tested elsewhere).
     lab.lab.playback.show_mode.value = "best so far"
@@ -233,6 +278,88 @@ def test_the_footfall_diagram_shows_what_the_simulation_measured(page, lab):
         assert box is not None and box["width"] > 50 and box["height"] > 50, title
     assert "<svg" in pb.network.content and pb.network.content.count("<circle") == 4
     page.screenshot(path=ARTIFACTS / "tour-gait.png", full_page=True)
+
+
+def uplot_axes(page, title):
+    """What uPlot drew on the axes of the chart with this title: for each axis its tick
+    values as numbers and their labels as drawn (uPlot paints them on its canvas)."""
+    return page.evaluate("""title => {
+        const all = Object.values(window.__viserTestpoints?.uplots ?? {});
+        const t = all.find(t => t.chart.root.querySelector('.u-title')?.textContent === title);
+        return t ? t.chart.axes.map(a => ({splits: a._splits ?? [], values: a._values ?? []}))
+                 : null;
+    }""", title)
+
+
+CHARTS = ("CPG outputs (eq. 5) of the shown creature",
+          "Footfall: where each circle touches the ground", "Joint angles (circle - beam)")
+
+
+def test_the_gait_charts_number_seconds_and_whole_circles_and_count_joints_from_one(page, lab):
+    pb = lab.lab.playback
+    for plot in (pb.cpg_plot, pb.footfall_plot, pb.angle_plot):  # the steps sent to uPlot
+        assert all(float(i).is_integer() for i in plot.axes[0]["incrs"])
+    assert all(float(i).is_integer() for i in pb.footfall_plot.axes[1]["incrs"])
+    # 4 segments: 8 circles, whose rows uPlot's own steps labelled 2.5, 5, 7.5
+    config = LabConfig()
+    assert config.body.segments == 4
+    tab(page, "Playback")
+    pb.show_genome(Genome.random(4, np.random.default_rng(36)), config, "four segments")
+    rec = shown(lab, ("four segments",))
+    wait_until(lambda: pb._charts_for == id(rec), 60, what="the gait charts")
+
+    def drawn():
+        axes = [uplot_axes(page, title) for title in CHARTS]
+        ready = all(a is not None and len(a[0]["splits"]) >= 2 for a in axes) and \
+            max(axes[1][1]["splits"]) > 4  # the 8 circles' chart, not the 4 before
+        return axes if ready else None
+    page.set_viewport_size({"width": 1500, "height": 950})  # the docs' size
+    try:
+        axes = wait_until(drawn, 120, 0.5, "the charts' axes")
+        for title, (seconds, _) in zip(CHARTS, axes):  # numbered, in whole seconds
+            assert seconds["values"] and all(re.fullmatch(r"\d+", v) for v in
+                                             seconds["values"]), (title, seconds)
+        rows = axes[1][1]["splits"]
+        assert all(float(r).is_integer() and 1 <= r <= 8 for r in rows), rows
+        chart = page.locator(".uplot").filter(has_text=CHARTS[0]).first
+        for j in range(1, 9):
+            chart.get_by_text(f"joint {j}", exact=True).first.wait_for(timeout=30_000)
+        assert chart.get_by_text("joint 0", exact=True).count() == 0
+        assert '>1</text>' in pb.network.content and '>0</text>' not in pb.network.content
+        chart.evaluate("e => e.scrollIntoView({block: 'start'})")
+        page.screenshot(path=ARTIFACTS / "playback-axes.png")
+    finally:
+        page.set_viewport_size(VIEWPORT)
+        pb.show_mode.value = "best so far"
+        pb.refresh()
+    shown(lab, ("best so far",))
+
+
+def test_following_again_while_paused_brings_the_creature_back_at_once(page, lab):
+    pb, scene = lab.lab.playback, lab.lab.scene
+    tab(page, "Playback")
+    if pb.show_mode.value != "best so far":
+        choose(page, "Show", "best so far")
+    rec = shown(lab, ("best so far",))
+    playing(lab, False)
+    follows = input_for(page, "Camera follows")
+    follows.uncheck()
+    wait_until(lambda: not pb.playback.follow, 30, what="follow off")
+    pb.playback.seek(rec.seconds / 2)  # draws that frame, where it is: the world stays put
+    camera = page_camera(lab)
+
+    def shown_creature():
+        return np.asarray(scene.beams.batched_positions) + scene.world.position
+    away = float(shown_creature()[:, 0].mean()) + 30.0  # the user looks elsewhere
+    camera.position, camera.look_at = (away, -40.0, 12.0), (away, 0.0, 2.5)
+    assert abs(shown_creature()[:, 0].mean() - camera.look_at[0]) > 20  # out of sight
+
+    def centred():  # paused: no tick redraws, the click alone must
+        off = shown_creature().mean(axis=0) - camera.look_at
+        return abs(off[0]) < 1.5 and abs(off[2]) < 4 and in_view(camera, shown_creature()).all()
+    follows.check()
+    wait_until(centred, 30, 0.1, "the creature back where the camera looks")
+    assert pb.playback.follow and np.allclose(camera.look_at, CAMERA_LOOK_AT, atol=1e-3)
 
 
 def test_both_engines_side_by_side(page, lab):

@@ -221,7 +221,9 @@ def test_the_run_directory_and_the_archive_through_repertoire(run_dir):
     best = cl.load_genome(run_dir / "best.yaml")
     assert best.genome == repertoire.genome(repertoire.best_cell())
     saved = repertoire.saved(repertoire.best_cell())
-    assert cl.SavedGenome.from_yaml(saved.to_yaml()).result == best.result
+    # the same result, but for the stretch of settings best.yaml names (a cell has none)
+    assert cl.SavedGenome.from_yaml(saved.to_yaml()).result == \
+        {k: v for k, v in best.result.items() if k != "stretch"}
 
 
 def test_replay_of_a_cell_gives_its_stored_fitness(run_dir):

@@ -248,7 +248,9 @@ def test_serve_with_a_client_and_a_run_going_stops_on_a_signal(tmp_path, sig):
         last = stop_and_check(proc, err, sig)
     finally:
         client.close()
-    assert f"continue it with: creepture-lab serve --out {out}" in last, err.read_text()
+    # the command that continues this very run (tests/test_lab_tuning.py runs it)
+    assert f"continue it with: creepture-lab serve --resume {run} --start --port {port}" \
+        in last, err.read_text()
     assert resumable(run) >= 3
 
 

@@ -16,7 +16,7 @@ from typing import Any
 import viser
 
 from .. import LabEngine
-from . import assets
+from . import assets, commit
 from .archive_panel import ArchivePanel
 from .common import Notifier
 from .files_panel import FilesPanel
@@ -40,6 +40,7 @@ class Lab:
         notify = Notifier(server)
         server.gui.configure_theme(titlebar_content=assets.titlebar(), control_width="large",
                                    brand_color=(214, 118, 34), show_share_button=False)
+        commit.install_script(server)  # typed values applied whole (lab/commit.py)
         server.gui.main_panel.dock_right()
         # Said outright: the docked region otherwise sometimes opens at viser's default
         # 320 px (not the theme's 384), and the Run tab's buttons wrap.
@@ -52,7 +53,7 @@ class Lab:
         gui = server.gui
         tabs = gui.add_tab_group()
         with tabs.add_tab("Run", viser.Icon.PLAYER_PLAY):
-            self.run = RunPanel(gui, engine)
+            self.run = RunPanel(gui, engine, notify)
         with tabs.add_tab("Settings", viser.Icon.ADJUSTMENTS):
             self.settings = SettingsPanel(gui, engine, notify)
         with tabs.add_tab("Playback", viser.Icon.MOVIE):

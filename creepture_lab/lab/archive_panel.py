@@ -25,6 +25,7 @@ import viser.uplot as up
 
 from .. import (
     Attempt,
+    ConfigError,
     CreeptureError,
     Evaluation,
     GenerationStats,
@@ -33,7 +34,8 @@ from .. import (
     Repertoire,
     recover,
 )
-from .common import PADDING, Notify, axis, generation_scale, guarded, put, scale
+from .commit import committed
+from .common import PADDING, Notify, axis, generation_scale, guarded, scale
 from .playback_panel import PlaybackPanel
 
 CELL = re.compile(r"\s*(\d+)\s*,\s*(\d+)\s*")
@@ -48,7 +50,8 @@ _WRITE = ("(function(label, v){{var l=[].find.call(document.querySelectorAll('la
           "function(e){{return e.textContent===label}});if(!l)return;"
           "var i=l.closest('.mantine-Flex-root').querySelector('input');"
           "Object.getOwnPropertyDescriptor(HTMLInputElement.prototype,'value').set.call(i,v);"
-          "i.dispatchEvent(new Event('input',{{bubbles:true}}))}})"
+          "i.dispatchEvent(new Event('input',{{bubbles:true}}));"
+          "i.form&&i.form.requestSubmit()}})"
           "(event.shiftKey?'Compare with':'Cell','{cell}')")
 
 
@@ -124,13 +127,11 @@ class ArchivePanel:
         self.repertoire: Repertoire | None = None
         self.summary = gui.add_markdown(NO_MAP)
         self.map = gui.add_html("")
-        self.cell = gui.add_text("Cell", "", hint="I,J: the cell to play (click the map, or "
-                                 "type); a shift-click fills Compare with")
-        self.compare = gui.add_text("Compare with", "", hint="I,J: a second cell, played "
-                                    "beside the first (empty: the first alone)")
-        for handle in (self.cell, self.compare):
-            guarded(handle, lambda v: isinstance(v, str) and len(v) <= 20, notify,
-                    lambda e: self._play(e.client))
+        self._cells = {"Cell": "", "Compare with": ""}  # the cells played (committed)
+        self.cell = self._cell_field(gui, "Cell", "I,J: the cell to play (click the map, or "
+                                     "type, then Enter); a shift-click fills Compare with")
+        self.compare = self._cell_field(gui, "Compare with", "I,J: a second cell, played "
+                                        "beside the first (empty: the first alone)")
         self.damage = gui.add_text(
             "Damage to adapt to", "", hint="Break the body, then Adapt: dead:J, "
             "stuck:J[@DEG], lost:S, comma-separated, from 1. Adapt searches this map for a "
@@ -190,26 +191,39 @@ class ArchivePanel:
         self.progress_plot.data = (gen, cov, qd)
 
     # --- playing cells -----------------------------------------------------------------
+    def _cell_field(self, gui: viser.GuiApi, label: str, hint: str) -> Any:
+        def apply(draft: Any, client: viser.ClientHandle | None) -> None:
+            self._cells[label] = self._checked_cell(label, draft)
+            self._play(client)
+
+        return committed(gui, lambda: gui.add_text(label, "", hint=hint), label, apply,
+                         lambda: self._cells[label], self._notify).handle
+
+    def _checked_cell(self, label: str, draft: Any) -> str:
+        """A cell typed or clicked, as 'I,J', or '' (none); a ConfigError if it is not one
+        of this map's."""
+        text = draft.strip() if isinstance(draft, str) and len(draft) <= 20 else None
+        if text is None:
+            raise ConfigError(f"{label}: not a cell I,J")
+        if not text:
+            return ""
+        cell = parse_cell(text)
+        if cell is None:
+            raise ConfigError(f"{label}: {text!r} is not a cell I,J")
+        if self.repertoire is not None:
+            try:
+                self.repertoire.row(cell)
+            except CreeptureError as exc:
+                raise ConfigError(str(exc)) from None
+        return f"{cell[0]},{cell[1]}"
+
     def _play(self, client: viser.ClientHandle | None) -> None:
         rep = self.repertoire
         if rep is None:
             self._notify(client, "No map yet", "This run has no archive to play from.")
             return
-        cells = []
-        for handle in (self.cell, self.compare):
-            text = handle.value.strip()
-            if not text:
-                continue
-            cell = parse_cell(text)
-            try:
-                if cell is None:
-                    raise CreeptureError(f"{handle.label}: {text!r} is not a cell I,J")
-                rep.row(cell)
-            except CreeptureError as exc:
-                self._notify(client, "Cell refused", str(exc))
-                put(handle, "")
-                return
-            cells.append(cell)
+        cells = [c for c in (parse_cell(t) for t in self._cells.values() if t)
+                 if c is not None]
         if not cells:
             return
         items = [(rep.genome(c), rep.config, f"cell {c[0]},{c[1]}  "

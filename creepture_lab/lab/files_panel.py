@@ -1,6 +1,8 @@
-"""The Files tab: the best genome, the history, the config, the playback as a page that
-plays from disk and the shown creature's gait as a GIF, to download; a genome to replay or a
-config to load, to upload. Uploads are parsed in memory and never written anywhere."""
+"""The Files tab: the best genome (the run's, or the best of any stretch of its settings,
+so a change that lowers fitness loses nothing), the history, the config, the playback as a
+page that plays from disk and the shown creature's gait as a GIF, to download; a genome to
+replay or a config to load, to upload. Uploads are parsed in memory and never written
+anywhere."""
 
 from __future__ import annotations
 
@@ -9,14 +11,28 @@ from typing import Any
 
 import viser
 
-from .. import CreeptureError, LabConfig, LabEngine, SavedGenome, history_csv, render_gif
-from .common import Notify
+from .. import (
+    CreeptureError,
+    LabConfig,
+    LabEngine,
+    SavedGenome,
+    StretchSummary,
+    history_csv,
+    render_gif,
+)
+from .common import Notify, put
 from .export import playback_html
 from .playback import Recording
 from .playback_panel import PlaybackPanel
 from .settings_panel import SettingsPanel
 
 GIF_SECONDS, GIF_SPEED = 12.0, 2.0  # the animation: the first 12 s at twice real time
+RUN_BEST = "the run (best.yaml)"
+
+
+def stretch_option(s: StretchSummary) -> str:
+    """E.g. 'stretch 2, g82-150: 38.12' (the generations it ran, its best's fitness)."""
+    return f"stretch {s.stretch}, g{s.first}-{s.last}: {s.fitness:.2f}"
 
 
 class FilesPanel:
@@ -25,7 +41,13 @@ class FilesPanel:
         self.engine, self.playback, self.settings, self._notify = \
             engine, playback, settings, notify
         gui.add_markdown("Everything here is also in the run directory.")
+        self.best_of = gui.add_dropdown("Best of", (RUN_BEST,), initial_value=RUN_BEST,
+                                        hint="The run's best genome, or the best of one "
+                                        "stretch of its settings (each change of settings "
+                                        "starts the next; bests/ in the run directory)")
         gui.add_button("Download best genome", icon=viser.Icon.DNA).on_click(self._genome)
+        gui.add_button("Show it in the playback", icon=viser.Icon.PLAYER_PLAY).on_click(
+            self._show)
         gui.add_button("Download history CSV", icon=viser.Icon.CHART_LINE).on_click(
             self._history)
         gui.add_button("Download config YAML", icon=viser.Icon.SETTINGS).on_click(
@@ -46,12 +68,43 @@ class FilesPanel:
         if client is not None:
             client.send_file_download(name, content, save_immediately=True)
 
-    def _genome(self, event: viser.GuiEvent) -> None:
-        text = self.engine.best_yaml()
+    def _chosen(self) -> int | None:
+        """The stretch chosen in "Best of" (None: the run's best)."""
+        value = str(self.best_of.value)
+        if value.startswith("stretch "):
+            return int(value.split(",")[0].split()[1])
+        return None
+
+    def _best_text(self, event: viser.GuiEvent) -> tuple[str, str] | None:
+        stretch = self._chosen()
+        text = self.engine.best_yaml(stretch)
         if text is None:
             self._notify(event.client, "No genome yet", "Run at least one generation first.")
-            return
-        self._send(event.client, "best.yaml", text.encode())
+            return None
+        return ("best.yaml" if stretch is None else f"best-stretch-{stretch}.yaml"), text
+
+    def _genome(self, event: viser.GuiEvent) -> None:
+        best = self._best_text(event)
+        if best is not None:
+            self._send(event.client, best[0], best[1].encode())
+
+    def _show(self, event: viser.GuiEvent) -> None:
+        best = self._best_text(event)
+        if best is not None:
+            saved = SavedGenome.from_yaml(best[1])
+            stretch = saved.result.get("stretch", 1)
+            self.playback.show_genome(saved.genome, saved.config,
+                                      f"best of stretch {stretch:g}")
+
+    def _list_stretches(self) -> None:
+        stretches = self.engine.snapshot().stretches
+        options = (RUN_BEST, *(stretch_option(s) for s in stretches)) \
+            if len(stretches) > 1 else (RUN_BEST,)
+        if tuple(self.best_of.options) != options:
+            keep = self._chosen()
+            self.best_of.options = options
+            put(self.best_of, next((o for o in options if keep is not None and
+                                    o.startswith(f"stretch {keep},")), RUN_BEST))
 
     def _history(self, event: viser.GuiEvent) -> None:
         self._send(event.client, "history.csv",
@@ -108,4 +161,5 @@ class FilesPanel:
                      "segments, engine, terrain and seed at the next Reset.", ok=True)
 
     def on_event(self, event: str, payload: Any) -> None:
-        pass
+        if event in ("generation", "changes", "reset"):
+            self._list_stretches()

@@ -46,9 +46,10 @@ def reflex_signs(genome: Genome, cpg: CPGConfig) -> np.ndarray | None:
 
 def network_svg(genome: Genome, width: int = 340, reflexes: np.ndarray | None = None) -> str:
     """The CPG network: joints as nodes along the body (tail left, left/right joints of each
-    segment above/below), an arrow from j to i for each weight w_ij = +1 (excitatory, green)
-    or -1 (inhibitory, red). ``reflexes`` (from :func:`reflex_signs`) rings each CPG whose
-    feedback gain k w_ii is positive (green) or negative (red)."""
+    segment below/above), numbered from 1 as body.damage counts them; an arrow from j to i
+    for each weight w_ij = +1 (excitatory, green) or -1 (inhibitory, red). ``reflexes``
+    (from :func:`reflex_signs`) rings each CPG whose feedback gain k w_ii is positive
+    (green) or negative (red)."""
     num = genome.num
     segments = num // 2
     height = 150
@@ -87,13 +88,13 @@ def network_svg(genome: Genome, width: int = 340, reflexes: np.ndarray | None = 
                          f'fill="none" stroke="{ring}" stroke-width="2"/>')
         parts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="8" fill="#3b3b46"/>'
                      f'<text x="{x:.1f}" y="{y + 3.5:.1f}" fill="white" '
-                     f'text-anchor="middle">{i}</text>')
+                     f'text-anchor="middle">{i + 1}</text>')
     parts.append(f'<text x="4" y="{height - 4}" fill="#666">tail</text>'
                  f'<text x="{width - 4}" y="{height - 4}" fill="#666" text-anchor="end">'
                  'head</text>'
                  f'<text x="4" y="12" fill="#2f9e44">{html.escape("→ +1")}</text>'
                  f'<text x="40" y="12" fill="#e03131">{html.escape("→ -1")}</text>'
-                 '<text x="76" y="12" fill="#666">joints 2k: left, 2k+1: right</text>')
+                 '<text x="76" y="12" fill="#666">joints 2k-1: left, 2k: right</text>')
     if reflexes is not None:
         on = int(np.count_nonzero(reflexes))
         parts.append(f'<text x="{width - 4}" y="12" fill="#666" text-anchor="end">'

@@ -107,7 +107,7 @@ class Playback:
         self.recording: Recording | None = None
         self.playing = True
         self.speed = 1.0
-        self.follow = True
+        self._follow = True
         self.t = 0.0
         self.frames_shown = 0
         self._caption_at = 0.0
@@ -133,6 +133,17 @@ class Playback:
             self.recording = recording
             self.t = min(self.t, recording.seconds)
         self._draw()
+
+    @property
+    def follow(self) -> bool:
+        return self._follow
+
+    @follow.setter
+    def follow(self, on: bool) -> None:
+        """Follow the first creature or not, at once: paused, no tick would redraw it."""
+        changed, self._follow = on != self._follow, on
+        if changed:
+            self._draw()
 
     def seek(self, t: float) -> None:
         with self._lock:

@@ -21,6 +21,7 @@ import viser.uplot as up
 
 from .. import (
     ENGINES,
+    ConfigError,
     CreeptureError,
     Genome,
     LabConfig,
@@ -30,6 +31,7 @@ from .. import (
     worker_pool,
 )
 from . import gait, place
+from .commit import committed
 from .common import (
     CURSOR_SCALE,
     PADDING,
@@ -58,6 +60,31 @@ CURSOR_PER_VIEWER = 0.05  # ... and this much more per open connection
 POPULATION_SECONDS = 15.0  # length of a whole-population recording
 POPULATION_EVERY = 15.0    # s of wall time between re-recordings of the population: each
                            # simulates every member, which the GA's cores would feel
+# uPlot picks the first of these steps whose ticks are ``space`` px apart (its own list has
+# fractions): whole seconds on the time axes, whole circles on the footfall's rows.
+SECOND_STEPS = (1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 60.0)
+CIRCLE_STEPS = (1.0, 2.0, 3.0, 4.0, 5.0, 10.0)
+
+
+def time_axis() -> up.Axis:
+    return up.Axis(label="t (s)", size=36, incrs=SECOND_STEPS, space=40)
+
+
+def circle_axis() -> up.Axis:
+    return up.Axis(label="circle (tail first)", size=50, incrs=CIRCLE_STEPS, space=14)
+
+
+def joint_series(j: int) -> up.Series:
+    """Joint j's line, numbered from 1 as body.damage counts (joint 1: the tail's left)."""
+    return up.Series(label=f"joint {j + 1}", stroke=colour(j), width=1.2)
+
+
+def recentre(camera: viser.CameraHandle) -> None:
+    """Aim a camera at where the followed creature is kept, from the same angle and distance
+    (the user may have orbited it away while the camera did not follow)."""
+    offset = np.asarray(camera.position) - np.asarray(camera.look_at)
+    camera.position = np.asarray(CAMERA_LOOK_AT) + offset
+    camera.look_at = CAMERA_LOOK_AT  # after the position: keeps it
 
 
 def footfall_series(j: int) -> up.Series:
@@ -93,10 +120,12 @@ class PlaybackPanel:
         self.on_recording: list[Any] = []  # callbacks(recording) for other panels
 
         self.show_mode = gui.add_dropdown("Show", SHOW_MODES, initial_value=SHOW_MODES[0])
-        self.show_generation = gui.add_number("Generation", 1, min=1, step=1,
-                                              hint="For 'best of a generation'")
-        self.show_k = gui.add_number("Top K", 4, min=2, max=8, step=1,
-                                     hint="Lanes for 'top K of the current generation'")
+        # typed numbers applied whole, on Enter or leaving the box (commit.py)
+        self.shown = {"Generation": 1, "Top K": 4}
+        self.show_generation = self._number(gui, "Generation", 1, 10**6,
+                                            "For 'best of a generation'")
+        self.show_k = self._number(gui, "Top K", 2, 8,
+                                   "Lanes for 'top K of the current generation'")
         self.playing = gui.add_checkbox("Play", True)
         self.speed = gui.add_dropdown("Speed", SPEEDS, initial_value="1x")
         self.length = gui.add_dropdown("Replay length", LENGTHS, initial_value="20 s")
@@ -119,15 +148,15 @@ class PlaybackPanel:
         self.cpg_plot = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="Output")),
             title="CPG outputs (eq. 5) of the shown creature", height=200, padding=PADDING,
-            axes=(axis("t (s)", size=36), axis("rad/s", size=70)))
+            axes=(time_axis(), axis("rad/s", size=70)))
         self.footfall_plot = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="circle")),
             title="Footfall: where each circle touches the ground", height=200, padding=PADDING,
-            axes=(axis("t (s)", size=36), axis("circle (tail first)", size=50)))
+            axes=(time_axis(), circle_axis()))
         self.angle_plot = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="t"), up.Series(label="angle")),
             title="Joint angles (circle - beam)", height=200, padding=PADDING,
-            axes=(axis("t (s)", size=36), axis("degrees", size=56)))
+            axes=(time_axis(), axis("degrees", size=56)))
         self.network = gui.add_html("")
         self._gait: tuple[Any, ...] = (self.cpg_plot, self.footfall_plot, self.angle_plot,
                                         self.network)
@@ -135,8 +164,6 @@ class PlaybackPanel:
             part.visible = False
 
         checks = [(self.show_mode, lambda v: v in SHOW_MODES),
-                  (self.show_generation, lambda v: whole_in(v, 1, 10**6)),
-                  (self.show_k, lambda v: whole_in(v, 2, 8)),
                   (self.length, lambda v: v in LENGTHS), (self.speed, lambda v: v in SPEEDS),
                   (self.scrubber, lambda v: number_in(v, 0.0, 300.0)),
                   (self.playing, lambda v: isinstance(v, bool)),
@@ -150,6 +177,19 @@ class PlaybackPanel:
         self.refresh()
 
     # --- controls ----------------------------------------------------------------------
+    def _number(self, gui: viser.GuiApi, label: str, lo: int, hi: int, hint: str) -> Any:
+        """A whole-number box whose value is applied on commit (then re-simulated)."""
+        def apply(draft: Any, _client: viser.ClientHandle | None) -> None:
+            if not whole_in(draft, lo, hi):
+                raise ConfigError(f"{label} must be a whole number in [{lo}, {hi}]; got "
+                                  f"{draft!r}")
+            self.shown[label] = int(draft)
+            self.refresh()
+
+        return committed(gui, lambda: gui.add_number(label, self.shown[label], min=lo,
+                                                     max=hi, step=1, hint=hint),
+                         label, apply, lambda: self.shown[label], self._notify).handle
+
     def _control(self, handle: Any) -> Any:
         def apply(event: viser.GuiEvent) -> None:
             if handle is self.speed:
@@ -158,6 +198,8 @@ class PlaybackPanel:
                 self.playback.playing = handle.value
             elif handle is self.follow:
                 self.playback.follow = handle.value
+                if handle.value and event.client is not None and not self.playback.scene.grid:
+                    recentre(event.client.camera)
             elif handle is self.fps:
                 self.playback.fps = float(handle.value)
             elif handle is self.scrubber:
@@ -243,12 +285,12 @@ class PlaybackPanel:
             genome, config = snap.best
             return [(genome, config, "best so far")], False, 0
         if mode == SHOW_MODES[1] and snap.history:
-            g = int(np.clip(self.show_generation.value, 1, len(snap.history)))
+            g = int(np.clip(self.shown["Generation"], 1, len(snap.history)))
             best = self.engine.generation_best(g)
             if best is not None:
                 return [(best, snap.config, f"best of generation {g}")], False, 0
         if mode == SHOW_MODES[2] and pop is not None:
-            k = int(np.clip(self.show_k.value, 2, 8))
+            k = int(np.clip(self.shown["Top K"], 2, 8))
             return [(pop.genome(r), snap.config, f"#{r + 1}  {pop.fitness[r]:.1f}")
                     for r in range(min(k, len(pop.fitness)))], False, 0
         if mode == SHOW_MODES[3] and pop is not None:
@@ -361,8 +403,7 @@ class PlaybackPanel:
         ax, angles = gait.angles(rec.joint_angles, rec.dt)
         self._series = [(x, outputs), (fx.astype(np.float32), [f.astype(np.float32) for f in feet]),
                         (ax.astype(np.float32), [a.astype(np.float32) for a in angles])]
-        joints = [up.Series(label=f"joint {j}", stroke=colour(j), width=1.2)
-                  for j in range(len(outputs))]
+        joints = [joint_series(j) for j in range(len(outputs))]
         self.cpg_plot.series = (up.Series(label="t (s)"), *joints, cursor_series())
         self.cpg_plot.scales = {"x": scale(x, pad=0.0), "y": scale(*outputs),
                                 "c": CURSOR_SCALE}
@@ -371,9 +412,9 @@ class PlaybackPanel:
         self.footfall_plot.scales = {"x": scale(fx, pad=0.0),
                                      "y": up.Scale(auto=False, range=(0.3, len(feet) + 0.7)),
                                      "c": CURSOR_SCALE}
-        self.angle_plot.series = (up.Series(label="t (s)"), *(
-            up.Series(label=f"joint {j}", stroke=colour(j), width=1.2)
-            for j in range(len(angles))), cursor_series())
+        self.angle_plot.series = (up.Series(label="t (s)"),
+                                  *(joint_series(j) for j in range(len(angles))),
+                                  cursor_series())
         self.angle_plot.scales = {"x": scale(ax, pad=0.0), "y": scale(*angles),
                                   "c": CURSOR_SCALE}
         if self.gait_hint.visible:

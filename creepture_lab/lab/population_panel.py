@@ -1,7 +1,7 @@
 """The Population tab: the whole current generation in the 3D view, one member in detail
-(the camera goes to it), steering by hand (favourites carried into the next generation as
-elites), and a member's ancestry: its line back through the generations, each ancestor's
-fitness and where its genes came from."""
+(framed in the grid, the camera goes to it), steering by hand (favourites carried into the
+next generation as elites), and a member's ancestry: its line back through the
+generations, each ancestor's fitness and where its genes came from."""
 
 from __future__ import annotations
 
@@ -66,7 +66,8 @@ class PopulationPanel:
                        "generation in a grid, coloured by rank, elites with gold circles"
                        ).on_click(lambda _: playback.show_population())
         self.member = gui.add_dropdown("Member", (NONE,), initial_value=NONE,
-                                       hint="Choose one: the camera goes to it")
+                                       hint="Choose one: framed in the whole population's "
+                                       "grid, the camera goes to it")
         self.details = gui.add_markdown("_No generation yet: press Start in the Run tab._")
         gui.add_button("Show it in the playback").on_click(self._show_member)
         self.mark = gui.add_button("Mark as favourite", hint="Favourites pass to the next "
@@ -85,6 +86,7 @@ class PopulationPanel:
             axes=(axis("generation", size=40), axis("fitness")), visible=False)
         self.ancestry_md = gui.add_markdown("")
         self.member.on_update(self._chosen)
+        playback.on_recording.append(lambda _: self._frame())  # a new grid drops the frame
         snap = engine.snapshot()
         if snap.population is not None:
             self.on_population(snap.population)
@@ -98,6 +100,7 @@ class PopulationPanel:
             self.member.options = options
             if self.member.value != keep:
                 put(self.member, keep)
+        self._frame()
         self._show_favourites(self.engine.snapshot().favourites)
         self._show_details()
 
@@ -118,12 +121,17 @@ class PopulationPanel:
             put(self.member, NONE)
             return
         rank = self._rank()
+        self._frame()
         self._show_details()
         if rank is not None and event.client is not None and \
                 self.playback.show_mode.value == SHOW_MODES[3] and rank < self.scene.count:
-            x, lane = self.scene.grid_position(rank)  # this client's camera only
-            event.client.camera.position = (x - 6.0, lane - 26.0, 14.0)
-            event.client.camera.look_at = (x, lane, 2.0)
+            where, look = self.scene.close_view(rank)  # this client's camera only
+            event.client.camera.position = where  # then look_at: keeps the new position
+            event.client.camera.look_at = look
+
+    def _frame(self) -> None:
+        """Frame the chosen member in the grid (the scene ignores it when no grid shows)."""
+        self.scene.pick(self._rank())
 
     def _show_details(self) -> None:
         pop, rank = self._pop, self._rank()
@@ -188,6 +196,7 @@ class PopulationPanel:
                 self._pop = None
                 self.member.options = (NONE,)
                 put(self.member, NONE)
+            self._frame()
             self.details.content = "_No generation yet._"
             self.ancestry_md.content = ""
             self.ancestry_plot.visible = False

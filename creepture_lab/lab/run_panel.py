@@ -1,6 +1,8 @@
-"""The Run tab: Start / Pause / Resume / Step / Reset, the status line and progress, the
-fitness chart and the diversity chart, all of the current run (a hint until it has a
-generation: an empty frame reads as a broken chart)."""
+"""The Run tab: one primary button that does what the run can do next (Start, Pause,
+Resume, or Extend a finished run by N generations), Step, the quieter Resets, the status
+line and progress, the fitness chart with a mark at each change of settings, and the
+diversity chart, all of the current run (a hint until it has a generation: an empty frame
+reads as a broken chart). A button is enabled only when it can act."""
 
 from __future__ import annotations
 
@@ -12,11 +14,18 @@ import numpy as np
 import viser
 import viser.uplot as up
 
-from .. import GenerationStats, LabEngine, Status
+from .. import Change, ConfigError, GenerationStats, LabEngine, Status, describe_changes
 from . import assets
-from .common import PADDING, axis, duration, generation_scale, put, scale
+from .common import PADDING, Notify, axis, duration, generation_scale, put, scale
 
 STATUS_EVERY = 0.25  # s between redraws of the status within one generation
+MARKS = 8            # changes of settings marked on the fitness chart (the latest)
+MARK = "#e03131"
+EXTEND_BY = 50       # generations a finished run is offered
+PRIMARY = {"idle": ("Start", viser.Icon.PLAYER_PLAY), "running": ("Pause",
+                                                                  viser.Icon.PLAYER_PAUSE),
+           "paused": ("Resume", viser.Icon.PLAYER_PLAY),
+           "finished": ("Extend", viser.Icon.PLAYER_TRACK_NEXT)}
 
 
 def column(history: tuple[GenerationStats, ...] | list[GenerationStats], name: str) -> np.ndarray:
@@ -24,22 +33,48 @@ def column(history: tuple[GenerationStats, ...] | list[GenerationStats], name: s
     return np.where(np.isfinite(values), values, np.nan)
 
 
+def mark_series(history: Any, changes: tuple[Change, ...]) -> list[tuple[str, np.ndarray]]:
+    """The latest MARKS generations where settings changed, as (label, column): a point at
+    the best fitness of the generation a change took effect, NaN elsewhere; the label
+    names what changed (a change before the first generation is the run's start)."""
+    generations = column(history, "generation")
+    best = column(history, "best_fitness")
+    at = sorted({c.generation for c in changes if c.generation > 1})[-MARKS:]
+    out = []
+    for generation in at:
+        y = np.where(generations == generation, best, np.nan)
+        if np.isfinite(y).any():
+            text = describe_changes([c for c in changes if c.generation == generation])
+            out.append((f"g{generation}: {text[:48]}", y))
+    return out
+
+
 class RunPanel:
-    def __init__(self, gui: viser.GuiApi, engine: LabEngine) -> None:
-        self.engine = engine
+    def __init__(self, gui: viser.GuiApi, engine: LabEngine, notify: Notify) -> None:
+        self.engine, self._notify = engine, notify
         self._status_key: Status | None = None
         self._status_at = 0.0
+        self._marks: tuple[str, ...] = ()
         gui.add_markdown(assets.text("about.md"))
         self.status_md = gui.add_markdown("")
         self.progress = gui.add_progress_bar(0.0, animated=False)
-        row = gui.add_button_group("Run", ("Start", "Pause", "Resume", "Step"))
-        row.on_click(lambda e: {"Start": engine.start, "Pause": engine.pause,
-                                "Resume": engine.resume, "Step": engine.step}
-                     [e.target.value]())
-        gui.add_button("Reset (same seed)", hint="New population from the same seed; applies "
-                       "the settings that wait for a Reset").on_click(lambda _: engine.reset())
-        gui.add_button("Reset (new seed)", hint="New population from seed + 1").on_click(
-            lambda _: engine.reset(engine.pending_config().ga.seed + 1))
+        self.primary = gui.add_button("Start", icon=viser.Icon.PLAYER_PLAY,
+                                      hint="Start, pause or resume the run; a finished run "
+                                      "is extended by the generations below")
+        self.primary.on_click(self._primary)
+        self.extend_by = gui.add_number("extend by", EXTEND_BY, min=1, max=100_000, step=10,
+                                        hint="Generations to add to a finished run",
+                                        visible=False)
+        self.step_button = gui.add_button("Step", icon=viser.Icon.PLAYER_SKIP_FORWARD,
+                                          color="gray", hint="One generation, then pause")
+        self.step_button.on_click(lambda _: engine.step())
+        self.resets = (
+            gui.add_button("Reset (same seed)", color="gray", hint="New population from the "
+                           "same seed; applies the settings that wait for a Reset"),
+            gui.add_button("Reset (new seed)", color="gray",
+                           hint="New population from seed + 1"))
+        self.resets[0].on_click(lambda _: engine.reset())
+        self.resets[1].on_click(lambda _: engine.reset(engine.pending_config().ga.seed + 1))
         self.hint = gui.add_markdown("_Press **Start**: the fitness and diversity curves grow "
                                      "here, a point a generation._")
         self.fitness_plot = gui.add_uplot(
@@ -64,10 +99,34 @@ class RunPanel:
                     "s": up.Scale(auto=False, range=(0.0, 0.6))},
             axes=(axis("generation", size=40), axis("Hamming"),
                   axis("state sd", "s", side=1)))
-        snap = engine.snapshot()
-        self.show_history(snap.history)
+        self.show_history(engine.snapshot().history, engine.snapshot().changes)
         self.on_status(engine.status)
 
+    # --- buttons -----------------------------------------------------------------------
+    def _primary(self, event: viser.GuiEvent) -> None:
+        state = self.engine.status.state
+        if state == "running":
+            self.engine.pause()
+        elif state == "finished":
+            try:
+                self.engine.extend(int(self.extend_by.value))
+            except (ConfigError, TypeError, ValueError) as exc:
+                self._notify(event.client, "Cannot extend", str(exc))
+        else:
+            self.engine.start()
+
+    def _buttons(self, s: Status) -> None:
+        """Each button says what it does now, and is enabled only if it can act."""
+        label, icon = PRIMARY.get(s.state, PRIMARY["idle"])
+        if s.state == "finished":
+            label = f"Extend by {int(self.extend_by.value)} generations"
+        if self.primary.label != label:
+            self.primary.label, self.primary.icon = label, icon
+        self.extend_by.visible = s.state == "finished"
+        self.step_button.disabled = s.state in ("running", "finished")
+        empty = s.generation == 0 and not s.pending
+        for button in self.resets:
+            button.disabled = empty
     # --- charts ------------------------------------------------------------------------
     @staticmethod
     def _fitness_data(history: Any) -> tuple[np.ndarray, ...]:
@@ -79,15 +138,24 @@ class RunPanel:
         return tuple(column(history, c) for c in ("generation", "weight_diversity",
                                                   "state_spread"))
 
-    def show_history(self, history: tuple[GenerationStats, ...]) -> None:
+    def show_history(self, history: tuple[GenerationStats, ...],
+                     changes: tuple[Change, ...] = ()) -> None:
         self.hint.visible = not history
         self.fitness_plot.visible = self.diversity_plot.visible = bool(history)
         data = self._fitness_data(history)
+        marks = mark_series(history, changes)
+        labels = tuple(label for label, _ in marks)
+        if labels != self._marks:  # a new change: one more marked series
+            self._marks = labels
+            self.fitness_plot.series = (*self.fitness_plot.series[:5], *(
+                up.Series(label=label, stroke=MARK, width=0, points={
+                    "show": True, "size": 11, "fill": MARK, "stroke": "#ffffff", "width": 1.5})
+                for label in labels))
         scales = {"x": generation_scale(data[0]), "y": scale(*data[1:4]),
                   "d": scale(data[4])}
         if scales != self.fitness_plot.scales:
             self.fitness_plot.scales = scales
-        self.fitness_plot.data = data
+        self.fitness_plot.data = (*data, *(y for _, y in marks))
         div = self._diversity_data(history)
         old = self.diversity_plot.scales or {}
         x = generation_scale(div[0])
@@ -109,16 +177,19 @@ class RunPanel:
         eta = "" if s.eta_seconds is None else f" · ETA {duration(s.eta_seconds)}"
         pending = "" if not s.pending else "  \nPending until Reset: " + ", ".join(
             f"{k} = {v}" for k, v in s.pending.items())
+        stretch = "" if s.stretch == 1 else f" · settings: stretch {s.stretch}"
         self.status_md.content = (
-            f"**{s.state}** · generation **{s.generation} / {s.generations}**  \n"
+            f"**{s.state}** · generation **{s.generation} / {s.generations}**{stretch}  \n"
             f"best fitness **{best}** · distance **{dist}**  \n"
             f"{s.evals_per_s:.0f} evaluations/s{eta}  \nrun: `{s.run}`{pending}")
         put(self.progress, 100.0 * s.done / s.asked if s.asked else 0.0)
+        self._buttons(s)
 
     def on_event(self, event: str, payload: Any) -> None:
         if event == "status":
             self.on_status(payload)
-        elif event == "generation":
-            self.show_history(self.engine.snapshot().history)
+        elif event in ("generation", "changes"):
+            snap = self.engine.snapshot()
+            self.show_history(snap.history, snap.changes)
         elif event == "reset":
             self.show_history(())

@@ -1,9 +1,10 @@
 """The Runs tab: every run directory under the lab's ``--out`` (its own ``run-NNN`` and any
 that ``evolve`` or ``experiment`` wrote there), with status, generations, best fitness and
-distance and how its settings differ from the defaults (``runs_table``); ticked runs overlay
-their curves in one chart (a hint stands in for it while none is ticked); a chosen run's
-settings load into Settings, its best into the playback. It rescans every few seconds, so
-it follows runs as they grow."""
+distance of its best genome and how its settings differ from the defaults (``runs_table``);
+ticked runs overlay their curves in one chart (a hint stands in for it while none is
+ticked); a chosen run's changes of settings are listed in order, its settings load into
+Settings, and its best (or the best of any stretch of its settings) into the playback. It
+rescans every few seconds, so it follows runs as they grow."""
 
 from __future__ import annotations
 
@@ -19,18 +20,22 @@ import viser
 import viser.uplot as up
 
 from .. import (
+    Change,
     CreeptureError,
     GenerationStats,
     LabConfig,
     LabEngine,
     RunLock,
+    SavedGenome,
     load_config,
     load_genome,
+    read_changes,
     read_history,
+    stretch_file,
 )
 from .common import PADDING, Notify, axis, colour, generation_scale, scale
 from .playback_panel import PlaybackPanel
-from .runs_table import Row, table
+from .runs_table import Row, change_list, table
 from .settings_panel import SettingsPanel
 
 log = logging.getLogger(__name__)
@@ -40,6 +45,7 @@ MAX_RUNS = 200
 MAX_DEPTH = 4        # directories below --out searched for runs
 NONE = "-"
 HINT = "_Tick a run above to overlay its curves here._"
+RUN_BEST = "the run (best.yaml)"
 
 
 @dataclass
@@ -49,6 +55,15 @@ class RunInfo:
     size: int                      # of its history.csv when read
     history: list[GenerationStats]
     config: LabConfig | None
+    best: SavedGenome | None       # its best.yaml, if readable
+    changes: list[Change]
+
+
+def read_best(path: Path) -> SavedGenome | None:
+    try:
+        return load_genome(path)
+    except CreeptureError:
+        return None
 
 
 def find_runs(root: Path) -> list[Path]:
@@ -94,11 +109,16 @@ class RunsPanel:
             axes=(axis("generation", size=40), axis("best fitness"),
                   axis("best distance", "d", side=1)), visible=False)
         self.chosen = gui.add_dropdown("Run", (NONE,), initial_value=NONE)
+        self.chosen.on_update(lambda _: self._show_chosen())
+        self.changes = gui.add_html("")
+        self.stretch = gui.add_dropdown("Best of", (RUN_BEST,), initial_value=RUN_BEST,
+                                        hint="The run's best, or the best of one stretch of "
+                                        "its settings (each change starts the next)")
         gui.add_button("Load its settings", hint="Into Settings: from the next generation; "
                        "segments, engine, terrain and seed at the next Reset"
                        ).on_click(self._load_settings)
-        gui.add_button("Show its best", hint="Its best.yaml in the playback, under its own "
-                       "config").on_click(self._show_best)
+        gui.add_button("Show its best", hint="The best chosen above in the playback, under "
+                       "the config it was scored under").on_click(self._show_best)
         self.refresh()
         self._thread = threading.Thread(target=self._rescan, name="creepture-runs",
                                         daemon=True)
@@ -128,7 +148,8 @@ class RunsPanel:
                     config = None
                 name = str(path.relative_to(self.root)) if path != self.root else path.name
                 self._runs[path] = RunInfo(path, name, size,
-                                           read_history(path / "history.csv"), config)
+                                           read_history(path / "history.csv"), config,
+                                           read_best(path / "best.yaml"), read_changes(path))
                 changed = True
             for gone in set(self._runs) - set(paths):
                 del self._runs[gone]
@@ -145,6 +166,7 @@ class RunsPanel:
             self._table(paths)
             if changed:
                 self._draw()
+                self._show_chosen()
 
     def _status(self, run: RunInfo) -> str:
         if run.path == self.engine.snapshot().run:
@@ -162,10 +184,10 @@ class RunsPanel:
             run = self._runs[p]
             h = run.history
             of = f"/{run.config.ga.generations}" if run.config is not None else ""
+            result = run.best.result if run.best is not None and h else {}
             rows.append(Row(run.name, self._status(run), f"{h[-1].generation if h else 0}{of}",
-                            max((r.best_fitness for r in h), default=float("nan")),
-                            max((r.best_distance for r in h), default=float("nan")),
-                            run.config))
+                            result.get("fitness"), result.get("distance"), run.config,
+                            1 + len({c.stretch for c in run.changes if c.stretch > 1})))
         content = table(rows)
         if self.table.content != content:
             self.table.content = content
@@ -230,16 +252,32 @@ class RunsPanel:
         self._notify(event.client, f"Settings of {run.name}", "From the next generation; "
                      "segments, engine, terrain and seed at the next Reset.", ok=True)
 
+    def _show_chosen(self) -> None:
+        """The chosen run's changes of settings, and its stretches to pick a best from."""
+        run = next((r for r in self._runs.values() if r.name == self.chosen.value), None)
+        content = "" if run is None else change_list(run.changes)
+        if self.changes.content != content:
+            self.changes.content = content
+        stretches = sorted({1, *(c.stretch for c in run.changes)}) \
+            if run is not None and run.changes else []
+        options = (RUN_BEST, *(f"stretch {k}" for k in stretches
+                               if run is not None and (run.path / stretch_file(k)).is_file()))
+        if tuple(self.stretch.options) != options:
+            self.stretch.options = options
+
     def _show_best(self, event: viser.GuiEvent) -> None:
         run = self._selected(event)
         if run is None:
             return
+        choice = self.stretch.value
+        name = "best.yaml" if choice == RUN_BEST else stretch_file(int(choice.split()[-1]))
         try:
-            saved = load_genome(run.path / "best.yaml")
-        except CreeptureError as exc:
+            saved = load_genome(run.path / name)
+        except (CreeptureError, ValueError) as exc:
             self._notify(event.client, "Cannot show", str(exc))
             return
-        self.playback.show_genome(saved.genome, saved.config, f"best of {run.name}")
+        what = "best" if choice == RUN_BEST else f"best of {choice}"
+        self.playback.show_genome(saved.genome, saved.config, f"{what} of {run.name}")
 
     def on_event(self, event: str, payload: Any) -> None:
         pass  # it reads the disk, where every run (the lab's own included) is

@@ -8,7 +8,7 @@ import html
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from .. import LabConfig
+from .. import Change, LabConfig
 
 SHOWN = 2                                  # settings named in the column; "+N" the rest
 ORDER = ("body", "world", "fitness", "cpg", "ga")  # what changes the creature comes first
@@ -18,12 +18,16 @@ DEFAULTS = LabConfig().to_dict()
 
 @dataclass(frozen=True)
 class Row:
+    """A run's line: ``fitness`` and ``distance`` are its best genome's (best.yaml), one
+    creature; None before its first generation."""
+
     name: str
     status: str
     generations: str
-    fitness: float
-    distance: float
+    fitness: float | None
+    distance: float | None
     config: LabConfig | None
+    stretches: int = 1   # stretches of settings (1: never changed)
 
 
 def changes(config: LabConfig) -> list[tuple[str, object]]:
@@ -56,11 +60,35 @@ def _value(v: object) -> str:
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 
+def _number(x: float | None) -> str:
+    return "–" if x is None else f"{x:.2f}"
+
+
+def change_list(changes: Sequence[Change]) -> str:
+    """A run's changes of settings in order: generation, setting, old -> new, from where."""
+    if not changes:
+        return ('<div style="padding:0 12px 8px;font-size:0.85em;opacity:0.7">'
+                "<em>Its settings never changed.</em></div>")
+    rows = "".join(
+        f'<tr><td style="{RIGHT}">{c.generation}</td>'
+        f'<td style="{CELL}">{html.escape(c.key)}</td>'
+        f'<td style="{CELL}">{html.escape(_value(c.old))} → {html.escape(_value(c.new))}</td>'
+        f'<td style="{CELL};opacity:0.7">{html.escape(c.source)}</td></tr>' for c in changes)
+    return ('<div style="padding:0 12px 8px;font-size:0.85em"><b>Changes of settings</b>'
+            '<table style="width:100%;border-collapse:collapse">'
+            '<thead><tr style="text-align:left;opacity:0.7"><th>from gen.</th><th>setting</th>'
+            f'<th>old → new</th><th>by</th></tr></thead><tbody>{rows}</tbody></table></div>')
+
+
 CELL = "padding:1px 6px 0 0;white-space:nowrap"
 RIGHT = CELL + ";text-align:right"
 CLIP = CELL + ";max-width:8em;overflow:hidden;text-overflow:ellipsis"
 SETTINGS = ("padding:0 0 3px 8px;white-space:nowrap;overflow:hidden;text-overflow:ellipsis;"
             "max-width:1px;opacity:0.7")  # max-width: the cell takes the row's, no more
+
+
+def _stretches(r: Row) -> str:
+    return "" if r.stretches <= 1 else f" · {r.stretches - 1} changes of settings"
 
 
 def table(rows: Sequence[Row]) -> str:
@@ -78,16 +106,18 @@ def table(rows: Sequence[Row]) -> str:
             f'<tr style="border-top:1px solid rgba(128,128,128,0.25)">'
             f'<td style="{CLIP}" title="{name}">{name}</td>'
             f'<td style="{CELL}">{html.escape(r.status)}</td>'
-            f'<td style="{RIGHT}">{r.generations}</td><td style="{RIGHT}">{r.fitness:.2f}</td>'
-            f'<td style="{RIGHT}">{r.distance:.2f}</td></tr>'
+            f'<td style="{RIGHT}">{r.generations}</td>'
+            f'<td style="{RIGHT}">{_number(r.fitness)}</td>'
+            f'<td style="{RIGHT}">{_number(r.distance)}</td></tr>'
             f'<tr><td colspan="5" style="{SETTINGS}" title="{settings}">'
-            f'{html.escape(short(r.config))}</td></tr>')
+            f'{html.escape(short(r.config))}{_stretches(r)}</td></tr>')
     details = "".join(f"<li><b>{html.escape(r.name)}</b>: {html.escape(full(r.config))}</li>"
                       for r in rows)
     return ('<div style="padding:0 12px 10px;font-size:0.85em">'
             '<table style="width:100%;border-collapse:collapse">'
             f'<thead><tr style="text-align:left;opacity:0.7">{head}</tr></thead>'
             f'<tbody>{"".join(body)}</tbody></table>'
-            '<details style="margin-top:4px"><summary>Settings that differ from the defaults'
+            '<details data-keep="runs-settings" style="margin-top:4px"><summary>Settings that '
+            'differ from the defaults'
             f'</summary><ul style="margin:2px 0;padding-left:18px">{details}</ul></details>'
             '</div>')

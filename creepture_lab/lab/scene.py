@@ -14,6 +14,7 @@ private one used to export HTML.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Sequence
 from contextlib import AbstractContextManager, nullcontext
 from dataclasses import dataclass
@@ -33,6 +34,8 @@ BEAM_COLOURS = [(240, 140, 40), (70, 160, 230), (120, 200, 90), (200, 90, 190), 
 CIRCLE_COLOUR = (60, 60, 70)
 ELITE_COLOUR = (235, 185, 30)
 MARKER_COLOUR = (245, 245, 245)
+PICKED_COLOUR = (255, 40, 150)  # a picked member's frame and beams: no rank's colour
+PICKED_LIGHTEN = 0.6            # ... and its circles go this far towards white
 CAMERA_POSITION = (0.0, -40.0, 12.0)  # the world slides under a camera that stays put
 CAMERA_LOOK_AT = (0.0, 0.0, 2.5)
 MARK_EVERY = 10
@@ -105,6 +108,26 @@ def grid_rows(count: int) -> int:
     return max(1, int(np.ceil(np.sqrt(count * GRID_PITCH / LANE_WIDTH))))
 
 
+def lane_box(x: tuple[float, float], y: tuple[float, float], terrain: Terrain,
+             height: float, lift: float = 0.08) -> np.ndarray:
+    """The edges of a box standing on the ground as (k, 2, 3) segments: an outline on the
+    ground (its long sides follow the terrain every unit of x, so it lies on any ground,
+    never under it), the same ``height`` higher, and posts at the corners between them (seen
+    over the creatures in front, where the outline on the ground is hidden)."""
+    xs = np.linspace(x[0], x[1], max(2, int(np.ceil(x[1] - x[0])) + 1))
+    z = terrain.height(xs) + lift
+    edges = []
+    for up in (0.0, height):
+        for yy in y:
+            line = np.stack([xs, np.full(len(xs), yy), z + up], 1)
+            edges.append(np.stack([line[:-1], line[1:]], 1))
+        edges += [np.array([[[xx, y[0], zz + up], [xx, y[1], zz + up]]])
+                  for xx, zz in ((xs[0], z[0]), (xs[-1], z[-1]))]
+    edges += [np.array([[[xx, yy, zz], [xx, yy, zz + height]]])
+              for xx, zz in ((xs[0], z[0]), (xs[-1], z[-1])) for yy in y]
+    return np.concatenate(edges).astype(np.float32)
+
+
 class CreatureScene:
     """The ground, the marks and the creatures of one scene."""
 
@@ -124,6 +147,10 @@ class CreatureScene:
         self.trail: viser.LineSegmentsHandle | None = None
         self.head_label: viser.LabelHandle | None = None
         self._lane_labels: list[viser.LabelHandle] = []
+        self.picked: int | None = None   # the member framed in a grid (see pick)
+        self._picked_frame: viser.LineSegmentsHandle | None = None
+        self._colours = (np.zeros((0, 3), np.uint8), np.zeros((0, 3), np.uint8))  # unpicked
+        self._lock = threading.RLock()    # pick (a page's thread) against a new grid
         self.set_creatures(config, lanes)
 
     # --- the ground ------------------------------------------------------------------------
@@ -160,7 +187,15 @@ class CreatureScene:
     def set_creatures(self, config: LabConfig, count: int, grid: bool = False,
                       labels: Sequence[str] = (), elites: int = 0) -> None:
         """(Re)create the batched meshes for ``count`` creatures of this config, in lanes or
-        a grid, coloured by lane (lanes) or by rank with the elites' circles gold (grid)."""
+        a grid, coloured by lane (lanes) or by rank with the elites' circles gold (grid).
+        Drops the pick: a new grid may rank another generation."""
+        with self._lock:
+            self._set_creatures(config, count, grid, labels, elites)
+
+    def _set_creatures(self, config: LabConfig, count: int, grid: bool,
+                       labels: Sequence[str], elites: int) -> None:
+        self.picked = None  # the new beams come in their own colours: only the frame to drop
+        self._unpick()
         body = config.body
         layout = Layout.of(body)
         placement = Placement.grid(count) if grid else Placement.lanes(count)
@@ -179,6 +214,7 @@ class CreatureScene:
         cv, cf = cylinder_mesh(body.radius, CIRCLE_DEPTH)
         mv, mf = box_mesh(0.5 * body.radius, 0.12, 0.22 * body.radius)
         identity = np.tile([1.0, 0, 0, 0], (n_circles, 1))
+        self._colours = beam_colours, circle_colours
         self.beams = self.scene.add_batched_meshes_simple(
             "/world/creatures/beams", bv, bf, batched_wxyzs=np.tile([1.0, 0, 0, 0], (n_beams, 1)),
             batched_positions=np.zeros((n_beams, 3)), batched_colors=beam_colours,
@@ -269,7 +305,52 @@ class CreatureScene:
             self.trail.points = xyz
             self.trail.colors = np.tile(np.array([220, 60, 40], np.uint8), (len(xyz), 2, 1))
 
+    # --- a picked member ---------------------------------------------------------------------
+    def pick(self, index: int | None) -> None:
+        """Frame member ``index`` of a grid in its lane and lighten its beams; None, or a
+        member the scene does not show in a grid, takes the frame away."""
+        with self._lock:
+            if index is None or not self.grid or not 0 <= index < self.count:
+                self._unpick()
+                return
+            body = self.config.body
+            start = np.array([p.x for p in self.layout.bodies])
+            dx, lane = float(self.placement.dx[index]), float(self.placement.lane_y[index])
+            # its lane, from its label to past where its head crawls in a replay, as high
+            x = (dx - 16.0, dx + float(start.max()) + 12.0)  # its label too
+            y = (lane - LANE_WIDTH / 2 + 0.4, lane + LANE_WIDTH / 2 - 0.4)
+            box = lane_box(x, y, self._terrain, 2 * body.radius + 1.0)
+            self._picked_frame = self.scene.add_line_segments(
+                "/world/picked", box, PICKED_COLOUR, thickness=3.0, thickness_units="screen")
+            beams, circles = (c.copy() for c in self._colours)
+            beams[index * body.segments:(index + 1) * body.segments] = PICKED_COLOUR
+            per = len(self.layout.circles)
+            mine = circles[index * per:(index + 1) * per]
+            mine += ((255 - mine) * PICKED_LIGHTEN).astype(np.uint8)
+            assert self.beams is not None and self.circles is not None
+            self.beams.batched_colors, self.circles.batched_colors = beams, circles
+            self.picked = index
+
+    def _unpick(self) -> None:
+        if self._picked_frame is not None:
+            self._picked_frame.remove()
+            self._picked_frame = None
+        if self.picked is not None and self.beams is not None and self.circles is not None:
+            self.beams.batched_colors, self.circles.batched_colors = self._colours
+        self.picked = None
+
     def grid_position(self, index: int) -> tuple[float, float]:
-        """Where creature ``index`` starts in the scene (x, lane)."""
-        return float(self.placement.dx[index]) + 16.0, float(self.placement.lane_y[index])
+        """Where creature ``index`` starts in the scene: its middle's x, its lane."""
+        start = np.array([p.x for p in self.layout.bodies])
+        middle = (float(start.min()) + float(start.max())) / 2
+        return float(self.placement.dx[index]) + middle, float(self.placement.lane_y[index])
+
+    def close_view(self, index: int) -> tuple[tuple[float, float, float],
+                                             tuple[float, float, float]]:
+        """A camera's position and look-at for creature ``index`` of a grid: near, and
+        steep enough to see it over the lanes in front."""
+        x, lane = self.grid_position(index)
+        start = np.array([p.x for p in self.layout.bodies])
+        reach = max(24.0, 1.2 * float(np.ptp(start)))
+        return (x - 0.2 * reach, lane - 0.9 * reach, 0.8 * reach), (x, lane, 1.0)
 

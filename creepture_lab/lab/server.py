@@ -10,7 +10,7 @@ from pathlib import Path
 
 import viser
 
-from .. import CreeptureError, LabConfig, LabEngine, make_evaluator
+from .. import CreeptureError, Evolution, LabConfig, LabEngine, make_evaluator
 from . import access, guard
 from .app import Lab
 from .playback import FPS
@@ -24,14 +24,17 @@ class LabServer:
     def __init__(self, config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
                  out: str | Path = "runs/lab", workers: int | None = None,
                  scheduler: str | None = None, fps: float = FPS,
-                 token: str | None = None) -> None:
+                 token: str | None = None, resume: str | Path | None = None,
+                 adopt: bool = False) -> None:
         """``token``: what every visitor must bring (see access.py); None leaves the lab
-        open, which ``serve`` allows on loopback only."""
+        open, which ``serve`` allows on loopback only. ``resume``: continue that run
+        directory; ``adopt``: continue the newest run under ``out`` whatever its config (see
+        LabEngine)."""
         if token is not None:
             access.check_token(token)
         evaluator = make_evaluator(workers, scheduler)
         try:
-            self.engine = LabEngine(config, evaluator, out)
+            self.engine = LabEngine(config, evaluator, out, resume=resume, adopt=adopt)
         except BaseException:
             evaluator.close()
             raise
@@ -77,18 +80,23 @@ def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
           out: str | Path = "runs/lab", workers: int | None = None,
           scheduler: str | None = None, start: bool = False,
           on_stop: Callable[[str], None] | None = None, fps: float = FPS,
-          token: str | None = None) -> int:
-    """Run the lab until stopped; ``on_stop`` gets one line saying how to continue.
-    ``token``: see access.resolve_token (beyond loopback, one is made up if not given)."""
+          token: str | None = None, resume: str | Path | None = None,
+          adopt: bool = False, changes: LabConfig | None = None) -> int:
+    """Run the lab until stopped; ``on_stop`` gets one line saying how to continue (a
+    command that continues this very run). ``token``: see access.resolve_token (beyond
+    loopback, one is made up if not given). ``changes``: a config to apply to a resumed
+    run from its next generation (recorded as coming from the resume)."""
     if not 0 <= port <= 65535:
         raise CreeptureError(f"--port must be in [0, 65535]; got {port}")
     token = access.resolve_token(host, token)
     warning = host_warning(host)
     if warning:
         print(warning, file=sys.stderr)
-    lab = LabServer(config, host, port, out, workers, scheduler, fps, token)
+    lab = LabServer(config, host, port, out, workers, scheduler, fps, token, resume, adopt)
     ev = lab.engine.evolution
-    how = f"continuing {ev.out} at generation {ev.generation}" if lab.engine.resumed \
+    if changes is not None and lab.engine.resumed:
+        lab.engine.load_config(changes, source="resume")
+    how = f"continuing {ev.out} at generation {ev.generation + 1}" if lab.engine.resumed \
         else f"run directory {ev.out}"
     print(f"Creepture Lab at {lab.url} ({how}); Ctrl-C to stop", flush=True)
     if start:
@@ -98,9 +106,15 @@ def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
     except KeyboardInterrupt:
         pass
     finally:
+        running = lab.engine.status.state == "running"
         lab.close()
-        ev = lab.engine.evolution
         if on_stop is not None:
-            on_stop(f"{ev.out} holds generation {ev.generation}; continue it with: "
-                    f"creepture-lab serve --out {out}")
+            on_stop(continue_line(lab.engine.evolution, running, port))
     return 0
+
+
+def continue_line(ev: Evolution, running: bool, port: int) -> str:
+    """What serve prints on a stop: the command that continues this run, as it was."""
+    flags = (" --start" if running else "") + (f" --port {port}" if port != 8080 else "")
+    return (f"{ev.out} holds generation {ev.generation}; continue it with: "
+            f"creepture-lab serve --resume {ev.out}{flags}")

@@ -1,14 +1,17 @@
 """The Settings tab: a preset chooser, and one control per config key, built from the
 config's own metadata.
 
-A change is sent to the engine as a proposal (validated there against the config's ranges,
-and here against the control's own), applied from the next generation, or at Reset for the
-settings that change the genome. A refused value is reverted and the sender is told why.
+A typed or dragged value is sent to the engine whole, when it is committed (Enter, leaving
+the box, releasing the slider: ``commit``), as a proposal (validated there against the
+config's ranges, and here against the control's own), applied from the next generation, or
+at Reset for the settings that change the genome. A refused value leaves the box and the
+run as they were, and the sender is told why in one line.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -26,6 +29,7 @@ from .. import (
     load_config,
     resolve_measure,
 )
+from .commit import Committed, committed
 from .common import Notify
 
 
@@ -118,12 +122,36 @@ def value_of(config: LabConfig, key: str) -> Any:
     return getattr(getattr(config, section), name)
 
 
+def number_text(value: Any) -> str:
+    """How a number box shows a value: whole numbers without a point, floats in full."""
+    return str(value) if isinstance(value, int) else repr(float(value))
+
+
+def parse(c: Control, value: Any) -> int | float:
+    """A control's draft as the number it stands for, or a one-line ConfigError."""
+    if isinstance(value, str):
+        try:
+            value = float(value.strip().replace(",", ""))
+        except ValueError:
+            raise ConfigError(f"{c.label} must be a number; got {value!r}") from None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or \
+            not math.isfinite(value) or not c.lo <= value <= c.hi:
+        raise ConfigError(f"{c.label} must be in [{c.lo:g}, {c.hi:g}]; got {value!r}")
+    if field_info(c.key)["type"] is int:
+        if float(value) != int(value):
+            raise ConfigError(f"{c.label} must be a whole number; got {value!r}")
+        return int(value)
+    return float(value)
+
+
 class SettingsPanel:
-    """Builds the Settings tab and keeps its controls in sync with the engine."""
+    """Builds the Settings tab and keeps its controls in sync with the engine. Sliders and
+    number boxes apply a value when it is committed (``commit``), dropdowns when chosen."""
 
     def __init__(self, gui: viser.GuiApi, engine: LabEngine, notify: Notify) -> None:
         self.engine, self._notify = engine, notify
         self.handles: dict[str, Any] = {}
+        self.fields: dict[str, Committed] = {}
         self.controls = {c.key: c for _, group in SECTIONS for c in group}
         self.preset = gui.add_dropdown("Preset", PRESETS, initial_value=PRESETS[0],
                                        hint="paper: Tables 1 and 2 on the original body; "
@@ -154,56 +182,73 @@ class SettingsPanel:
         info = field_info(c.key)
         when = "Needs a Reset (new population)." if info["reset"] else \
             "Applies from the next generation."
-        hint = f"{info['doc'][0].upper()}{info['doc'][1:]}; default: {info['default']!r}. {when}"
-        handle: Any
+        hint = f"{info['doc'][0].upper()}{info['doc'][1:]}; default: {info['default']!r}. " \
+            f"{when}" + ("" if c.kind == "dropdown" else " Enter or leaving the box applies it.")
         if c.kind == "dropdown":
-            choices = info["choices"] if "choices" in info else \
-                tuple(dict.fromkeys((*fitness_measures(), value)))  # registered measures
-            handle = gui.add_dropdown(c.label, choices, initial_value=value, hint=hint)
-        elif c.kind == "slider":
-            handle = gui.add_slider(c.label, c.lo, c.hi, c.step, value, hint=hint)
+            return self._dropdown(gui, c, value, hint)
+        shown = self._shown(c)
+        if c.kind == "slider":
+            def make() -> Any:
+                return gui.add_slider(c.label, c.lo, c.hi, c.step, value, hint=hint)
         else:
-            handle = gui.add_number(c.label, value, min=c.lo, max=c.hi, step=c.step, hint=hint)
+            def make() -> Any:
+                return gui.add_text(c.label, number_text(value), hint=hint)
+        field = committed(gui, make, c.label,
+                          lambda draft, _client: self._propose(c, parse(c, draft)), shown,
+                          self._notify)
+        self.fields[c.key] = field
+        return field.handle
+
+    def _shown(self, c: Control) -> Callable[[], Any]:
+        """What a control shows of the value in force (a number box shows text)."""
+        if c.kind == "number":
+            return lambda: number_text(value_of(self.engine.pending_config(), c.key))
+        return lambda: value_of(self.engine.pending_config(), c.key)
+
+    def _dropdown(self, gui: viser.GuiApi, c: Control, value: Any, hint: str) -> Any:
+        info = field_info(c.key)
+        choices = info["choices"] if "choices" in info else \
+            tuple(dict.fromkeys((*fitness_measures(), value)))  # registered measures
+        handle = gui.add_dropdown(c.label, choices, initial_value=value, hint=hint)
 
         @handle.on_update
         def _(event: viser.GuiEvent) -> None:
             if event.client_id is None:  # our own update (a revert, a load): not a proposal
                 return
-            self._changed(c, handle, event.client)
+            try:
+                self._choose(c, handle.value)
+            except ConfigError as exc:
+                self._notify(event.client, "Setting refused", str(exc))
+                self.revert(c.key)
 
         return handle
 
-    def _changed(self, c: Control, handle: Any, client: viser.ClientHandle | None) -> None:
-        value = handle.value
-        try:
-            if c.kind != "dropdown":
-                if isinstance(value, bool) or not isinstance(value, (int, float)) or \
-                        not math.isfinite(value) or not c.lo <= value <= c.hi:
-                    raise ConfigError(f"{c.label} must be in [{c.lo:g}, {c.hi:g}]; got {value!r}")
-                if field_info(c.key)["type"] is int:
-                    if float(value) != int(value):
-                        raise ConfigError(f"{c.label} must be a whole number; got {value!r}")
-                    value = int(value)
-            elif c.key == "body.engine" and value in ENGINES:
-                check_engine(self.engine.pending_config().with_value(c.key, value).body)
-            elif c.key == "fitness.measure":
-                resolve_measure(self.engine.pending_config().with_value(c.key, value))
-            self.engine.propose(c.key, value)
-        except ConfigError as exc:
-            self._notify(client, "Setting refused", str(exc))
-            self.revert(c.key)
+    def _choose(self, c: Control, value: Any) -> None:
+        if c.key == "body.engine" and value in ENGINES:
+            check_engine(self.engine.pending_config().with_value(c.key, value).body)
+        elif c.key == "fitness.measure":
+            resolve_measure(self.engine.pending_config().with_value(c.key, value))
+        self._propose(c, value)
+
+    def _propose(self, c: Control, value: Any) -> None:
+        self.engine.propose(c.key, value)
 
     def revert(self, key: str) -> None:
         """Show the value the engine will use (after a refusal)."""
-        self.handles[key].value = value_of(self.engine.pending_config(), key)
+        if key in self.fields:
+            self.fields[key].show(self._shown(self.controls[key])(), force=True)
+        else:
+            self.handles[key].value = value_of(self.engine.pending_config(), key)
 
     def show(self, config: LabConfig) -> None:
         """Set every control to ``config`` (a preset, an uploaded config, a run's)."""
         for key, handle in self.handles.items():
             value = value_of(config, key)
+            if self.controls[key].kind == "number":
+                value = number_text(value)
             if handle.value != value:
                 handle.value = value
 
     def on_event(self, event: str, payload: Any) -> None:
-        if event == "reset":
+        if event in ("reset", "changes"):
             self.show(self.engine.pending_config())

@@ -1,0 +1,216 @@
+"""Live tuning you can trust, in headless Chromium, typing as a person types (one key at a
+time): a typed value is applied whole or not at all, every change is on the record (the
+run's changes.jsonl, a mark on the fitness chart, the Runs tab's list), and a change that
+lowers fitness loses no best genome. One small lab for the module (2 segments, population
+24, a 3 s window); assertions go through the run directory and the engine."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+from conftest import free_port, wait_until
+from test_lab_browser import (
+    ARGS,
+    ARTIFACTS,
+    CHROMIUM,
+    TEST_FPS,
+    VIEWPORT,
+    dismiss_webgl_notice,
+    number_box,
+    playing,
+    tab,
+)
+
+from creepture_lab import LabConfig, load_genome, read_changes, read_history, simulate
+from creepture_lab.changes import stretch_file
+
+pytestmark = pytest.mark.browser
+playwright_api = pytest.importorskip("playwright.sync_api")
+
+CONFIG = LabConfig().with_overrides({"body.segments": 2, "ga.generations": 2000,
+                                     "ga.population": 24, "ga.elites": 6,
+                                     "fitness.seconds": 3.0})
+KEY_DELAY = 120  # ms between keys: a person typing
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    from creepture_lab.lab.server import LabServer
+
+    server = LabServer(CONFIG, host="127.0.0.1", port=free_port(),
+                       out=tmp_path_factory.mktemp("tuning"), workers=2, fps=TEST_FPS)
+    yield server
+    server.close()
+
+
+@pytest.fixture(scope="module")
+def page(lab, tmp_path_factory):
+    ARTIFACTS.mkdir(exist_ok=True)
+    with playwright_api.sync_playwright() as p:
+        ctx = p.chromium.launch_persistent_context(
+            str(tmp_path_factory.mktemp("profile")), executable_path=CHROMIUM, headless=True,
+            args=ARGS, viewport=VIEWPORT, accept_downloads=True)
+        page = ctx.new_page()
+        page.goto(lab.url)
+        page.get_by_text(re.compile(r"generation\s+0\s*/\s*2000")).wait_for(timeout=60_000)
+        dismiss_webgl_notice(page)
+        playing(lab, False)
+        yield page
+        ctx.close()
+
+
+def run_dir(lab) -> Path:
+    return Path(lab.engine.status.run)
+
+
+def config_yaml(lab) -> LabConfig:
+    return LabConfig.from_yaml((run_dir(lab) / "config.yaml").read_text())
+
+
+def type_into(page, label: str, text: str, then: str = "Enter"):
+    """Select the box's text and type over it key by key, then Enter (or Tab: leave it)."""
+    box = number_box(page, label)
+    box.click()
+    box.press("Control+a")
+    page.keyboard.type(text, delay=KEY_DELAY)
+    page.keyboard.press(then)
+    return box
+
+
+def generations(lab) -> int:
+    return lab.engine.status.generation
+
+
+def test_a_typed_value_is_applied_whole(page, lab):
+    tab(page, "Settings")
+    box = type_into(page, "tau", "0.9")
+    wait_until(lambda: config_yaml(lab).cpg.tau == 0.9, 30, what="config.yaml to say 0.9")
+    assert lab.engine.config.cpg.tau == 0.9
+    assert [v for _, k, v in lab.engine.received if k == "cpg.tau"] == [0.9]  # no 0, no 0.98
+    wait_until(lambda: box.input_value() == "0.9", 10, what="the box to show 0.9")
+    # leaving the box applies too
+    type_into(page, "tau", "0.75", then="Tab")
+    wait_until(lambda: lab.engine.config.cpg.tau == 0.75, 30, what="tau 0.75")
+    assert [c.new for c in read_changes(run_dir(lab)) if c.key == "cpg.tau"] == [0.9, 0.75]
+
+
+def test_an_out_of_range_value_is_refused_and_changes_nothing(page, lab):
+    tab(page, "Settings")
+    before = lab.engine.config.cpg.tau
+    for then in ("Enter", "Tab"):  # Tab: the box's own clamp to 5 must not be sent either
+        box = type_into(page, "tau", "50", then=then)
+        page.get_by_text(re.compile(r"tau must be in \[0.05, 5\]; got 50")).first.wait_for(
+            timeout=20_000)
+        wait_until(lambda: box.input_value() == f"{before:g}", 20, what="the box to revert")
+    assert lab.engine.config.cpg.tau == before == config_yaml(lab).cpg.tau
+    assert 50.0 not in [v for _, k, v in lab.engine.received if k == "cpg.tau"]
+    assert 5.0 not in [v for _, k, v in lab.engine.received if k == "cpg.tau"]
+    assert all(c.new != 5.0 for c in read_changes(run_dir(lab)))
+    page.screenshot(path=ARTIFACTS / "tuning-refused.png")
+
+
+def test_a_value_that_is_not_a_number_is_refused_with_the_old_value_shown(page, lab):
+    tab(page, "Settings")
+    box = type_into(page, "population", "abc")
+    page.get_by_text("population must be a number; got 'abc'").first.wait_for(timeout=20_000)
+    wait_until(lambda: box.input_value() == "24", 20, what="the box to show 24 again")
+    assert lab.engine.config.ga.population == 24 == config_yaml(lab).ga.population
+    # and a number too big for the run, typed key by key: refused whole, not half applied
+    box = type_into(page, "elites", "500")
+    page.get_by_text(re.compile(r"elites must be in \[1, 1999\]; got 500|elites .* population"
+                                )).first.wait_for(timeout=20_000)
+    wait_until(lambda: box.input_value() == "6", 20, what="elites back to 6")
+    assert lab.engine.config.ga.elites == 6 == config_yaml(lab).ga.elites
+
+
+def test_a_change_mid_run_is_in_the_change_log_and_marked_on_the_chart(page, lab):
+    tab(page, "Run")
+    page.get_by_role("button", name="Start", exact=True).click()
+    wait_until(lambda: generations(lab) >= 3, 120, what="3 generations")
+    tab(page, "Settings")
+    type_into(page, "mutation rate", "0.1")
+    change = wait_until(lambda: next((c for c in read_changes(run_dir(lab))
+                                      if c.key == "ga.mutation_rate"), None), 30,
+                        what="the change in changes.jsonl")
+    assert (change.old, change.new, change.source) == (0.05, 0.1, "lab")
+    wait_until(lambda: len(read_history(run_dir(lab) / "history.csv")) >= change.generation,
+               120, what="the generation it took effect")
+    rows = read_history(run_dir(lab) / "history.csv")
+    assert rows[change.generation - 1].stretch == change.stretch
+    assert rows[change.generation - 2].stretch == change.stretch - 1
+    tab(page, "Run")
+    legend = page.locator(".uplot").filter(has_text="Fitness per generation").first
+    mark = f"g{change.generation}: mutation rate 0.05 -> 0.1"
+    wait_until(lambda: mark in legend.inner_text(), 60,
+               what=f"the mark {mark!r} on the chart (legend: {legend.inner_text()!r})")
+
+
+def test_after_a_change_that_lowers_fitness_the_earlier_best_is_kept_and_replays(
+        page, lab, tmp_path):
+    tab(page, "Settings")
+    page.get_by_text("Fitness", exact=True).first.click()  # open the folder
+    type_into(page, "window (s)", "1")  # a third of the window: every fitness falls
+    change = wait_until(lambda: next((c for c in read_changes(run_dir(lab))
+                                      if c.key == "fitness.seconds"), None), 30,
+                        what="the window change")
+    wait_until(lambda: generations(lab) >= change.generation + 1, 120,
+               what="two generations under it")
+    snap = lab.engine.snapshot()
+    best_before = next(s for s in snap.stretches if s.stretch == change.stretch - 1)
+    assert snap.stretches[-1].fitness < best_before.fitness  # fitness fell ...
+    best = load_genome(run_dir(lab) / "best.yaml")
+    assert best.result["fitness"] >= best_before.fitness  # ... best.yaml did not
+    assert best.result["stretch"] < change.stretch
+    tab(page, "Files")
+    choice = page.locator('label:text-is("Best of")').first.get_attribute("for")
+    page.locator(f'[id="{choice}"]').click()
+    page.get_by_role("option", name=re.compile(rf"^stretch {best_before.stretch},")).click()
+    with page.expect_download(timeout=60_000) as download:
+        page.get_by_role("button", name="Download best genome", exact=True).click()
+    path = tmp_path / download.value.suggested_filename
+    download.value.save_as(path)
+    saved = load_genome(path)
+    assert saved.result["stretch"] == best_before.stretch
+    assert saved.result["fitness"] == best_before.fitness
+    assert simulate([saved.genome], saved.config)[0].fitness == saved.result["fitness"]
+    assert (run_dir(lab) / stretch_file(best_before.stretch)).is_file()
+    shots(page, "Files", "tuning-files")
+
+
+def test_the_runs_tab_lists_a_runs_changes_in_order(page, lab):
+    tab(page, "Runs")
+    name = run_dir(lab).name
+    choice = page.locator('label:text-is("Run")').first.get_attribute("for")
+    page.locator(f'[id="{choice}"]').click()
+    page.get_by_role("option", name=name, exact=True).click()
+    listed = page.get_by_text("Changes of settings", exact=True).first
+    listed.wait_for(timeout=30_000)
+    text = listed.locator("xpath=..").inner_text()
+    keys = [c.key for c in read_changes(run_dir(lab))]
+    at = [text.find(k) for k in keys]
+    assert all(i >= 0 for i in at) and at == sorted(at), (keys, text)
+    assert "nan" not in page.locator("table").first.inner_text()
+    # the settings list stays open while the table is redrawn as the run grows
+    details = page.locator('details[data-keep="runs-settings"]').first
+    details.locator("summary").click()
+    wait_until(lambda: details.evaluate("e => e.open"), 10, what="the list to open")
+    shown = page.locator("table").first.inner_text()
+    wait_until(lambda: page.locator("table").first.inner_text() != shown, 120,
+               what="the table to be redrawn")
+    assert page.locator('details[data-keep="runs-settings"]').first.evaluate("e => e.open")
+    shots(page, "Runs", "tuning-runs")
+    tab(page, "Run")
+    shots(page, "Run", "tuning-run")
+    page.get_by_role("button", name="Pause", exact=True).click()
+    wait_until(lambda: lab.engine.status.state == "paused", 60, what="pause")
+
+
+def shots(page, name: str, stem: str) -> None:
+    """The tab at the two window sizes the docs show (docs/images/tab-*.png)."""
+    for width, height in ((1500, 950), (1280, 720)):
+        page.set_viewport_size({"width": width, "height": height})
+        tab(page, name)
+        page.screenshot(path=ARTIFACTS / f"{stem}-{width}.png")
+    page.set_viewport_size(VIEWPORT)

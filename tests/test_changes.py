@@ -156,7 +156,7 @@ def test_the_runs_table_describes_one_creature_and_shows_no_nan(tmp_path):
                      Row("run-002", "stopped", "7/12", 1.5, 2.25, SMALL, 3)])
     assert "nan" not in content
     assert "–" in content and "1.50" in content and "2.25" in content
-    assert "2 changes of settings" in content
+    assert "2 changes of settings" in content and "1 change of" not in content
     assert 'data-keep="runs-settings"' in content  # the page keeps it open across redraws
 
 

@@ -191,15 +191,19 @@ def test_the_runs_tab_lists_a_runs_changes_in_order(page, lab):
     keys = [c.key for c in read_changes(run_dir(lab))]
     at = [text.find(k) for k in keys]
     assert all(i >= 0 for i in at) and at == sorted(at), (keys, text)
-    assert "nan" not in page.locator("table").first.inner_text()
+    assert "nan" not in lab.lab.runs.table.content
     # the settings list stays open while the table is redrawn as the run grows
-    details = page.locator('details[data-keep="runs-settings"]').first
-    details.locator("summary").click()
-    wait_until(lambda: details.evaluate("e => e.open"), 10, what="the list to open")
-    shown = page.locator("table").first.inner_text()
-    wait_until(lambda: page.locator("table").first.inner_text() != shown, 120,
-               what="the table to be redrawn")
-    assert page.locator('details[data-keep="runs-settings"]').first.evaluate("e => e.open")
+    kept = 'details[data-keep="runs-settings"]'
+    page.locator(kept).first.locator("summary").click()
+    wait_until(lambda: page.locator(kept).first.evaluate("e => e.open"), 10,
+               what="the list to open")
+    drawn = lab.lab.runs.table.content
+    wait_until(lambda: lab.lab.runs.table.content != drawn, 180,
+               what=f"the table to be redrawn (the run: {lab.engine.status})")
+    generation = re.search(r"(\d+)/2000", lab.lab.runs.table.content).group(1)
+    wait_until(lambda: f"{generation}/2000" in page.locator(kept).first.locator(
+        "xpath=..").inner_text(), 30, what="the page to show the redrawn table")
+    assert page.locator(kept).first.evaluate("e => e.open")
     shots(page, "Runs", "tuning-runs")
     tab(page, "Run")
     shots(page, "Run", "tuning-run")

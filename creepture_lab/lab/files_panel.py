@@ -45,6 +45,7 @@ class FilesPanel:
                                         hint="The run's best genome, or the best of one "
                                         "stretch of its settings (each change of settings "
                                         "starts the next; bests/ in the run directory)")
+        self.bests = gui.add_markdown("")
         gui.add_button("Download best genome", icon=viser.Icon.DNA).on_click(self._genome)
         gui.add_button("Show it in the playback", icon=viser.Icon.PLAYER_PLAY).on_click(
             self._show)
@@ -100,6 +101,12 @@ class FilesPanel:
         stretches = self.engine.snapshot().stretches
         options = (RUN_BEST, *(stretch_option(s) for s in stretches)) \
             if len(stretches) > 1 else (RUN_BEST,)
+        lines = "".join(f"\n- stretch {s.stretch} (generations {s.first}-{s.last}): "
+                        f"**{s.fitness:.2f}**, distance {s.distance:.2f}" for s in stretches)
+        content = "" if len(stretches) < 2 else \
+            f"The best of each stretch of settings (best.yaml: the fittest):{lines}"
+        if self.bests.content != content:
+            self.bests.content = content
         if tuple(self.best_of.options) != options:
             keep = self._chosen()
             self.best_of.options = options

@@ -88,7 +88,8 @@ SETTINGS = ("padding:0 0 3px 8px;white-space:nowrap;overflow:hidden;text-overflo
 
 
 def _stretches(r: Row) -> str:
-    return "" if r.stretches <= 1 else f" · {r.stretches - 1} changes of settings"
+    changed = r.stretches - 1
+    return "" if changed < 1 else f" · {changed} change{'s' if changed > 1 else ''} of settings"
 
 
 def table(rows: Sequence[Row]) -> str:

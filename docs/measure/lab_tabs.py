@@ -2,7 +2,9 @@
 default creature (a smaller population, so it gets somewhere in a minute), a second run under
 the same --out written by ``evolve`` (so the Runs tab compares two), the playback paused at
 a fixed time (the same frame every time), then one PNG per tab and size; first, before the
-run starts, the tabs that wait for it, at 1500 wide.
+run starts, the tabs that wait for it, at 1500 wide. Halfway, the settings change (tau, and a
+shorter fitness window, which lowers every fitness), so the Run tab marks the change, the
+Runs tab lists it and the Files tab offers each stretch's best.
 
     python docs/measure/lab_tabs.py [--out tests/artifacts] [--prefix tab] [--generations 6]
                                     [--algorithm ga|map-elites]
@@ -54,9 +56,15 @@ def lab_with_runs(root: Path, algorithm: str = "ga") -> LabServer:
 
 def evolve(lab: LabServer, generations: int) -> None:
     lab.engine.start()
+    wait(lambda: lab.engine.status.generation >= generations // 2, 600, "generations")
+    lab.engine.propose("cpg.tau", 0.7)
+    lab.engine.propose("fitness.seconds", 10.0)
     wait(lambda: lab.engine.status.generation >= generations, 600, "generations")
     lab.engine.pause()
     wait(lambda: lab.engine.status.state == "paused", 120, "pause")
+    runs = lab.lab.runs
+    runs.refresh()
+    runs.chosen.value = lab.engine.evolution.out.name  # its changes listed
 
 
 def small_png(path: str) -> None:

@@ -21,57 +21,57 @@ map-elites`` a run keeps a map of gaits instead, the best genome of every kind o
 
 __version__ = "0.2.0"
 
-from .adapt import ADAPT_DEFAULTS, Adaptation, AdaptDefaults, Attempt, Recovery, recover
-from .animation import render, render_gif
-from .bench import run_bench
-from .changes import Change, describe_changes, describe_stretch, read_changes, stretch_file
-from .config import (
-                     MAX_POPULATION,
-                     MAX_SEGMENTS,
-                     PRESETS,
-                     BodyConfig,
-                     CPGConfig,
-                     FitnessConfig,
-                     GAConfig,
-                     LabConfig,
-                     SearchConfig,
-                     WorldConfig,
-                     field_info,
-                     load_config,
-                     preset_text,
-)
-from .cpg import CPGBatch, trace
-from .descriptors import DESCRIPTORS, Descriptor
-from .engine import LabEngine, Snapshot, Status, StretchSummary, reset_keys
 from .errors import ConfigError, CreeptureError, GenomeError, RunError
-from .evaluation import (
-                     Evaluator,
-                     LocalEvaluator,
-                     ProcessEvaluator,
-                     make_evaluator,
-                     stop_pool,
-                     worker_pool,
+from .model.config import (
+    MAX_POPULATION,
+    MAX_SEGMENTS,
+    PRESETS,
+    BodyConfig,
+    CPGConfig,
+    FitnessConfig,
+    GAConfig,
+    LabConfig,
+    SearchConfig,
+    WorldConfig,
+    field_info,
+    load_config,
+    preset_text,
 )
-from .experiment import PAPER_TABLE3, replay_distances, run_experiment
-from .ga import GeneticAlgorithm, Lineage, diversity
-from .genome import Genome, SavedGenome, load_genome
-from .lifecycle import Stopped, stop_on_signals
-from .measures import Trial, fitness_measures, register_fitness
-from .measures import resolve as resolve_measure
-from .physics import ENGINES, TERRAINS, Layout, Terrain, check_engine
-from .progress import ProgressBar
-from .repertoire import Repertoire
-from .run import (
-                     Ancestor,
-                     Evolution,
-                     GenerationStats,
-                     Population,
-                     StretchBest,
-                     history_csv,
-                     read_history,
+from .model.cpg import CPGBatch, trace
+from .model.descriptors import DESCRIPTORS, Descriptor
+from .model.fitness import Trial, fitness_measures, register_fitness
+from .model.fitness import resolve as resolve_measure
+from .model.genome import Genome, SavedGenome, load_genome
+from .model.physics import ENGINES, TERRAINS, Layout, Terrain, check_engine
+from .model.simulation import Evaluation, simulate
+from .runs.changes import Change, describe_changes, describe_stretch, read_changes, stretch_file
+from .runs.evaluation import (
+    Evaluator,
+    LocalEvaluator,
+    ProcessEvaluator,
+    make_evaluator,
+    stop_pool,
+    worker_pool,
 )
-from .rundir import RunLock, read_records, read_steering
-from .simulation import Evaluation, simulate
+from .runs.lifecycle import Stopped, stop_on_signals
+from .runs.progress import ProgressBar
+from .runs.run import (
+    Ancestor,
+    Evolution,
+    GenerationStats,
+    Population,
+    StretchBest,
+    history_csv,
+    read_history,
+)
+from .runs.rundir import RunLock, read_records, read_steering
+from .runs.runner import LabRunner, Snapshot, Status, StretchSummary, reset_keys
+from .search.ga import GeneticAlgorithm, Lineage, diversity
+from .search.repertoire import Repertoire
+from .workflows.adapt import ADAPT_DEFAULTS, Adaptation, AdaptDefaults, Attempt, Recovery, recover
+from .workflows.bench import run_bench
+from .workflows.experiment import PAPER_TABLE3, replay_distances, run_experiment
+from .workflows.render import render, render_gif
 
 __all__ = [
                      "ADAPT_DEFAULTS",
@@ -103,7 +103,7 @@ __all__ = [
                      "Genome",
                      "GenomeError",
                      "LabConfig",
-                     "LabEngine",
+                     "LabRunner",
                      "Layout",
                      "Lineage",
                      "LocalEvaluator",
@@ -156,3 +156,16 @@ __all__ = [
                      "trace",
                      "worker_pool",
 ]
+
+
+_DEPRECATED = {"LabEngine": "LabRunner"}  # old public name -> its new one (one release)
+
+
+def __getattr__(name: str) -> object:
+    if name in _DEPRECATED:
+        import warnings
+
+        warnings.warn(f"creepture_lab.{name} is deprecated: use {_DEPRECATED[name]}",
+                      DeprecationWarning, stacklevel=2)
+        return globals()[_DEPRECATED[name]]
+    raise AttributeError(f"module 'creepture_lab' has no attribute {name!r}")

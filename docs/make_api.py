@@ -40,7 +40,7 @@ GROUPS = [
                                                   "PAPER_TABLE3", "run_bench"]),
     ("Settings changed mid-run", ["Change", "read_changes", "describe_changes", "StretchBest",
                                   "describe_stretch", "stretch_file"]),
-    ("The lab's engine", ["LabEngine", "Snapshot", "Status", "StretchSummary", "reset_keys"]),
+    ("The lab's engine", ["LabRunner", "Snapshot", "Status", "StretchSummary", "reset_keys"]),
     ("Stopping cleanly", ["stop_on_signals", "Stopped", "ProgressBar"]),
     ("Errors", ["CreeptureError", "ConfigError", "GenomeError", "RunError"]),
 ]
@@ -85,6 +85,11 @@ def render() -> str:
         out += [f"## {title}", ""]
         for name in names:
             out += [_entry(name), ""]
+    out += ["## Renamed", "", "Old names work for one more release, with a DeprecationWarning:",
+            ""]
+    out += [f"- `{old}`: now `{new}`." for old, new in cl._DEPRECATED.items()]
+    out += ["- `Evolution.ga`: now `Evolution.search` (the run's search: the GA or "
+            "MAP-Elites).", ""]
     return "\n".join(out).rstrip() + "\n"
 
 

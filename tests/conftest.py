@@ -25,7 +25,7 @@ def main_cli(*args: str) -> subprocess.CompletedProcess[str]:
     import contextlib
     import io
 
-    from creepture_lab.cli import main
+    from creepture_lab.cli.main import main
 
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):

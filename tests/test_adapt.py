@@ -8,7 +8,7 @@ import pytest
 pytest.importorskip("sklearn")
 
 from creepture_lab import CreeptureError
-from creepture_lab.adapt import exhaustive, map_guided
+from creepture_lab.workflows.adapt import exhaustive, map_guided
 
 GRID = np.stack(np.meshgrid(np.linspace(0, 1, 10), np.linspace(0, 1, 10)), -1).reshape(-1, 2)
 # the undamaged map: one family of gaits best, around (0.7, 0.6)
@@ -75,7 +75,7 @@ def repertoire_dir(tmp_path_factory):
 def adapt_json(capsys, *args):
     import json
 
-    from creepture_lab.cli import main
+    from creepture_lab.cli.main import main
 
     assert main(["adapt", *map(str, args), "--json", "--workers", "1"]) == 0
     return json.loads(capsys.readouterr().out)
@@ -100,7 +100,7 @@ def test_adapt_finds_a_cell_whose_replay_on_the_damaged_body_agrees(capsys, repe
 
 
 def test_adapt_refuses_a_bad_damage_and_a_run_without_a_map(capsys, repertoire_dir, tmp_path):
-    from creepture_lab.cli import main
+    from creepture_lab.cli.main import main
 
     for args, says in ((["adapt", repertoire_dir, "--damage", "dead:9"], "no joint 9"),
                        (["adapt", tmp_path, "--damage", "dead:1"], "has no archive.npz"),

@@ -14,8 +14,6 @@ from conftest import ROOT
 
 import creepture_lab as cl
 
-FACES = [ROOT / "creepture_lab" / "cli.py", *sorted((ROOT / "creepture_lab" / "lab").glob("*.py"))]
-
 
 @cl.register_fitness("test_com_speed")
 def com_speed(trial: cl.Trial) -> float:
@@ -80,36 +78,99 @@ def test_a_measure_the_workers_cannot_find_is_one_clear_line(tmp_path):
         proc.stderr
 
 
+PACKAGE = ROOT / "creepture_lab"
+# The arrows of docs/architecture.md: each room and the rooms it may import. The faces (the
+# CLI and the lab) use only the public API (creepture_lab.__all__), the CLI also the lab.
+ROOMS = {"model": {"model"}, "search": {"model", "search"},
+         "runs": {"model", "search", "runs"},
+         "workflows": {"model", "search", "runs", "workflows"},
+         "cli": {"cli", "lab"}, "lab": {"lab"}}
+FACES = ("cli", "lab")
+SHARED = {"errors"}  # the package's errors, which every room raises
+
+
+def _module(path: Path) -> str:
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
 def _imports(path: Path) -> list[tuple[str, list[str]]]:
+    """(absolute module, names) of each import of the package in a module."""
+    package = _module(path) if path.name == "__init__.py" else _module(path).rsplit(".", 1)[0]
     out = []
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom):
-            module = "." * node.level + (node.module or "")
+            if node.level:
+                base = package.split(".")[:len(package.split(".")) - node.level + 1]
+                module = ".".join([*base, *([node.module] if node.module else [])])
+            else:
+                module = node.module or ""
             out.append((module, [a.name for a in node.names]))
         elif isinstance(node, ast.Import):
             out += [(a.name, []) for a in node.names]
-    return out
+    return [(m, n) for m, n in out if m == "creepture_lab" or m.startswith("creepture_lab.")]
 
 
-@pytest.mark.parametrize("face", FACES, ids=lambda p: p.name)
-def test_the_faces_use_only_the_public_api(face):
-    in_lab = face.parent.name == "lab"
-    for module, names in _imports(face):
-        if module.startswith("creepture_lab") and module != "creepture_lab":
-            assert module.startswith("creepture_lab.lab"), (face.name, module)
-        if not module.startswith("."):
+def _room(module: str) -> str:
+    """creepture_lab.model.config -> model; creepture_lab.errors -> errors; the package
+    itself (its public API) -> ''."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else ""
+
+
+def arrow_faults(path: Path) -> list[str]:
+    """Each import of a module that crosses the house's arrows, said in a line."""
+    room = _room(_module(path))
+    if room not in ROOMS:
+        return []  # the package's own __init__ and __main__, and errors
+    faults = []
+    for module, names in _imports(path):
+        target = _room(module)
+        if not target:  # the public API: for the faces (and the version, for anyone)
+            private = [n for n in names if n not in cl.__all__ or
+                       (room not in FACES and n != "__version__")]
+            if private:
+                faults.append(f"{_module(path)} imports {private} from creepture_lab")
             continue
-        package = module.lstrip(".")
-        up = len(module) - len(package)
-        if (in_lab and up == 2 and not package) or (not in_lab and up == 1 and not package):
-            private = [n for n in names if n not in cl.__all__]
-            assert not private, (face.name, private)  # only names from creepture_lab.__all__
-        elif in_lab and up == 1:
-            continue  # the lab's own modules
-        elif not in_lab and up == 1 and package.startswith("lab"):
-            continue  # the CLI starts the lab
-        else:
-            raise AssertionError(f"{face.name} imports {module}: use the public API")
+        if target not in SHARED | ROOMS[room]:
+            faults.append(f"{_module(path)} ({room}) imports {module}: not a room it may use")
+    return faults
+
+
+MODULES = sorted(PACKAGE.rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_every_import_follows_the_houses_arrows(path):
+    assert not arrow_faults(path)
+
+
+def test_every_module_is_in_a_room_and_the_arrow_rule_can_fail(tmp_path):
+    loose = [p.relative_to(PACKAGE) for p in PACKAGE.glob("*.py")]
+    assert sorted(map(str, loose)) == ["__init__.py", "__main__.py", "errors.py"]
+    assert {p.name for p in PACKAGE.iterdir() if p.is_dir() and p.name != "__pycache__"} == \
+        set(ROOMS)
+    # a deliberately wrong import, as the model reaching for the run machinery, is caught
+    wrong = PACKAGE / "model" / "cpg.py"
+    text = wrong.read_text()
+    try:
+        wrong.write_text(text + "\nfrom ..runs import run  # noqa\n")
+        assert arrow_faults(wrong) == ["creepture_lab.model.cpg (model) imports "
+                                       "creepture_lab.runs: not a room it may use"]
+        wrong.write_text(text + "\nfrom .. import Evolution  # noqa\n")
+        assert arrow_faults(wrong) == ["creepture_lab.model.cpg imports ['Evolution'] from "
+                                       "creepture_lab"]
+    finally:
+        wrong.write_text(text)
+
+
+def test_the_packages_pyproject_installs_are_the_ones_on_disk():
+    import tomllib
+
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"][
+        "packages"])
+    on_disk = {_module(p) for p in PACKAGE.rglob("__init__.py")} | {"creepture_lab.web_assets"}
+    assert listed == on_disk
 
 
 def test_the_api_page_is_generated_from_the_docstrings():

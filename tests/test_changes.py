@@ -23,7 +23,7 @@ from creepture_lab import (
     simulate,
     stretch_file,
 )
-from creepture_lab.evaluation import LocalEvaluator
+from creepture_lab.runs.evaluation import LocalEvaluator
 
 SMALL = LabConfig().with_overrides({"body.segments": 2, "fitness.seconds": 3.0,
                                     "ga.population": 16, "ga.elites": 4,

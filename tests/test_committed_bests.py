@@ -15,8 +15,8 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
-from creepture_lab.genome import SavedGenome
-from creepture_lab.simulation import simulate
+from creepture_lab.model.genome import SavedGenome
+from creepture_lab.model.simulation import simulate
 
 RESULTS = ROOT / "docs" / "results"
 BESTS = sorted(RESULTS.rglob("best.yaml"))

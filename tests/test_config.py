@@ -5,8 +5,8 @@ from importlib import resources
 import pytest
 import yaml
 
-from creepture_lab.config import PRESETS, LabConfig, field_info, load_config
 from creepture_lab.errors import ConfigError
+from creepture_lab.model.config import PRESETS, LabConfig, field_info, load_config
 
 
 def test_defaults_are_the_papers_tables():

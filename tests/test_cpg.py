@@ -2,9 +2,9 @@ import math
 
 import numpy as np
 
-from creepture_lab.config import LabConfig
-from creepture_lab.cpg import trace
-from creepture_lab.genome import Genome
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.cpg import trace
+from creepture_lab.model.genome import Genome
 
 CPG = LabConfig().cpg
 DT = 1 / 60

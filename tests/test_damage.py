@@ -14,9 +14,9 @@ import pytest
 from conftest import ROOT
 
 from creepture_lab import ConfigError, LabConfig, load_genome, simulate
-from creepture_lab.damage import joint_settings, normalise
-from creepture_lab.physics import build
-from creepture_lab.physics.layout import Layout
+from creepture_lab.model.damage import joint_settings, normalise
+from creepture_lab.model.physics import build
+from creepture_lab.model.physics.layout import Layout
 
 GAIT = ROOT / "tests" / "data" / "gait-2-segments.yaml"
 ENGINES = ["pymunk", pytest.param("box2d", marks=pytest.mark.skipif(

@@ -5,10 +5,10 @@ import time
 import pytest
 from conftest import wait_until
 
-from creepture_lab.config import LabConfig
-from creepture_lab.engine import LabEngine
 from creepture_lab.errors import ConfigError
-from creepture_lab.evaluation import LocalEvaluator
+from creepture_lab.model.config import LabConfig
+from creepture_lab.runs.evaluation import LocalEvaluator
+from creepture_lab.runs.runner import LabRunner
 
 SMALL = LabConfig().with_overrides({"body.segments": 1, "ga.population": 6, "ga.elites": 2,
                                     "ga.generations": 50, "fitness.seconds": 2.0})
@@ -18,7 +18,7 @@ SMALL = LabConfig().with_overrides({"body.segments": 1, "ga.population": 6, "ga.
 
 @pytest.fixture
 def engine(tmp_path):
-    e = LabEngine(SMALL, LocalEvaluator(), tmp_path)
+    e = LabRunner(SMALL, LocalEvaluator(), tmp_path)
     events = []
     e.subscribe(lambda name, payload: events.append(name))
     e.events = events
@@ -57,7 +57,7 @@ def test_proposals_apply_next_generation_and_bad_ones_are_refused(engine, tmp_pa
     wait_until(lambda: engine.status.generation == 2)
     assert engine.evolution.config.cpg.beta == 4.0
     assert "beta: 4.0" in (tmp_path / "run-001" / "config.yaml").read_text()
-    assert engine.evolution.ga.generation == 2
+    assert engine.evolution.search.generation == 2
 
 
 def test_segments_wait_for_reset_in_a_new_run_directory(engine, tmp_path):
@@ -75,13 +75,13 @@ def test_segments_wait_for_reset_in_a_new_run_directory(engine, tmp_path):
 
 
 def test_a_restarted_lab_continues_the_newest_run(tmp_path):
-    first = LabEngine(SMALL, LocalEvaluator(), tmp_path)
+    first = LabRunner(SMALL, LocalEvaluator(), tmp_path)
     first.start_thread()
     for _ in range(3):
         first.step()
     wait_until(lambda: first.status.generation == 3)
     first.shutdown()
-    again = LabEngine(SMALL, LocalEvaluator(), tmp_path)
+    again = LabRunner(SMALL, LocalEvaluator(), tmp_path)
     assert again.resumed and again.evolution.generation == 3
-    other = LabEngine(SMALL.with_value("cpg.beta", 3.0), LocalEvaluator(), tmp_path)
+    other = LabRunner(SMALL.with_value("cpg.beta", 3.0), LocalEvaluator(), tmp_path)
     assert not other.resumed and other.evolution.out.name == "run-002"

@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 from conftest import assert_clean_error, main_cli, run_cli
 
-from creepture_lab.config import LabConfig
-from creepture_lab.genome import Genome, SavedGenome
-from creepture_lab.run import HISTORY_COLUMNS
-from creepture_lab.simulation import simulate
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome, SavedGenome
+from creepture_lab.model.simulation import simulate
+from creepture_lab.runs.run import HISTORY_COLUMNS
 
 
 def history(path):

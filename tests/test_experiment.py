@@ -7,10 +7,10 @@ import json
 import pytest
 from conftest import run_cli
 
-from creepture_lab.config import LabConfig
 from creepture_lab.errors import RunError
-from creepture_lab.evaluation import LocalEvaluator
-from creepture_lab.experiment import PAPER_TABLE3, run_experiment, run_seed
+from creepture_lab.model.config import LabConfig
+from creepture_lab.runs.evaluation import LocalEvaluator
+from creepture_lab.workflows.experiment import PAPER_TABLE3, run_experiment, run_seed
 
 ARGS = ["experiment", "--segments", "2", "--runs", "1", "--generations", "3",
         "--population", "10", "--elites", "3", "--seed", "9", "--workers", "1"]

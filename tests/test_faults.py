@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 from conftest import ROOT
 
-from creepture_lab.config import LabConfig
-from creepture_lab.evaluation import LocalEvaluator, ProcessEvaluator, evaluate_packed
-from creepture_lab.genome import Genome
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome
+from creepture_lab.runs.evaluation import LocalEvaluator, ProcessEvaluator, evaluate_packed
 
 RUN = ["--segments", "2", "--population", "40", "--elites", "8", "--generations", "7",
        "--seed", "11", "--workers", "2"]
@@ -30,7 +30,7 @@ def fitness_columns(out: Path) -> list[list[str]]:
 
 
 def start(args, wrapper: str | None = None) -> subprocess.Popen:
-    code = wrapper or "from creepture_lab.cli import main; raise SystemExit(main())"
+    code = wrapper or "from creepture_lab.cli.main import main; raise SystemExit(main())"
     return subprocess.Popen([sys.executable, "-c", code, *map(str, args)], cwd=ROOT,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
@@ -104,7 +104,7 @@ def test_sigkill_right_after_a_checkpoint_then_resume(tmp_path, reference):
 
 KILL_DURING_CHECKPOINT = """
 import os, signal, sys
-import creepture_lab.run as run
+import creepture_lab.runs.run as run
 real = run.write_group
 count = {"n": 0}
 def torn(files):
@@ -120,7 +120,7 @@ def torn(files):
                 os.killpg(os.getpgid(0), signal.SIGKILL)
     real(files)
 run.write_group = torn
-from creepture_lab.cli import main
+from creepture_lab.cli.main import main
 raise SystemExit(main())
 """
 

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from creepture_lab.config import LabConfig
 from creepture_lab.errors import ConfigError
-from creepture_lab.ga import GeneticAlgorithm
+from creepture_lab.model.config import LabConfig
+from creepture_lab.search.ga import GeneticAlgorithm
 
 CFG = LabConfig().with_overrides({"body.segments": 2, "ga.population": 20, "ga.elites": 5})
 

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from creepture_lab.config import LabConfig
 from creepture_lab.errors import GenomeError
-from creepture_lab.genome import Genome, SavedGenome
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome, SavedGenome
 
 
 def _saved(segments=2, seed=0):

@@ -8,9 +8,9 @@ from conftest import main_cli
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from creepture_lab.config import LabConfig
 from creepture_lab.errors import CreeptureError
-from creepture_lab.genome import Genome, SavedGenome
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome, SavedGenome
 
 GENOME_TEXT = Genome.random(2, np.random.default_rng(0)).to_yaml(
     LabConfig().with_value("body.segments", 2), {"fitness": 1.0, "distance": 2.0})

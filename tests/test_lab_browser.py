@@ -65,8 +65,8 @@ def colour_pixels(png: bytes, rgb: tuple[int, int, int], tol: int = 40) -> int:
 
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
-    from creepture_lab.config import LabConfig
     from creepture_lab.lab.server import LabServer
+    from creepture_lab.model.config import LabConfig
 
     out = tmp_path_factory.mktemp("lab")
     # Table 1 and 2 as the paper has them; 2 segments and a 5 s fitness window, so a
@@ -244,7 +244,7 @@ def test_slider_change_is_used_by_the_engine_next_generation(page, lab):
     wait_until(lambda: lab.engine.status.generation >= generation + 2, 60,
                what="two more generations")
     assert lab.engine.evolution.config.ga.mutation_rate == 0.2
-    assert lab.engine.evolution.ga.config.ga.mutation_rate == 0.2
+    assert lab.engine.evolution.search.config.ga.mutation_rate == 0.2
     _record("slider_to_server_ms", 1000 * (seen - sent))
 
 
@@ -423,7 +423,7 @@ def test_genome_download_replays_to_the_same_fitness(page, lab, tmp_path):
         page.get_by_role("button", name="Download best genome").click()
     path = tmp_path / "best.yaml"
     info.value.save_as(path)
-    from creepture_lab.genome import SavedGenome
+    from creepture_lab.model.genome import SavedGenome
 
     saved = SavedGenome.from_yaml(path.read_text())
     proc = run_cli("replay", path, "--json")
@@ -441,7 +441,7 @@ def test_history_and_config_downloads(page, lab, tmp_path):
     with page.expect_download(timeout=30_000) as info:
         page.get_by_role("button", name="Download config YAML").click()
     info.value.save_as(tmp_path / "c.yaml")
-    from creepture_lab.config import LabConfig
+    from creepture_lab.model.config import LabConfig
 
     assert LabConfig.from_yaml((tmp_path / "c.yaml").read_text()).ga.mutation_rate == 0.2
 

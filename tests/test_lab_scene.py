@@ -11,13 +11,13 @@ import pytest
 import viser
 from conftest import free_port
 
-from creepture_lab.config import LabConfig
-from creepture_lab.genome import Genome
 from creepture_lab.lab import place
 from creepture_lab.lab.gait import network_svg
 from creepture_lab.lab.runs_table import Row, full, short, table
 from creepture_lab.lab.scene import CAMERA_LOOK_AT, PICKED_COLOUR, CreatureScene, lane_box
-from creepture_lab.physics import Layout, Terrain
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome
+from creepture_lab.model.physics import Layout, Terrain
 
 
 @pytest.fixture(scope="module")

@@ -16,9 +16,9 @@ import zstandard
 from conftest import free_port, wait_until
 from websockets.sync.client import connect
 
-from creepture_lab.config import LabConfig
 from creepture_lab.lab.server import LabServer
 from creepture_lab.lab.settings_panel import number_text, value_of
+from creepture_lab.model.config import LabConfig
 
 PROTOCOL = f"viser-v{viser.__version__}"
 
@@ -200,7 +200,7 @@ def test_twenty_clients_all_keep_receiving_while_the_ga_runs(lab, tmp_path):
 
 
 def test_loopback_by_default_and_a_warning_otherwise(lab):
-    from creepture_lab.cli import build_parser
+    from creepture_lab.cli.main import build_parser
     from creepture_lab.lab.server import host_warning
 
     assert build_parser().parse_args(["serve"]).host == "127.0.0.1"

@@ -28,10 +28,10 @@ from conftest import ROOT, assert_clean_error, free_port, run_cli, wait_until
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
 
-from creepture_lab.config import LabConfig
 from creepture_lab.errors import CreeptureError
 from creepture_lab.lab.access import ENV, Gate, check_token, require, resolve_token
 from creepture_lab.lab.server import LabServer, host_warning
+from creepture_lab.model.config import LabConfig
 
 CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",

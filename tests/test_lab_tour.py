@@ -28,12 +28,12 @@ from test_lab_browser import (
     tab,
 )
 
-from creepture_lab.config import LabConfig
-from creepture_lab.genome import Genome, SavedGenome
 from creepture_lab.lab.scene import CAMERA_LOOK_AT, LANE_WIDTH, PICKED_COLOUR
-from creepture_lab.run import read_history
-from creepture_lab.rundir import read_records, read_steering
-from creepture_lab.simulation import simulate
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome, SavedGenome
+from creepture_lab.model.simulation import simulate
+from creepture_lab.runs.run import read_history
+from creepture_lab.runs.rundir import read_records, read_steering
 
 pytestmark = pytest.mark.browser
 playwright_api = pytest.importorskip("playwright.sync_api")

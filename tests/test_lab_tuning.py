@@ -24,7 +24,7 @@ from test_lab_browser import (
 )
 
 from creepture_lab import LabConfig, load_genome, read_changes, read_history, simulate
-from creepture_lab.changes import stretch_file
+from creepture_lab.runs.changes import stretch_file
 
 pytestmark = pytest.mark.browser
 playwright_api = pytest.importorskip("playwright.sync_api")

@@ -20,17 +20,17 @@ from test_stops import rows, stop_and_check
 from test_stops import start as start_in_session
 
 import creepture_lab as cl
-from creepture_lab.config import LEGACY_EMITTER
-from creepture_lab.descriptors import (
+from creepture_lab.model.config import LEGACY_EMITTER
+from creepture_lab.model.descriptors import (
     FREQUENCY_MAX,
     NAMES,
     describe,
     dominant_frequency,
     duty_factor,
 )
-from creepture_lab.ga import mutate_genes
-from creepture_lab.simulation import Evaluation
-from creepture_lab.yamlio import dump_yaml
+from creepture_lab.model.simulation import Evaluation
+from creepture_lab.model.yamlio import dump_yaml
+from creepture_lab.search.ga import mutate_genes
 
 pytest.importorskip("ribs")
 
@@ -259,7 +259,7 @@ def test_a_map_elites_run_keeps_its_grid_and_has_no_favourites(tmp_path):
 
 def filled_map(**overrides: object):
     """A MapElites whose archive holds elites of made-up fitness and descriptors."""
-    from creepture_lab.mapelites import MapElites
+    from creepture_lab.search.mapelites import MapElites
 
     search = MapElites(small(**{"search.initial": 60, "search.batch": 200, **overrides}))
     asked = search.ask()
@@ -426,7 +426,7 @@ def test_other_bad_settings_are_one_line_errors(capsys, tmp_path, run_dir):
 
 
 def test_without_pyribs_map_elites_is_one_line_saying_how_to_install(monkeypatch, tmp_path):
-    monkeypatch.delitem(sys.modules, "creepture_lab.mapelites", raising=False)
+    monkeypatch.delitem(sys.modules, "creepture_lab.search.mapelites", raising=False)
     for name in ("ribs", "ribs.archives", "ribs.emitters"):
         monkeypatch.setitem(sys.modules, name, None)
     with pytest.raises(cl.ConfigError, match=r"pip install 'creepture-lab\[qd\]'"):

@@ -11,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from creepture_lab.config import load_config
-from creepture_lab.genome import Genome
-from creepture_lab.simulation import simulate
+from creepture_lab.model.config import load_config
+from creepture_lab.model.genome import Genome
+from creepture_lab.model.simulation import simulate
 
 pytest.importorskip("Box2D", reason="the box2d engine needs the [box2d] extra")
 

@@ -13,7 +13,7 @@ from conftest import ROOT, assert_clean_error, main_cli
 from PIL import Image
 
 import creepture_lab as cl
-from creepture_lab import cli
+from creepture_lab.cli import main as cli
 
 RUN = ROOT / "docs" / "results" / "pymunk-paper" / "segments-2" / "run-1"
 BEST = RUN / "best.yaml"  # a 2-segment gait that travels 10 to 20 in its first 8 s

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from creepture_lab.config import LabConfig
 from creepture_lab.errors import ConfigError
-from creepture_lab.genome import Genome
-from creepture_lab.simulation import servo_rates, simulate
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome
+from creepture_lab.model.simulation import servo_rates, simulate
 
 pytest.importorskip("Box2D", reason="the box2d engine needs the [box2d] extra")
 

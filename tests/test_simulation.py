@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 from pymunk._chipmunk import lib
 
-from creepture_lab import physics, simulation
-from creepture_lab.config import LabConfig
 from creepture_lab.errors import GenomeError
-from creepture_lab.evaluation import LocalEvaluator, ProcessEvaluator
-from creepture_lab.genome import Genome
-from creepture_lab.physics import Layout
-from creepture_lab.simulation import simulate
+from creepture_lab.model import physics, simulation
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome
+from creepture_lab.model.physics import Layout
+from creepture_lab.model.simulation import simulate
+from creepture_lab.runs.evaluation import LocalEvaluator, ProcessEvaluator
 
 pytest.importorskip("Box2D", reason="the box2d engine needs the [box2d] extra")
 ENGINES = ("pymunk", "box2d")
@@ -237,7 +237,7 @@ def test_genome_must_fit_the_config():
 
 
 def test_worst_window_fitness():
-    from creepture_lab.fitness import worst_window_fitness
+    from creepture_lab.model.fitness import worst_window_fitness
 
     # parts gain 10, 10, 2 distance with no energy: 3 x the worst part
     assert worst_window_fitness([10.0, 20.0, 22.0], [0.0, 0.0, 0.0], 0.01, 4) == 6.0

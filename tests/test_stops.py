@@ -27,7 +27,7 @@ from creepture_lab import (
     read_steering,
     stop_on_signals,
 )
-from creepture_lab import rundir as rundir_module
+from creepture_lab.runs import rundir as rundir_module
 
 SMALL = ["--segments", "2", "--population", "24", "--elites", "6", "--seed", "3"]
 SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
@@ -312,13 +312,13 @@ def test_one_writer_per_run_directory(tmp_path):
 
 
 def test_the_lab_never_picks_a_run_directory_another_process_writes(tmp_path):
-    from creepture_lab import LabEngine
+    from creepture_lab import LabRunner
 
     root = tmp_path / "lab"
     proc, _ = evolving(tmp_path, root / "run-001", workers=1)
     cfg = LabConfig().with_overrides({"body.segments": 2, "ga.population": 24,
                                       "ga.elites": 6, "ga.seed": 3})
-    engine = LabEngine(cfg, LocalEvaluator(), root)
+    engine = LabRunner(cfg, LocalEvaluator(), root)
     try:
         assert engine.snapshot().run == root / "run-002" and not engine.resumed
     finally:
@@ -376,7 +376,7 @@ def test_a_failed_write_keeps_the_previous_generation_whole(tmp_path, monkeypatc
         real_group(files)
 
     monkeypatch.setattr(rundir_module.AppendFile, "append", append)
-    monkeypatch.setattr("creepture_lab.run.write_group", group)
+    monkeypatch.setattr("creepture_lab.runs.run.write_group", group)
     with pytest.raises(RunError) as failed:
         ev.step()
     message = str(failed.value)
@@ -429,10 +429,10 @@ def test_a_real_full_disk(tmp_path):
 
 
 def test_the_lab_pauses_when_a_write_fails_and_goes_on_after(tmp_path, monkeypatch):
-    from creepture_lab import LabEngine
+    from creepture_lab import LabRunner
 
     events: list[tuple[str, object]] = []
-    engine = LabEngine(small_config().with_value("ga.generations", 50), LocalEvaluator(),
+    engine = LabRunner(small_config().with_value("ga.generations", 50), LocalEvaluator(),
                        tmp_path / "lab")
     engine.subscribe(lambda e, p: events.append((e, p)))
     engine.start_thread()
@@ -445,7 +445,7 @@ def test_the_lab_pauses_when_a_write_fails_and_goes_on_after(tmp_path, monkeypat
             raise rundir_module._oserror("write", files[0][0],
                                          OSError(errno.ENOSPC, "No space left on device"))
 
-        monkeypatch.setattr("creepture_lab.run.write_group", full)
+        monkeypatch.setattr("creepture_lab.runs.run.write_group", full)
         engine.start()
         wait_until(lambda: any(e == "error" for e, _ in events), 60, what="the error")
         message = next(p for e, p in events if e == "error")
@@ -453,7 +453,7 @@ def test_the_lab_pauses_when_a_write_fails_and_goes_on_after(tmp_path, monkeypat
         wait_until(lambda: engine.status.state == "paused", 10, what="pause")
         run = engine.snapshot().run
         assert rows(run) == 1  # the disk holds generation 1, whole
-        monkeypatch.setattr("creepture_lab.run.write_group", real)
+        monkeypatch.setattr("creepture_lab.runs.run.write_group", real)
         engine.resume()
         wait_until(lambda: rows(run) >= 3, 60, what="saving again")
     finally:
@@ -511,22 +511,22 @@ def test_favourites_are_recorded_and_a_resume_replays_them_exactly(tmp_path, mon
     with Evolution(config, LocalEvaluator(), tmp_path / "a") as a:
         for _ in range(3):
             a.step()
-        a.favour([len(a.ga.fitness) - 1, 5])  # the worst, and another, whatever their fitness
+        a.favour([len(a.search.fitness) - 1, 5])  # the worst, and another, whatever their fitness
         a.run()
     b = Evolution(config, LocalEvaluator(), tmp_path / "b")
     for _ in range(3):
         b.step()
-    b.favour([len(b.ga.fitness) - 1, 5])
+    b.favour([len(b.search.fitness) - 1, 5])
     real = rundir_module.write_group
 
     def crash(files):  # the steering line is written, generation 4 never reaches the disk
         raise rundir_module._oserror("write", files[0][0], OSError(errno.EIO, "I/O error"))
 
-    monkeypatch.setattr("creepture_lab.run.write_group", crash)
+    monkeypatch.setattr("creepture_lab.runs.run.write_group", crash)
     with pytest.raises(RunError):
         b.step()
     b.close()
-    monkeypatch.setattr("creepture_lab.run.write_group", real)
+    monkeypatch.setattr("creepture_lab.runs.run.write_group", real)
     assert read_steering(tmp_path / "b" / "steering.jsonl") == {4: [5, 15]}
     proc = subprocess.run([sys.executable, "-m", "creepture_lab", "evolve", "--resume",
                            str(tmp_path / "b"), "--workers", "1"], capture_output=True,

@@ -8,14 +8,14 @@ import numpy as np
 import pytest
 from conftest import run_cli
 
-from creepture_lab.config import LabConfig
-from creepture_lab.cpg import CPGBatch
 from creepture_lab.errors import ConfigError
-from creepture_lab.feedback import Feedback
-from creepture_lab.ga import GeneticAlgorithm
-from creepture_lab.genome import Genome, SavedGenome
-from creepture_lab.physics import Layout, Terrain
-from creepture_lab.simulation import simulate
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.cpg import CPGBatch
+from creepture_lab.model.feedback import Feedback
+from creepture_lab.model.genome import Genome, SavedGenome
+from creepture_lab.model.physics import Layout, Terrain
+from creepture_lab.model.simulation import simulate
+from creepture_lab.search.ga import GeneticAlgorithm
 
 pytest.importorskip("Box2D", reason="the box2d engine needs the [box2d] extra")
 TERRAINS = ("flat", "slope", "steps", "rough")
@@ -315,7 +315,7 @@ def test_random_window_is_the_same_for_1_and_2_workers_and_after_a_resume(tmp_pa
 
 
 def test_random_windows_differ_between_generations():
-    from creepture_lab.ga import GeneticAlgorithm
+    from creepture_lab.search.ga import GeneticAlgorithm
 
     cfg = LabConfig().with_overrides({"fitness.window": "random", "fitness.min_seconds": 10.0,
                                       "fitness.seconds": 60.0, "ga.population": 10,
@@ -343,7 +343,7 @@ def test_drawn_terrain_is_the_same_for_1_and_2_workers_and_after_a_resume(tmp_pa
 
 
 def test_drawn_terrains_differ_between_generations():
-    from creepture_lab.ga import GeneticAlgorithm
+    from creepture_lab.search.ga import GeneticAlgorithm
 
     cfg = LabConfig().with_overrides({"world.terrain": "rough", "world.terrain_draw": "random",
                                       "fitness.seconds": 5.0, "ga.population": 6,

@@ -15,7 +15,7 @@ from typing import Any
 
 import viser
 
-from .. import LabEngine
+from .. import LabRunner
 from . import assets, commit
 from .archive_panel import ArchivePanel
 from .common import Notifier
@@ -35,7 +35,7 @@ PANEL_WIDTH = 384  # px: viser's "large" control width (24 em)
 
 
 class Lab:
-    def __init__(self, server: viser.ViserServer, engine: LabEngine, fps: float = FPS) -> None:
+    def __init__(self, server: viser.ViserServer, engine: LabRunner, fps: float = FPS) -> None:
         self.server, self.engine = server, engine
         notify = Notifier(server)
         server.gui.configure_theme(titlebar_content=assets.titlebar(), control_width="large",

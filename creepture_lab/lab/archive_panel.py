@@ -30,7 +30,7 @@ from .. import (
     Evaluation,
     GenerationStats,
     LabConfig,
-    LabEngine,
+    LabRunner,
     Repertoire,
     recover,
 )
@@ -121,7 +121,7 @@ def parse_cell(text: str) -> tuple[int, int] | None:
 
 
 class ArchivePanel:
-    def __init__(self, gui: viser.GuiApi, engine: LabEngine, playback: PlaybackPanel,
+    def __init__(self, gui: viser.GuiApi, engine: LabRunner, playback: PlaybackPanel,
                  notify: Notify) -> None:
         self.engine, self.playback, self._notify = engine, playback, notify
         self.repertoire: Repertoire | None = None

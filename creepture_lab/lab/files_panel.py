@@ -14,7 +14,7 @@ import viser
 from .. import (
     CreeptureError,
     LabConfig,
-    LabEngine,
+    LabRunner,
     SavedGenome,
     StretchSummary,
     history_csv,
@@ -36,7 +36,7 @@ def stretch_option(s: StretchSummary) -> str:
 
 
 class FilesPanel:
-    def __init__(self, gui: viser.GuiApi, engine: LabEngine, playback: PlaybackPanel,
+    def __init__(self, gui: viser.GuiApi, engine: LabRunner, playback: PlaybackPanel,
                  settings: SettingsPanel, notify: Notify) -> None:
         self.engine, self.playback, self.settings, self._notify = \
             engine, playback, settings, notify

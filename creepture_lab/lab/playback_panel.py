@@ -25,7 +25,7 @@ from .. import (
     CreeptureError,
     Genome,
     LabConfig,
-    LabEngine,
+    LabRunner,
     check_engine,
     stop_pool,
     worker_pool,
@@ -96,7 +96,7 @@ def footfall_series(j: int) -> up.Series:
 
 
 class PlaybackPanel:
-    def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabEngine,
+    def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabRunner,
                  notify: Notify, connections: Any, clients: Any, fps: float = FPS,
                  initial_camera: Any = None) -> None:
         self.engine, self._notify, self._connections = engine, notify, connections

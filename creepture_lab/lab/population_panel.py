@@ -12,7 +12,7 @@ import numpy as np
 import viser
 import viser.uplot as up
 
-from .. import Ancestor, ConfigError, LabEngine, Population
+from .. import Ancestor, ConfigError, LabRunner, Population
 from .common import PADDING, Notify, axis, generation_scale, put, scale
 from .playback_panel import SHOW_MODES, PlaybackPanel
 from .scene import CreatureScene
@@ -57,7 +57,7 @@ def ancestry_table(line: list[Ancestor], rows: int = 12) -> str:
 
 
 class PopulationPanel:
-    def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabEngine,
+    def __init__(self, gui: viser.GuiApi, scene: CreatureScene, engine: LabRunner,
                  playback: PlaybackPanel, notify: Notify) -> None:
         self.engine, self.scene, self.playback, self._notify = engine, scene, playback, notify
         self._lock = threading.Lock()

@@ -14,7 +14,7 @@ import numpy as np
 import viser
 import viser.uplot as up
 
-from .. import Change, ConfigError, GenerationStats, LabEngine, Status, describe_changes
+from .. import Change, ConfigError, GenerationStats, LabRunner, Status, describe_changes
 from . import assets
 from .common import PADDING, Notify, axis, duration, generation_scale, put, scale
 
@@ -50,7 +50,7 @@ def mark_series(history: Any, changes: tuple[Change, ...]) -> list[tuple[str, np
 
 
 class RunPanel:
-    def __init__(self, gui: viser.GuiApi, engine: LabEngine, notify: Notify) -> None:
+    def __init__(self, gui: viser.GuiApi, engine: LabRunner, notify: Notify) -> None:
         self.engine, self._notify = engine, notify
         self._status_key: Status | None = None
         self._status_at = 0.0

@@ -24,7 +24,7 @@ from .. import (
     CreeptureError,
     GenerationStats,
     LabConfig,
-    LabEngine,
+    LabRunner,
     RunLock,
     SavedGenome,
     load_config,
@@ -88,7 +88,7 @@ def find_runs(root: Path) -> list[Path]:
 
 
 class RunsPanel:
-    def __init__(self, gui: viser.GuiApi, engine: LabEngine, settings: SettingsPanel,
+    def __init__(self, gui: viser.GuiApi, engine: LabRunner, settings: SettingsPanel,
                  playback: PlaybackPanel, notify: Notify) -> None:
         self.gui, self.engine, self.settings, self.playback = gui, engine, settings, playback
         self._notify = notify

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import viser
 
-from .. import CreeptureError, Evolution, LabConfig, LabEngine, make_evaluator
+from .. import CreeptureError, Evolution, LabConfig, LabRunner, make_evaluator
 from . import access, guard
 from .app import Lab
 from .playback import FPS
@@ -29,12 +29,12 @@ class LabServer:
         """``token``: what every visitor must bring (see access.py); None leaves the lab
         open, which ``serve`` allows on loopback only. ``resume``: continue that run
         directory; ``adopt``: continue the newest run under ``out`` whatever its config (see
-        LabEngine)."""
+        LabRunner)."""
         if token is not None:
             access.check_token(token)
         evaluator = make_evaluator(workers, scheduler)
         try:
-            self.engine = LabEngine(config, evaluator, out, resume=resume, adopt=adopt)
+            self.engine = LabRunner(config, evaluator, out, resume=resume, adopt=adopt)
         except BaseException:
             evaluator.close()
             raise

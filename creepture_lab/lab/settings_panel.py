@@ -22,7 +22,7 @@ from .. import (
     PRESETS,
     ConfigError,
     LabConfig,
-    LabEngine,
+    LabRunner,
     check_engine,
     field_info,
     fitness_measures,
@@ -148,7 +148,7 @@ class SettingsPanel:
     """Builds the Settings tab and keeps its controls in sync with the engine. Sliders and
     number boxes apply a value when it is committed (``commit``), dropdowns when chosen."""
 
-    def __init__(self, gui: viser.GuiApi, engine: LabEngine, notify: Notify) -> None:
+    def __init__(self, gui: viser.GuiApi, engine: LabRunner, notify: Notify) -> None:
         self.engine, self._notify = engine, notify
         self.handles: dict[str, Any] = {}
         self.fields: dict[str, Committed] = {}

@@ -79,7 +79,7 @@ ALL_PINNED = SWITCHES["all three off"]
 
 # --- inputs -------------------------------------------------------------------------------
 def reference_genomes(per_set: int) -> list[tuple[int, object]]:
-    from creepture_lab.genome import Genome
+    from creepture_lab.model.genome import Genome
 
     data = json.loads(REFERENCE.read_text())
     out = []
@@ -163,11 +163,11 @@ def libm_outputs(x: np.ndarray) -> dict[str, np.ndarray]:
 
 
 def primitives(per_set: int) -> dict[str, np.ndarray]:
-    from creepture_lab import physics
-    from creepture_lab.config import LabConfig
-    from creepture_lab.cpg import CPGBatch
-    from creepture_lab.physics import _pymunk
-    from creepture_lab.physics.layout import Layout
+    from creepture_lab.model import physics
+    from creepture_lab.model.config import LabConfig
+    from creepture_lab.model.cpg import CPGBatch
+    from creepture_lab.model.physics import _pymunk
+    from creepture_lab.model.physics.layout import Layout
 
     rng = np.random.default_rng(12345)
     x = np.concatenate([np.linspace(-4.0, 4.0, 4001), rng.uniform(-20.0, 20.0, 4000)])
@@ -245,9 +245,9 @@ def primitives(per_set: int) -> dict[str, np.ndarray]:
 
 
 def evaluate(seconds: float, per_set: int) -> dict[str, str]:
-    from creepture_lab.config import LabConfig
-    from creepture_lab.genome import SavedGenome
-    from creepture_lab.simulation import simulate
+    from creepture_lab.model.config import LabConfig
+    from creepture_lab.model.genome import SavedGenome
+    from creepture_lab.model.simulation import simulate
 
     fits: dict[str, str] = {}
     genomes = reference_genomes(per_set)
@@ -268,9 +268,9 @@ def evaluate(seconds: float, per_set: int) -> dict[str, str]:
 
 
 def timing(count: int) -> dict[str, float]:
-    from creepture_lab import physics
-    from creepture_lab.config import LabConfig
-    from creepture_lab.simulation import simulate
+    from creepture_lab.model import physics
+    from creepture_lab.model.config import LabConfig
+    from creepture_lab.model.simulation import simulate
 
     genomes = [g for s, g in reference_genomes(count) if s == 4][:count]
     out = {}
@@ -297,8 +297,8 @@ def timing(count: int) -> dict[str, float]:
 def open_loop_cases(seconds: float, per_set: int) -> list[tuple[str, object, list[object]]]:
     """(label, config, genomes): the reference sample per engine and segment count, and the
     flat, feedback-free, speed-driven bests (whose CPG runs open loop, apart from physics)."""
-    from creepture_lab.config import LabConfig
-    from creepture_lab.genome import SavedGenome
+    from creepture_lab.model.config import LabConfig
+    from creepture_lab.model.genome import SavedGenome
 
     genomes = reference_genomes(per_set)
     base = LabConfig().with_value("fitness.seconds", seconds)
@@ -318,7 +318,7 @@ def open_loop_cases(seconds: float, per_set: int) -> list[tuple[str, object, lis
 
 def cpg_rates(seconds: float, per_set: int) -> dict[str, np.ndarray]:
     """Each case's motor speeds, tick by tick, from the CPG network alone."""
-    from creepture_lab.cpg import CPGBatch
+    from creepture_lab.model.cpg import CPGBatch
 
     out = {}
     for label, cfg, gs in open_loop_cases(seconds, per_set):
@@ -331,7 +331,7 @@ def cpg_rates(seconds: float, per_set: int) -> dict[str, np.ndarray]:
 def drive(rates: dict[str, np.ndarray], seconds: float, per_set: int) -> dict[str, str]:
     """The head's displacement of each case's creatures driven by given motor speeds: the
     engine's share of a difference, with the CPG's share held fixed (or the reverse)."""
-    from creepture_lab import physics
+    from creepture_lab.model import physics
 
     out = {}
     for label, cfg, gs in open_loop_cases(seconds, per_set):
@@ -357,7 +357,7 @@ def _pool_job(per_set: int, path: str) -> dict[str, object]:
 def pool_check(env: dict[str, str], per_set: int, path: str) -> dict[str, object]:
     """Set the switches in this running process's os.environ, then start the package's own
     worker pool (forkserver): does a worker pick them up?"""
-    from creepture_lab.evaluation import stop_pool, worker_pool
+    from creepture_lab.runs.evaluation import stop_pool, worker_pool
 
     before = libm_outputs(np.linspace(-4.0, 4.0, 200))["libm sin"]
     os.environ.update(env)

@@ -18,7 +18,7 @@ import creepture_lab as cl
 from creepture_lab.lab.server import LabServer
 
 
-def generation_rates(engine: cl.LabEngine, seconds: float) -> list[float]:
+def generation_rates(engine: cl.LabRunner, seconds: float) -> list[float]:
     start = len(engine.snapshot().history)
     time.sleep(seconds)
     h = engine.snapshot().history

@@ -28,7 +28,7 @@ def rss_mb() -> float:
     return float("nan")
 
 
-def rate(engine: cl.LabEngine, last: int = 20) -> float:
+def rate(engine: cl.LabRunner, last: int = 20) -> float:
     h = engine.snapshot().history[-last - 1:]
     return (h[-1].evaluations - h[0].evaluations) / max(h[-1].wall_seconds - h[0].wall_seconds,
                                                         1e-9)

@@ -16,7 +16,7 @@ import numpy as np
 from summarize import on_terrains  # this folder's summarize.py
 
 import creepture_lab as cl
-from creepture_lab.cpg import trace
+from creepture_lab.model.cpg import trace
 
 HERE = Path(__file__).parent
 

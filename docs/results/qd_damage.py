@@ -32,7 +32,7 @@ from pathlib import Path
 from rowlog import RowLog
 
 import creepture_lab as cl
-from creepture_lab.adapt import recover
+from creepture_lab.workflows.adapt import recover
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = Path(os.environ.get("QD_OUT", ROOT / "docs" / "results" / "qd")).resolve()

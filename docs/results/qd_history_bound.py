@@ -21,7 +21,7 @@ from qd_damage import CASES, GA  # the experiment's damage cases and champions
 from rowlog import RowLog
 
 import creepture_lab as cl
-from creepture_lab.search import make_search
+from creepture_lab.search.interface import make_search
 
 ROOT = Path(__file__).resolve().parents[2]
 QD = ROOT / "docs" / "results" / "qd"

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 import creepture_lab as cl
-from creepture_lab.adapt import ALPHA, CELLS_PER_LENGTH, recover
+from creepture_lab.workflows.adapt import ALPHA, CELLS_PER_LENGTH, recover
 
 ROOT = Path(__file__).resolve().parents[3]
 GA = ROOT / "docs" / "results" / "box2d-original" / "segments-4"

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 import creepture_lab as cl
-from creepture_lab.adapt import map_guided
+from creepture_lab.workflows.adapt import map_guided
 
 CASES = ("dead:8", "dead:1", "stuck:8", "stuck:1", "lost:4", "lost:1")
 ALPHAS = (0.9, 0.95, 1.0)

@@ -28,14 +28,14 @@ from typing import Any, TextIO
 
 import numpy as np
 
-from .config import LabConfig
-from .errors import RunError
-from .evaluation import Evaluator
-from .genome import SavedGenome
-from .progress import ProgressBar
-from .run import Evolution
-from .simulation import simulate
-from .yamlio import write_atomic
+from ..errors import RunError
+from ..model.config import LabConfig
+from ..model.genome import SavedGenome
+from ..model.simulation import simulate
+from ..model.yamlio import write_atomic
+from ..runs.evaluation import Evaluator
+from ..runs.progress import ProgressBar
+from ..runs.run import Evolution
 
 PAPER_TABLE3 = {2: (58, 122, 185), 3: (53, 110, 138), 4: (37, 71, 119), 5: (37, 58, 61)}
 TIMES = (20.0, 40.0, 60.0)

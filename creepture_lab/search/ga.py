@@ -34,10 +34,10 @@ from typing import Any
 
 import numpy as np
 
-from .config import GAConfig, LabConfig
-from .errors import ConfigError
-from .genome import Genome
-from .simulation import Evaluation
+from ..errors import ConfigError
+from ..model.config import GAConfig, LabConfig
+from ..model.genome import Genome
+from ..model.simulation import Evaluation
 
 TERRAIN_SEEDS = 2**31  # a drawn terrain seed is below this (what the lab's seed box shows)
 

@@ -29,12 +29,12 @@ from typing import Self
 
 import numpy as np
 
-from .config import LabConfig
-from .errors import RunError
-from .fitness import INVALID_FITNESS
-from .genome import Genome
+from ..errors import RunError
+from ..model.config import LabConfig
+from ..model.fitness import INVALID_FITNESS
+from ..model.genome import Genome
+from ..model.simulation import Evaluation, simulate
 from .lifecycle import parent_token, watch_parent
-from .simulation import Evaluation, simulate
 
 log = logging.getLogger(__name__)
 
@@ -93,7 +93,7 @@ def worker_context() -> multiprocessing.context.BaseContext:
     method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
     ctx = multiprocessing.get_context(method)
     if method == "forkserver":
-        ctx.set_forkserver_preload(["creepture_lab.simulation"])
+        ctx.set_forkserver_preload(["creepture_lab.model.simulation"])
     return ctx
 
 

@@ -37,13 +37,13 @@ import numpy as np
 from ribs.archives import GridArchive
 from ribs.emitters import EmitterBase
 
-from .config import LabConfig
-from .descriptors import NAMES
-from .errors import ConfigError
+from ..errors import ConfigError
+from ..model.config import LabConfig
+from ..model.descriptors import NAMES
+from ..model.genome import Genome
+from ..model.simulation import Evaluation
 from .ga import Best, Lineage, mutate_genes, partner_mask, random_states, random_weights
-from .genome import Genome
 from .repertoire import ARCHIVE_FILE, Elites, archive_bytes, qd_score
-from .simulation import Evaluation
 
 _STATE_PREFIX = "archive_"  # checkpoint keys of the archive's arrays
 

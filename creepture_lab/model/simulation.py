@@ -3,7 +3,7 @@
 The tick loop of one evaluation is the original's (model.md): one world step with the motors
 at rest (the pre-step), then x0 is read; then per tick a CPG tick (Output from the state
 before the update), every motor speed set, one world step. The physics engine is whichever
-``body.engine`` names (``creepture_lab.physics``); this module only sees its protocol.
+``body.engine`` names (``creepture_lab.model.physics``); this module only sees its protocol.
 
 Nothing of one creature touches another: each has its own world, so a result is the same
 whatever batch, position or process computed it.
@@ -18,16 +18,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import GenomeError
 from . import physics
 from .config import BodyConfig, LabConfig
 from .cpg import CPGBatch
 from .descriptors import NAMES as DESCRIPTOR_NAMES
 from .descriptors import Recorder
-from .errors import GenomeError
 from .feedback import Feedback
-from .fitness import INVALID_FITNESS, fitness_value, worst_window_fitness
+from .fitness import INVALID_FITNESS, Trial, fitness_value, resolve, worst_window_fitness
 from .genome import Genome
-from .measures import Trial, resolve
 from .physics import ANGLE, SPIN, VX, VY, X, Y
 
 CHECK_EVERY = 30          # ticks between blow-up checks (0.5 s)

@@ -21,11 +21,11 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from .config import LabConfig
-from .errors import ConfigError
-from .genome import Genome
-from .physics import Layout, Terrain, check_engine
-from .simulation import simulate
+from ..errors import ConfigError
+from ..model.config import LabConfig
+from ..model.genome import Genome
+from ..model.physics import Layout, Terrain, check_engine
+from ..model.simulation import simulate
 
 SUFFIXES = (".gif", ".mp4", ".webm")
 MAX_SECONDS = 600.0

@@ -18,7 +18,7 @@ import math
 import re
 from dataclasses import dataclass
 
-from .errors import ConfigError
+from ..errors import ConfigError
 
 KINDS = ("dead", "stuck", "lost")
 _ITEM = re.compile(r"(dead|stuck|lost):(\d+)(?:@([-+]?\d+(?:\.\d+)?))?")

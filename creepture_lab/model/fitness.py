@@ -1,4 +1,7 @@
-"""Your own fitness: measures registered under a name that a config chooses
+"""Fitness: the paper's eq. 6, fitness = distance - gamma * energy / num (the built-in
+measure ``eq6``), the windowed variant, and your own measures.
+
+Your own fitness: measures registered under a name that a config chooses
 (``fitness.measure``), computed from the record of one evaluation (``Trial``).
 
     # my_fitness.py
@@ -26,13 +29,33 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import ConfigError
 from .config import LabConfig
-from .errors import ConfigError
 
 BUILT_IN = "eq6"
 
 Measure = Callable[["Trial"], float]
 _REGISTRY: dict[str, Measure] = {}
+
+INVALID_FITNESS = float("-inf")
+"""The fitness of a creature whose physics blew up: below every real score."""
+
+
+def fitness_value(distance: float, energy: float, gamma: float, num: int) -> float:
+    """Eq. 6. ``num`` is the number of joints (2 * segments), as in the original."""
+    return distance - gamma * energy / num
+
+
+def worst_window_fitness(distances: list[float], energies: list[float], gamma: float,
+                         num: int) -> float:
+    """Beyond the paper: the window cut in W equal parts, fitness = W x the worst part's
+    eq. 6. ``distances`` and ``energies`` are cumulative at the end of each part. A gait that
+    keeps going scores its full distance; one that stalls in any part scores low."""
+    parts, d0, e0 = [], 0.0, 0.0
+    for d, e in zip(distances, energies):
+        parts.append(fitness_value(d - d0, e - e0, gamma, num))
+        d0, e0 = d, e
+    return len(parts) * min(parts)
 
 
 @dataclass(frozen=True)

@@ -11,12 +11,12 @@ import os
 from collections.abc import Sequence
 from typing import Any
 
-from .config import LabConfig
-from .errors import ConfigError, RunError
+from ..errors import ConfigError, RunError
+from ..model.config import LabConfig
+from ..model.genome import Genome
+from ..model.simulation import Evaluation
 from .evaluation import Evaluator, Progress, chunk_slices, evaluate_packed, pack
-from .genome import Genome
 from .lifecycle import parent_token, watch_parent
-from .simulation import Evaluation
 
 RETRIES = 3
 

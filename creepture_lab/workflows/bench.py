@@ -25,9 +25,11 @@ from typing import Any, TextIO
 
 import numpy as np
 
-from . import physics
-from .config import LabConfig
-from .evaluation import (
+from ..model import physics
+from ..model.config import LabConfig
+from ..model.genome import Genome
+from ..model.simulation import PhaseTimer, simulate
+from ..runs.evaluation import (
     Evaluator,
     LocalEvaluator,
     ProcessEvaluator,
@@ -36,8 +38,6 @@ from .evaluation import (
     pack,
     worker_pool,
 )
-from .genome import Genome
-from .simulation import PhaseTimer, simulate
 
 PASSES = 3
 

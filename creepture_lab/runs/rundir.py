@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import RunError
+from ..errors import RunError
 
 RECORD_MAGIC = b"CLGR"
 _HEADER = struct.Struct("<4sQ")  # magic, length of the npz that follows

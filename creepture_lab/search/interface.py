@@ -8,10 +8,10 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from .config import LabConfig
-from .errors import ConfigError
+from ..errors import ConfigError
+from ..model.config import LabConfig
+from ..model.genome import Genome
 from .ga import Best, GeneticAlgorithm, Lineage
-from .genome import Genome
 
 
 class Search(Protocol):

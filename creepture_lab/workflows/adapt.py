@@ -33,11 +33,11 @@ from typing import Any, NamedTuple, Protocol
 
 import numpy as np
 
-from .config import LabConfig
-from .errors import CreeptureError
-from .evaluation import Evaluator, LocalEvaluator
-from .genome import Genome
-from .simulation import Evaluation
+from ..errors import CreeptureError
+from ..model.config import LabConfig
+from ..model.genome import Genome
+from ..model.simulation import Evaluation
+from ..runs.evaluation import Evaluator, LocalEvaluator
 
 PAPER_ALPHA, KAPPA, LENGTH_SCALE, NOISE = 0.9, 0.05, 0.4, 1e-3  # the paper's
 # The paper's rho = 0.4 was on a grid of 5 values per descriptor (cells 0.25 apart): 1.6 cells.

@@ -16,7 +16,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from .config import LabConfig
+from ..model.config import LabConfig
 
 CHANGES_FILE = "changes.jsonl"
 BESTS_DIR = "bests"

@@ -26,11 +26,11 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
+from ..errors import ConfigError, CreeptureError, RunError
+from ..model.config import LabConfig, field_info
+from ..model.genome import Genome
 from .changes import Change
-from .config import LabConfig, field_info
-from .errors import ConfigError, CreeptureError, RunError
 from .evaluation import Evaluator
-from .genome import Genome
 from .run import Ancestor, Evolution, GenerationStats, Population
 from .rundir import RunLock
 
@@ -84,7 +84,7 @@ class StretchSummary:
     generation: int     # when that genome was found
 
 
-class LabEngine:
+class LabRunner:
     """Events: ``status`` (Status), ``generation`` (GenerationStats), ``population``
     (Population), ``best`` (Genome, LabConfig), ``config`` (LabConfig applied), ``changes``
     (the Changes just applied), ``reset`` (run directory), ``favourites`` (ranks),

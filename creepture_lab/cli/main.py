@@ -17,7 +17,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any, NoReturn
 
-from . import (
+from .. import (
     ADAPT_DEFAULTS,
     DESCRIPTORS,
     ENGINES,
@@ -134,7 +134,7 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _evolve(args: argparse.Namespace) -> int:
-    from . import Evolution, ProgressBar, make_evaluator
+    from .. import Evolution, ProgressBar, make_evaluator
 
     qd_flags = [f"--{f}" for f in _QD_FLAGS if getattr(args, f) is not None]
     if args.resume:
@@ -195,7 +195,7 @@ def _describe_search(config: LabConfig) -> str:
 
 
 def _experiment(args: argparse.Namespace) -> int:
-    from . import make_evaluator, run_experiment
+    from .. import make_evaluator, run_experiment
 
     config = config_from(args.config, {"ga.population": args.population,
                                        "ga.elites": args.elites,
@@ -223,7 +223,7 @@ def _cell(text: str) -> tuple[int, int]:
 
 
 def _replay(args: argparse.Namespace) -> int:
-    from . import simulate
+    from .. import simulate
 
     path = Path(args.genome)
     if (args.cell is not None or args.stretch is not None) and not path.is_dir():
@@ -301,7 +301,7 @@ def _stretch_best(run: Path, stretch: int) -> SavedGenome:
 
 
 def _bench(args: argparse.Namespace) -> int:
-    from . import run_bench
+    from .. import run_bench
 
     check_engine(LabConfig().with_value("body.engine", args.engine).body)
     _RESUME_HINT[:] = ["bench keeps no state: nothing to resume"]
@@ -333,7 +333,7 @@ def _bench(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
-    from . import render
+    from .. import render
 
     path = Path(args.genome)
     saved = load_genome(path / "best.yaml" if path.is_dir() else path)
@@ -351,7 +351,7 @@ def _render(args: argparse.Namespace) -> int:
 
 
 def _adapt(args: argparse.Namespace) -> int:
-    from . import make_evaluator, recover
+    from .. import make_evaluator, recover
 
     rep = Repertoire.load(args.run)
     check_engine(rep.config.body)
@@ -397,8 +397,8 @@ def _adapt(args: argparse.Namespace) -> int:
 
 
 def _serve(args: argparse.Namespace) -> int:
-    from .lab import access
-    from .lab.server import serve
+    from ..lab import access
+    from ..lab.server import serve
 
     token = args.token
     if token is not None:

@@ -14,8 +14,8 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ConfigError, GenomeError
 from .config import MAX_SEGMENTS, LabConfig
-from .errors import ConfigError, GenomeError
 from .yamlio import dump_yaml, load_yaml, read_text
 
 GENOME_FORMAT = "creepture-genome/2"

@@ -2,7 +2,7 @@
 
 An engine simulates a batch of creatures, each alone in its own world, all built from the
 same engine-neutral ``Layout`` (the original's body) and ``WorldConfig``. The simulation
-loop (``creepture_lab.simulation``) drives any engine through the ``Creatures`` protocol and
+loop (``creepture_lab.model.simulation``) drives any engine through the ``Creatures`` protocol and
 never knows which one runs: CPG, fitness, blow-up guard and recording live above it.
 
 ``body.engine`` names the engine: ``pymunk`` (the default) or ``box2d`` (the original
@@ -15,8 +15,8 @@ from typing import Protocol
 
 import numpy as np
 
+from ...errors import ConfigError
 from ..config import TERRAINS, BodyConfig, LabConfig, WorldConfig
-from ..errors import ConfigError
 from .layout import Layout
 from .terrain import Terrain
 

@@ -17,8 +17,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, ClassVar
 
+from ..errors import ConfigError
 from . import damage
-from .errors import ConfigError
 from .yamlio import dump_yaml, load_yaml, read_text
 
 MAX_SEGMENTS = 64
@@ -434,7 +434,8 @@ def preset_text(name: str) -> str:
     """The YAML text of a bundled preset."""
     if name not in PRESETS:
         raise ConfigError(f"unknown preset {name!r} (presets: {', '.join(PRESETS)})")
-    return resources.files("creepture_lab.presets").joinpath(f"{name}.yaml").read_text("utf-8")
+    presets = resources.files("creepture_lab.model.presets")
+    return presets.joinpath(f"{name}.yaml").read_text("utf-8")
 
 
 def load_config(name_or_path: str | os.PathLike[str] | None) -> LabConfig:

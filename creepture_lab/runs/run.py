@@ -14,6 +14,7 @@ import io
 import json
 import math
 import time
+import warnings
 from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, fields
@@ -23,7 +24,15 @@ from typing import Any
 
 import numpy as np
 
-from . import __version__
+from .. import __version__
+from ..errors import ConfigError, RunError
+from ..model.config import LabConfig
+from ..model.genome import Genome, SavedGenome
+from ..model.simulation import Evaluation
+from ..model.yamlio import read_text, write_atomic
+from ..search.ga import Best, Lineage, diversity
+from ..search.interface import Search, make_search
+from ..search.repertoire import ARCHIVE_FILE
 from .changes import (
     BESTS_DIR,
     CHANGES_FILE,
@@ -33,17 +42,9 @@ from .changes import (
     parse_changes,
     stretch_file,
 )
-from .config import LabConfig
-from .errors import ConfigError, RunError
 from .evaluation import Evaluator, Progress
-from .ga import Best, Lineage, diversity
-from .genome import Genome, SavedGenome
 from .lifecycle import signals_held
-from .repertoire import ARCHIVE_FILE
 from .rundir import AppendFile, RunLock, pack_record, read_records, read_steering, write_group
-from .search import Search, make_search
-from .simulation import Evaluation
-from .yamlio import read_text, write_atomic
 
 CHECKPOINT_FORMAT = "creepture-checkpoint/2"
 ANCESTRY_DEPTH = 500  # generations of lineage kept in memory for ancestry (all are on disk)
@@ -248,16 +249,18 @@ class Evolution:
     # --- state --------------------------------------------------------------------------
     @property
     def ga(self) -> Search:
-        """The search (named for the GA, which it was before MAP-Elites came)."""
+        """Deprecated: ``search`` (the name from before MAP-Elites; kept for one release)."""
+        warnings.warn("Evolution.ga is deprecated: use Evolution.search", DeprecationWarning,
+                      stacklevel=2)
         return self.search
 
     @property
     def generation(self) -> int:
-        return self.ga.generation
+        return self.search.generation
 
     @property
     def finished(self) -> bool:
-        return self.ga.generation >= self.config.ga.generations
+        return self.search.generation >= self.config.ga.generations
 
     @property
     def best(self) -> Best | None:
@@ -287,7 +290,7 @@ class Evolution:
         diff = config_diff(self.config, config)
         if not diff:
             return []
-        self.ga.set_config(config)
+        self.search.set_config(config)
         ran = bool(self.history) and self.history[-1].stretch == self.stretch
         if ran and any(key not in LENGTH_KEYS for key, _, _ in diff):
             self.stretch += 1
@@ -310,9 +313,9 @@ class Evolution:
     def check_favourites(self, chosen: list[int]) -> None:
         """Refuse favourites the next generation cannot carry (a one-line ConfigError)."""
         if chosen and self.config.search.algorithm != "ga":
-            self.ga.favour(chosen)  # a search without favourites says so
-        if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.ga.fitness)):
-            raise ConfigError(f"favourites must be ranks in [0, {len(self.ga.fitness) - 1}]")
+            self.search.favour(chosen)  # a search without favourites says so
+        if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.search.fitness)):
+            raise ConfigError(f"favourites must be ranks in [0, {len(self.search.fitness) - 1}]")
         if len(chosen) > self.config.ga.elites:
             raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
 
@@ -323,23 +326,23 @@ class Evolution:
             self.save()  # a generation that could not be written yet: try again first
         start = time.perf_counter()
         self._apply_favourites()
-        genomes = self.ga.ask()
-        config = self.ga.evaluation_config
+        genomes = self.search.ask()
+        config = self.search.evaluation_config
         results = self.evaluator.evaluate(genomes, config, progress)
-        previous_best = self.ga.best
-        self.ga.tell([r.fitness for r in results], results)
-        self._keep_best(config, changed=self.ga.best is not previous_best)
+        previous_best = self.search.best
+        self.search.tell([r.fitness for r in results], results)
+        self._keep_best(config, changed=self.search.best is not previous_best)
         self.evaluations += len(genomes)
         self.wall_seconds += time.perf_counter() - start
-        best, mean, worst, distance = population_stats(self.ga.fitness, self.ga.extras)
-        hamming, spread = diversity(self.ga.weights, self.ga.states)
-        stats = GenerationStats(self.ga.generation, best, mean, worst, distance,
+        best, mean, worst, distance = population_stats(self.search.fitness, self.search.extras)
+        hamming, spread = diversity(self.search.weights, self.search.states)
+        stats = GenerationStats(self.search.generation, best, mean, worst, distance,
                                 self.evaluations, round(self.wall_seconds, 3), hamming, spread,
-                                config.fitness.seconds, **self.ga.columns(),
+                                config.fitness.seconds, **self.search.columns(),
                                 stretch=self.stretch)
         self.history.append(stats)
-        self._lineage.append((self.ga.generation, {"fitness": self.ga.fitness.copy(),
-                                                   **self.ga.lineage.arrays()}))
+        self._lineage.append((self.search.generation, {"fitness": self.search.fitness.copy(),
+                                                   **self.search.lineage.arrays()}))
         if self.out is not None:
             self._unsaved.append((history_line(stats, self._columns).encode(), self._record()))
             self.save()
@@ -348,7 +351,7 @@ class Evolution:
     def _keep_best(self, config: LabConfig, changed: bool) -> None:
         """The search's best becomes its stretch's when it is new, or when the stretch has
         none yet (a best carried over keeps its fitness: the evaluation did not change)."""
-        best = self.ga.best
+        best = self.search.best
         kept = self.stretches.get(self.stretch)
         if best is None or (kept is not None and not changed):
             return
@@ -371,7 +374,7 @@ class Evolution:
                 on_generation(stats)
 
     def _apply_favourites(self) -> None:
-        coming = self.ga.generation + 1
+        coming = self.search.generation + 1
         favourites = self._pending_favourites
         if favourites is not None and self.out is not None:
             line = json.dumps({"generation": coming, "favourites": favourites}) + "\n"
@@ -380,11 +383,11 @@ class Evolution:
             favourites = read_steering(self.out / "steering.jsonl").get(coming)
         self._pending_favourites = None
         if favourites:
-            self.ga.favour(favourites)
+            self.search.favour(favourites)
 
     # --- reading the record ---------------------------------------------------------------
     def population(self) -> Population:
-        ga = self.ga
+        ga = self.search
         distance = np.array([math.nan if e is None else e.distance for e in ga.extras])
         return Population(ga.generation, ga.weights.copy(), ga.states.copy(),
                           ga.fitness.copy(), distance, ga.elite_count,
@@ -450,7 +453,7 @@ class Evolution:
         return files
 
     def _record(self) -> bytes:
-        ga = self.ga
+        ga = self.search
         return pack_record({"generation": np.array(ga.generation),
                             "best_weights": ga.weights[0], "best_states": ga.states[0],
                             "fitness": ga.fitness, **ga.lineage.arrays()})
@@ -473,7 +476,7 @@ class Evolution:
                 history.append(line)
                 journal.append(record)
             files = [*self._best_files(),
-                     *((self.out / name, data) for name, data in self.ga.files().items())]
+                     *((self.out / name, data) for name, data in self.search.files().items())]
             files.append((self.out / "checkpoint.npz", self._checkpoint(history.size(),
                                                                          journal.size())))
             write_group(files)  # the checkpoint last: it says what the directory holds
@@ -486,7 +489,7 @@ class Evolution:
         self._unsaved.clear()
 
     def _checkpoint(self, history_bytes: int, journal_bytes: int) -> bytes:
-        ga = self.ga
+        ga = self.search
         best = ga.best
         meta = {
             "format": CHECKPOINT_FORMAT, "version": __version__,
@@ -565,7 +568,7 @@ class Evolution:
         for record in read_records(out / "generations.bin"):
             run._lineage.append((int(record["generation"]),
                                  {k: record[k] for k in _LINEAGE_KEYS}))
-        ga = run.ga
+        ga = run.search
         ga.rng.bit_generator.state = meta["rng"]
         ga.generation = meta["generation"]
         ga.load_state(arrays)
@@ -588,7 +591,7 @@ class Evolution:
     def _load_stretches(self, meta: dict[str, Any], arrays: dict[str, np.ndarray]) -> None:
         """Each stretch's best, from the checkpoint (a checkpoint from before stretches:
         the search's best is stretch 1's, under the best config it names)."""
-        ga = self.ga
+        ga = self.search
         kept = meta.get("stretches")
         if kept is None:
             if ga.best is not None:

@@ -17,12 +17,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__
-from .config import LabConfig
-from .descriptors import NAMES
-from .errors import RunError
-from .genome import Genome, SavedGenome
-from .yamlio import read_text
+from .. import __version__
+from ..errors import RunError
+from ..model.config import LabConfig
+from ..model.descriptors import NAMES
+from ..model.genome import Genome, SavedGenome
+from ..model.yamlio import read_text
 
 ARCHIVE_FORMAT = "creepture-archive/1"
 ARCHIVE_FILE = "archive.npz"

@@ -21,7 +21,7 @@ map-elites`` a run keeps a map of gaits instead, the best genome of every kind o
 
 __version__ = "0.2.0"
 
-from .errors import ConfigError, CreeptureError, GenomeError, RunError
+from .errors import ConfigError, CreeptureError, GenomeError, RunError, RunLockedError
 from .model.config import (
     MAX_POPULATION,
     MAX_SEGMENTS,
@@ -114,6 +114,7 @@ __all__ = [
                      "Repertoire",
                      "RunError",
                      "RunLock",
+                     "RunLockedError",
                      "SavedGenome",
                      "SearchConfig",
                      "Snapshot",

@@ -20,3 +20,7 @@ class GenomeError(CreeptureError, ValueError):
 
 class RunError(CreeptureError):
     """A run directory cannot be created, read or continued."""
+
+
+class RunLockedError(RunError):
+    """A run directory is being written by another process (its lock is held)."""

@@ -42,7 +42,7 @@ GROUPS = [
                                   "describe_stretch", "stretch_file"]),
     ("The lab's engine", ["LabRunner", "Snapshot", "Status", "StretchSummary", "reset_keys"]),
     ("Stopping cleanly", ["stop_on_signals", "Stopped", "ProgressBar"]),
-    ("Errors", ["CreeptureError", "ConfigError", "GenomeError", "RunError"]),
+    ("Errors", ["CreeptureError", "ConfigError", "GenomeError", "RunError", "RunLockedError"]),
 ]
 
 

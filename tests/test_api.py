@@ -149,7 +149,7 @@ def test_every_module_is_in_a_room_and_the_arrow_rule_can_fail(tmp_path):
     loose = [p.relative_to(PACKAGE) for p in PACKAGE.glob("*.py")]
     assert sorted(map(str, loose)) == ["__init__.py", "__main__.py", "errors.py"]
     assert {p.name for p in PACKAGE.iterdir() if p.is_dir() and p.name != "__pycache__"} == \
-        set(ROOMS)
+        set(ROOMS) | {"web_assets"}  # the page's assets: data, not a room
     # a deliberately wrong import, as the model reaching for the run machinery, is caught
     wrong = PACKAGE / "model" / "cpg.py"
     text = wrong.read_text()
@@ -164,13 +164,15 @@ def test_every_module_is_in_a_room_and_the_arrow_rule_can_fail(tmp_path):
         wrong.write_text(text)
 
 
-def test_the_packages_pyproject_installs_are_the_ones_on_disk():
+def test_pyproject_finds_the_packages():
     import tomllib
 
-    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"][
-        "packages"])
-    on_disk = {_module(p) for p in PACKAGE.rglob("__init__.py")} | {"creepture_lab.web_assets"}
-    assert listed == on_disk
+    from setuptools import find_packages
+
+    setup = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    assert set(setup["packages"]) == {"find"}  # found, not a hand-kept list
+    found = set(find_packages(str(ROOT), **setup["packages"]["find"]))
+    assert found == {_module(p) for p in PACKAGE.rglob("__init__.py")}
 
 
 def test_the_api_page_is_generated_from_the_docstrings():

@@ -118,8 +118,7 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
 
 
 def value_of(config: LabConfig, key: str) -> Any:
-    section, name = key.split(".")
-    return getattr(getattr(config, section), name)
+    return config.value(key)
 
 
 def number_text(value: Any) -> str:

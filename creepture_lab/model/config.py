@@ -27,7 +27,7 @@ FEEDBACK_FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_pos
                   "contact_reset")  # feedback.py's forms
 DRIVES = ("speed", "servo")  # how Output_i drives a joint's motor (simulation.py)
 MAX_POPULATION = 10_000
-DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # descriptors.py's
+DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # see descriptors.py
 MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
 EMITTERS = ("mutation", "crossover")  # how map-elites makes a child (mapelites.py)
 # A config file's search section written before the emitter keys existed (every run
@@ -407,6 +407,13 @@ class LabConfig:
     def to_yaml(self) -> str:
         """The config as YAML, floats at full precision."""
         return dump_yaml(self.to_dict())
+
+    def value(self, key: str) -> Any:
+        """The value of one dotted key (``"cpg.tau"``); a ConfigError if there is none."""
+        section, _, name = key.partition(".")
+        if section not in _SECTIONS or name not in {f.name for f in fields(_SECTIONS[section])}:
+            raise ConfigError(f"unknown key {key}")
+        return getattr(getattr(self, section), name)
 
     def with_value(self, key: str, value: Any) -> LabConfig:
         """A copy with one dotted key (``"cpg.tau"``) set, validated like a file would be."""

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import DESCRIPTORS as CONFIG_NAMES
+from .config import DESCRIPTORS as NAMES  # the names, one tuple: the config's choices
 from .config import BodyConfig
 
 FREQUENCY_MAX = 1.0  # Hz: the top of the frequency axis (the gaits of Table 1's CPGs: 0.05-0.6)
@@ -45,15 +45,14 @@ class Descriptor:
     summary: str
 
 
-DESCRIPTORS = (
-    Descriptor("front_duty", "fraction of the time the front half's circles touch the ground"),
-    Descriptor("back_duty", "fraction of the time the back half's circles touch the ground"),
-    Descriptor("frequency", f"dominant frequency of the joint angles / {FREQUENCY_MAX:g} Hz"),
-    Descriptor("height", "mean height of the beams above the ground / circle diameter"),
-    Descriptor("swing", "mean standard deviation of the joint angles / joint limit"),
-)
-NAMES = tuple(d.name for d in DESCRIPTORS)
-assert NAMES == CONFIG_NAMES, "config.DESCRIPTORS must list descriptors.DESCRIPTORS"
+SUMMARIES = {
+    "front_duty": "fraction of the time the front half's circles touch the ground",
+    "back_duty": "fraction of the time the back half's circles touch the ground",
+    "frequency": f"dominant frequency of the joint angles / {FREQUENCY_MAX:g} Hz",
+    "height": "mean height of the beams above the ground / circle diameter",
+    "swing": "mean standard deviation of the joint angles / joint limit",
+}
+DESCRIPTORS = tuple(Descriptor(name, SUMMARIES[name]) for name in NAMES)
 
 
 # Each function takes one creature's arrays, time first, and reduces a copy laid out one

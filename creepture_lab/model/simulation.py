@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -152,6 +153,78 @@ def broken(state: np.ndarray, ground: np.ndarray | float = 0.0) -> list[str]:
     return out
 
 
+@dataclass(frozen=True)
+class _Ticks:
+    """When an evaluation stops to look: the fitness window, the requested times, the
+    window's parts, the blow-up checks."""
+
+    fit: int                      # the fitness window's last tick
+    times: dict[float, int]       # requested time (s) -> its tick
+    windows: list[int]            # the last tick of each part of the window
+    total: int                    # ticks to simulate
+    stops: set[int]               # where distance and energy are read
+    checks: set[int]              # where a blow-up is looked for (the stops included)
+
+    @classmethod
+    def of(cls, config: LabConfig, times: Sequence[float]) -> _Ticks:
+        fit, dt = config.fitness, config.world.step
+        fit_ticks = config.fitness_ticks
+        time_ticks = {t: ticks_for(t, dt) for t in times}
+        windows = [round(k * fit_ticks / fit.windows) for k in range(1, fit.windows + 1)]
+        total = max([fit_ticks, *time_ticks.values()])
+        stops = {fit_ticks, *time_ticks.values(), *windows}
+        checks = set(range(CHECK_EVERY, total + 1, CHECK_EVERY)) | stops
+        return cls(fit_ticks, time_ticks, windows, total, stops, checks)
+
+
+class Recording:
+    """Every body's pose, the CPG outputs, the feet's contacts and the joint angles of a
+    batch at every tick: what ``record`` returns and a custom measure reads."""
+
+    def __init__(self, ticks: int, n: int, bodies: int, num: int) -> None:
+        self.frames = np.empty((ticks + 1, n, bodies, 3))
+        self.outputs = np.empty((ticks, n, num))
+        self.contacts = np.empty((ticks + 1, n, num))
+        self.angles = np.empty((ticks + 1, n, num))
+
+    def at(self, tick: int, state: np.ndarray, measures: _Measures,
+           output: np.ndarray | None = None) -> None:
+        """The batch after ``tick`` (0: before the first), and the outputs that drove it."""
+        if output is not None:
+            self.outputs[tick - 1] = output
+        self.frames[tick] = state[..., :3]
+        self.contacts[tick] = measures.contacts(state)
+        self.angles[tick] = measures.joint_angles(state)
+
+    def trial(self, b: int, config: LabConfig, layout: physics.Layout, ticks: int,
+              energy: float, distance: float) -> Trial:
+        """Creature ``b``'s fitness window, for a custom measure."""
+        return Trial(config, config.world.step, self.frames[:ticks + 1, b].copy(),
+                     layout.masses, layout.beams, layout.circles, layout.head,
+                     self.contacts[:ticks + 1, b] > 0.5, self.angles[:ticks + 1, b].copy(),
+                     energy, distance)
+
+    def give(self, result: Evaluation, b: int, last: int) -> None:
+        """Creature ``b``'s record up to tick ``last`` (exclusive), into its result."""
+        result.frames = self.frames[:last, b].copy()
+        result.outputs = self.outputs[:, b].copy()
+        result.contacts = self.contacts[:last, b] > 0.5
+        result.joint_angles = self.angles[:last, b].copy()
+
+
+class _Tally:
+    """What a batch's evaluation adds up as it goes, creature by creature."""
+
+    def __init__(self, n: int, num: int, total: int) -> None:
+        self.drive_sum = np.zeros((n, num))
+        self.mech_sum = np.zeros(n)
+        self.at_tick = np.full((n, total + 1), np.nan)    # distance at stop ticks
+        self.energy_at = np.full((n, total + 1), np.nan)  # energy at stop ticks
+        self.why = [""] * n
+        self.broken_at = np.full(n, total + 1)
+        self.alive = np.ones(n, dtype=bool)
+
+
 def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float] = (),
              record: bool = False, timer: PhaseTimer | None = None) -> list[Evaluation]:
     """Evaluate ``genomes`` under ``config``: fitness over the fitness window, plus the
@@ -163,28 +236,41 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
         return []
     if timer is not None:
         timer.start()
-    lap = timer.lap if timer is not None else _no_lap
     for g in genomes:
         if g.num != config.num:
             raise GenomeError(f"genome has {g.segments} segments but the config has "
                               f"{config.body.segments}")
-    fit = config.fitness
-    dt = config.world.step
-    fit_ticks = config.fitness_ticks
-    time_ticks = {t: ticks_for(t, dt) for t in times}
-    window_ticks = [round(k * fit_ticks / fit.windows) for k in range(1, fit.windows + 1)]
-    total = max([fit_ticks, *time_ticks.values()])
-    stops = sorted({fit_ticks, *time_ticks.values(), *window_ticks})
-    stop_set = set(stops)
-    checks = set(range(CHECK_EVERY, total + 1, CHECK_EVERY)) | stop_set
-    mechanical = fit.energy == "mechanical"
+    lap = timer.lap if timer is not None else _no_lap
+    ticks = _Ticks.of(config, times)
     custom = resolve(config)   # a registered measure needs the whole trajectory
-    keep = record or custom is not None
+    world = physics.build(config, len(genomes))
+    recording = Recording(ticks.total, len(genomes), len(world.layout.bodies), config.num) \
+        if record or custom is not None else None
+    tally, recorder = _run(genomes, config, world, ticks, recording, lap)
+    described = None if recorder is None else \
+        recorder.descriptors(config.world.step, config.body,
+                             tally.broken_at > ticks.fit).tolist()
+    results = [_result(b, config, world.layout, ticks, tally, recording, custom, record)
+               for b in range(len(genomes))]
+    if described is not None:
+        for result, values in zip(results, described):
+            result.descriptors = dict(zip(DESCRIPTOR_NAMES, values))
+    lap("checks")
+    if timer is not None:  # the engine's own account of its settle passes
+        settle = float(getattr(world, "settle_seconds", 0.0))
+        timer.seconds["settle"] += settle
+        timer.seconds["physics"] -= settle
+    return results
 
-    n = len(genomes)
-    world = physics.build(config, n)
+
+def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
+         ticks: _Ticks, recording: Recording | None, lap: Callable[[str], None]
+         ) -> tuple[_Tally, Recorder | None]:
+    """The tick loop: CPGs, motors, physics; what the fitness needs read at its ticks."""
+    n, dt = len(genomes), config.world.step
+    mechanical = config.fitness.energy == "mechanical"
     measures = _Measures(world.layout, physics.Terrain.of(config.world, world.layout),
-                         fit.distance)
+                         config.fitness.distance)
     weights = np.stack([g.weights for g in genomes])
     cpg = CPGBatch(weights, np.stack([g.initial_state for g in genomes]), config.cpg, dt)
     lap("build")
@@ -192,118 +278,99 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     lap("physics")
     state = world.state()
     x0 = measures.x(state)
-    drive_sum = np.zeros((n, config.num))
-    mech_sum = np.zeros(n)
-    at_tick = np.full((n, total + 1), np.nan)     # distance at stop ticks
-    energy_at = np.full((n, total + 1), np.nan)   # energy at stop ticks
-    why = [""] * n
-    broken_at = np.full(n, total + 1)
-    alive = np.ones(n, dtype=bool)
-    frames = np.empty((total + 1, n, len(world.layout.bodies), 3)) if keep else None
-    outputs = np.empty((total, n, config.num)) if keep else None
-    contacts = np.empty((total + 1, n, config.num)) if keep else None
-    angles = np.empty((total + 1, n, config.num)) if keep else None
-    if keep:
-        assert frames is not None and contacts is not None and angles is not None
-        frames[0] = state[..., :3]
-        contacts[0] = measures.contacts(state)
-        angles[0] = measures.joint_angles(state)
+    tally = _Tally(n, config.num, ticks.total)
+    if recording is not None:
+        recording.at(0, state, measures)
     feedback = (Feedback(config.cpg, dt, weights, cpg.state) if config.cpg.feedback != "none"
                 else None)
     servo = config.body.drive == "servo"
     recorder = None
     if config.search.algorithm == "map-elites":
-        recorder = Recorder(fit_ticks, n, config.num, len(world.layout.beams))
+        recorder = Recorder(ticks.fit, n, config.num, len(world.layout.beams))
         recorder.record(0, measures.contacts(state), measures.joint_angles(state),
                         measures.beam_heights(state))
-    every_tick = keep or feedback is not None or mechanical or servo or recorder is not None
+    every_tick = recording is not None or feedback is not None or mechanical or servo or \
+        recorder is not None
 
-    for tick in range(1, total + 1):
+    for tick in range(1, ticks.total + 1):
         signal = None
         if feedback is not None:  # sensed after the last step, fed into this tick
             signal = feedback(measures.contacts(state) if feedback.needs_contacts else None,
                               measures.joint_angles(state) if feedback.needs_angles else None)
         output, drive = cpg.step(signal)
-        if tick <= fit_ticks:
-            drive_sum += drive
+        if tick <= ticks.fit:
+            tally.drive_sum += drive
         rates = servo_rates(output, measures.joint_angles(state), config.body) if servo else output
         lap("cpg")
         world.set_rates(rates)
         lap("motors")
         world.step()
         lap("physics")
-        if not (every_tick or tick in checks):
+        if not (every_tick or tick in ticks.checks):
             continue
         state = world.state()
-        if mechanical and tick <= fit_ticks:
-            mech_sum += np.abs(world.motor_impulses() * measures.spins(state)).sum(axis=1)
-        if keep:
-            assert outputs is not None and frames is not None
-            assert contacts is not None and angles is not None
-            outputs[tick - 1] = output
-            frames[tick] = state[..., :3]
-            contacts[tick] = measures.contacts(state)
-            angles[tick] = measures.joint_angles(state)
-        if recorder is not None and tick <= fit_ticks:
-            if keep:  # read once: the recording has them already
-                assert contacts is not None and angles is not None
-                recorder.record(tick, contacts[tick], angles[tick], measures.beam_heights(state))
-            else:
-                recorder.record(tick, measures.contacts(state), measures.joint_angles(state),
-                                measures.beam_heights(state))
+        if mechanical and tick <= ticks.fit:
+            tally.mech_sum += np.abs(world.motor_impulses() * measures.spins(state)).sum(axis=1)
+        if recording is not None:
+            recording.at(tick, state, measures, output)
+        if recorder is not None and tick <= ticks.fit:
+            _describe(recorder, tick, state, measures, recording)
         lap("reads")
-        if tick in checks:
-            reasons = measures.broken(state)
-            for b in np.flatnonzero(alive).tolist():
-                if reasons[b]:
-                    why[b], broken_at[b], alive[b] = reasons[b], tick, False
-                    world.retire(b)
-            if tick in stop_set:
-                at_tick[:, tick] = np.where(alive, measures.x(state) - x0, np.nan)
-                energy_at[:, tick] = mech_sum if mechanical else drive_sum.sum(axis=1)
+        if tick in ticks.checks:
+            _check(tick, state, measures, world, ticks, tally, x0, mechanical)
             lap("checks")
+    return tally, recorder
 
-    described = None if recorder is None else \
-        recorder.descriptors(dt, config.body, broken_at > fit_ticks).tolist()
-    results = []
-    for b in range(n):
-        energy = float(mech_sum[b]) if mechanical else sum(drive_sum[b].tolist())
-        valid = bool(broken_at[b] > fit_ticks)
-        distance = float(at_tick[b, fit_ticks])
-        if not valid:
-            fitness = INVALID_FITNESS
-        elif fit.windows == 1:
-            fitness = fitness_value(distance, energy, fit.gamma, config.num)
-        else:
-            fitness = worst_window_fitness([float(at_tick[b, k]) for k in window_ticks],
-                                           [float(energy_at[b, k]) for k in window_ticks],
-                                           fit.gamma, config.num)
-        if custom is not None and valid:
-            assert frames is not None and contacts is not None and angles is not None
-            lay = world.layout
-            fitness = float(custom(Trial(
-                config, dt, frames[:fit_ticks + 1, b].copy(), lay.masses, lay.beams,
-                lay.circles, lay.head, contacts[:fit_ticks + 1, b] > 0.5,
-                angles[:fit_ticks + 1, b].copy(), sum(drive_sum[b].tolist()), distance)))
-        if fit.scale != 1.0 and valid:
-            fitness *= fit.scale
-        res = Evaluation(fitness=fitness, distance=distance, energy=energy, valid=valid,
-                         reason=why[b],
-                         distances={t: float(at_tick[b, k]) for t, k in time_ticks.items()})
-        if described is not None:
-            res.descriptors = dict(zip(DESCRIPTOR_NAMES, described[b]))
-        if record:
-            assert frames is not None and outputs is not None
-            assert contacts is not None and angles is not None
-            last = int(min(broken_at[b], total + 1))
-            res.frames = frames[:last, b].copy()
-            res.outputs = outputs[:, b].copy()
-            res.contacts = contacts[:last, b] > 0.5
-            res.joint_angles = angles[:last, b].copy()
-        results.append(res)
-    lap("checks")
-    if timer is not None:  # the engine's own account of its settle passes
-        settle = float(getattr(world, "settle_seconds", 0.0))
-        timer.seconds["settle"] += settle
-        timer.seconds["physics"] -= settle
-    return results
+
+def _describe(recorder: Recorder, tick: int, state: np.ndarray, measures: _Measures,
+              recording: Recording | None) -> None:
+    """What the behaviour descriptors need of this tick."""
+    if recording is not None:  # read once: the recording has them already
+        recorder.record(tick, recording.contacts[tick], recording.angles[tick],
+                        measures.beam_heights(state))
+    else:
+        recorder.record(tick, measures.contacts(state), measures.joint_angles(state),
+                        measures.beam_heights(state))
+
+
+def _check(tick: int, state: np.ndarray, measures: _Measures, world: physics.Creatures,
+           ticks: _Ticks, tally: _Tally, x0: np.ndarray, mechanical: bool) -> None:
+    """Retire the creatures whose physics blew up; at a stop, read distance and energy."""
+    reasons = measures.broken(state)
+    for b in np.flatnonzero(tally.alive).tolist():
+        if reasons[b]:
+            tally.why[b], tally.broken_at[b], tally.alive[b] = reasons[b], tick, False
+            world.retire(b)
+    if tick in ticks.stops:
+        tally.at_tick[:, tick] = np.where(tally.alive, measures.x(state) - x0, np.nan)
+        tally.energy_at[:, tick] = tally.mech_sum if mechanical else \
+            tally.drive_sum.sum(axis=1)
+
+
+def _result(b: int, config: LabConfig, layout: physics.Layout, ticks: _Ticks, tally: _Tally,
+            recording: Recording | None, custom: Any, record: bool) -> Evaluation:
+    """Creature ``b``'s evaluation: eq. 6 (or its windowed form, or a custom measure)."""
+    fit = config.fitness
+    mechanical = fit.energy == "mechanical"
+    energy = float(tally.mech_sum[b]) if mechanical else sum(tally.drive_sum[b].tolist())
+    valid = bool(tally.broken_at[b] > ticks.fit)
+    distance = float(tally.at_tick[b, ticks.fit])
+    if not valid:
+        fitness = INVALID_FITNESS
+    elif fit.windows == 1:
+        fitness = fitness_value(distance, energy, fit.gamma, config.num)
+    else:
+        fitness = worst_window_fitness([float(tally.at_tick[b, k]) for k in ticks.windows],
+                                       [float(tally.energy_at[b, k]) for k in ticks.windows],
+                                       fit.gamma, config.num)
+    if custom is not None and valid and recording is not None:
+        fitness = float(custom(recording.trial(b, config, layout, ticks.fit,
+                                               sum(tally.drive_sum[b].tolist()), distance)))
+    if fit.scale != 1.0 and valid:
+        fitness *= fit.scale
+    result = Evaluation(fitness=fitness, distance=distance, energy=energy, valid=valid,
+                        reason=tally.why[b], distances={
+                            t: float(tally.at_tick[b, k]) for t, k in ticks.times.items()})
+    if record and recording is not None:
+        recording.give(result, b, int(min(tally.broken_at[b], ticks.total + 1)))
+    return result

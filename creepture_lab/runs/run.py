@@ -30,7 +30,7 @@ from ..model.config import LabConfig
 from ..model.genome import Genome, SavedGenome
 from ..model.simulation import Evaluation
 from ..model.yamlio import read_text, write_atomic
-from ..search.ga import Best, Lineage, diversity
+from ..search.ga import Best, Lineage, check_favourites, diversity
 from ..search.interface import Search, make_search
 from ..search.repertoire import ARCHIVE_FILE
 from .changes import (
@@ -314,10 +314,7 @@ class Evolution:
         """Refuse favourites the next generation cannot carry (a one-line ConfigError)."""
         if chosen and self.config.search.algorithm != "ga":
             self.search.favour(chosen)  # a search without favourites says so
-        if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.search.fitness)):
-            raise ConfigError(f"favourites must be ranks in [0, {len(self.search.fitness) - 1}]")
-        if len(chosen) > self.config.ga.elites:
-            raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
+        check_favourites(chosen, len(self.search.fitness), self.config.ga.elites)
 
     # --- the loop -----------------------------------------------------------------------
     def step(self, progress: Progress | None = None) -> GenerationStats:

@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import RunError
+from ..errors import RunError, RunLockedError
 
 RECORD_MAGIC = b"CLGR"
 _HEADER = struct.Struct("<4sQ")  # magic, length of the npz that follows
@@ -67,8 +67,8 @@ class RunLock:
         except BlockingIOError:
             holder = os.read(fd, 4096).decode("utf-8", "replace").strip() or "another process"
             os.close(fd)
-            raise RunError(f"{self.path.parent} is being written by {holder}: wait for it to "
-                           "stop, or use another directory") from None
+            raise RunLockedError(f"{self.path.parent} is being written by {holder}: wait for "
+                                 "it to stop, or use another directory") from None
         os.ftruncate(fd, 0)
         command = " ".join(Path(a).name if i == 0 else a for i, a in enumerate(sys.argv))
         os.write(fd, f"process {os.getpid()} ({command})\n".encode())

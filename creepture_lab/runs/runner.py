@@ -15,6 +15,7 @@ arrays while the engine thread changes them.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import queue
 import re
@@ -26,7 +27,7 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from ..errors import ConfigError, CreeptureError, RunError
+from ..errors import ConfigError, CreeptureError, RunLockedError
 from ..model.config import LabConfig, field_info
 from ..model.genome import Genome
 from .changes import Change
@@ -183,8 +184,7 @@ class LabRunner:
         with self._lock:
             candidate = self._config.with_value(key, value)
             if field_info(key)["reset"]:
-                section, name = key.split(".")
-                self._reset_pending[key] = getattr(getattr(candidate, section), name)
+                self._reset_pending[key] = candidate.value(key)
                 self._publish_status()  # show "pending until Reset" at once
             else:
                 self._config = candidate
@@ -200,8 +200,7 @@ class LabRunner:
             current = self.evolution.config
             keep = {}
             for key in reset_keys():
-                section, name = key.split(".")
-                new, old = (getattr(getattr(c, section), name) for c in (config, current))
+                new, old = config.value(key), current.value(key)
                 self._reset_pending.pop(key, None)
                 if new != old:
                     self._reset_pending[key] = new
@@ -396,11 +395,8 @@ class LabRunner:
         while True:  # the next number no other process has taken
             path = self.root / f"run-{number:03d}"
             if not RunLock.held_by_other(path):
-                try:
+                with contextlib.suppress(RunLockedError):  # taken meanwhile: the next
                     return Evolution(config, self.evaluator, path)
-                except RunError as exc:
-                    if "is being written by" not in str(exc):
-                        raise
             number += 1
 
     def _publish_status(self, rate: float | None = None, seconds: float | None = None) -> None:

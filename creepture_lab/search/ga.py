@@ -92,6 +92,18 @@ class Best:
     generation: int
 
 
+def check_favourites(ranks: list[int], size: int, elites: int) -> None:
+    """The one rule for favourites (sorted ranks, 0 = the best): members of the current
+    population, at most ``elites`` of them. The message numbers members as the lab shows
+    them, #1 (the best) to #size."""
+    outside = [r for r in ranks if not 0 <= r < size]
+    if outside:
+        raise ConfigError(f"favourites must be members #1 to #{size} (ranks 0 to {size - 1}); "
+                          f"got #{outside[0] + 1} (rank {outside[0]})")
+    if len(ranks) > elites:
+        raise ConfigError(f"at most ga.elites = {elites} favourites; got {len(ranks)}")
+
+
 def original_copy_probability(rate: float) -> float:
     """The original's per-gene coin: ``rand() % int(1 / (1 - rate)) != 0``."""
     if rate >= 1.0:
@@ -206,10 +218,7 @@ class GeneticAlgorithm:
         chosen = sorted({int(r) for r in ranks})
         if self._asked is not None:
             raise RuntimeError("favour() between ask() and tell()")
-        if chosen and not (chosen[0] >= 0 and chosen[-1] < len(self.fitness)):
-            raise ConfigError(f"favourites must be ranks in [0, {len(self.fitness) - 1}]")
-        if len(chosen) > self.config.ga.elites:
-            raise ConfigError(f"at most ga.elites = {self.config.ga.elites} favourites")
+        check_favourites(chosen, len(self.fitness), self.config.ga.elites)
         self.favourites = chosen
 
     # --- what a run records ------------------------------------------------------------

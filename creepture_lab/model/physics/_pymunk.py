@@ -67,6 +67,20 @@ class _Plan:
                    inertia.tolist(), list(layout.box2d_solve_order()))
 
 
+def _ground(static: object, points: list[tuple[float, float]], world: WorldConfig
+            ) -> list[object]:
+    """The ground's edges on the static body."""
+    shapes: list[object] = []
+    for k, (start, end) in enumerate(itertools.pairwise(points)):
+        edge = lib.cpSegmentShapeNew(static, start, end, SKIN)
+        lib.cpShapeSetFriction(edge, math.sqrt(world.ground_friction))
+        if len(points) > 2:  # no bumps where two edges meet
+            lib.cpSegmentShapeSetNeighbors(edge, points[max(k - 1, 0)],
+                                           points[min(k + 2, len(points) - 1)])
+        shapes.append(edge)
+    return shapes
+
+
 class _Creature:
     """One creature's space, bodies (layout order), motors (joint order), settle joints.
 
@@ -76,22 +90,31 @@ class _Creature:
     pointers are freed together, space first (see ``_free``)."""
 
     def __init__(self, layout: Layout, world: WorldConfig, plan: _Plan) -> None:
-        body = layout.body
         space = lib.cpSpaceNew()
         lib.cpSpaceSetGravity(space, (0.0, world.gravity))
         lib.cpSpaceSetIterations(space, world.iterations)
         lib.cpSpaceSetCollisionSlop(space, SLOP)
         static = lib.cpBodyNewStatic()  # pymunk's space.static_body
         lib.cpSpaceAddBody(space, static)
+        # made in the order pymunk's classes make them: the ground, the bodies, the joints
+        shapes = [*_ground(static, plan.ground, world), *self._bodies(layout, plan)]
+        constraints = self._joints(layout, plan)
+        for index, s in enumerate(shapes):
+            lib.cpShapeSetHashID(s, index)
+        # pymunk's space.add: the bodies, then the shapes and constraints in turn
+        for b in self.bodies:
+            lib.cpSpaceAddBody(space, b)
+        for s in shapes:
+            lib.cpSpaceAddShape(space, s)
+        for c in constraints:
+            lib.cpSpaceAddConstraint(space, c)
+        self.pointer = ffi.gc(space, functools.partial(
+            _free, shapes=shapes, constraints=constraints, bodies=[static, *self.bodies]))
+
+    def _bodies(self, layout: Layout, plan: _Plan) -> list[object]:
+        """The beams and circles (``self.bodies``); returns their shapes."""
+        body = layout.body
         shapes: list[object] = []
-        points = plan.ground
-        for k, (start, end) in enumerate(itertools.pairwise(points)):
-            edge = lib.cpSegmentShapeNew(static, start, end, SKIN)
-            lib.cpShapeSetFriction(edge, math.sqrt(world.ground_friction))
-            if len(points) > 2:  # no bumps where two edges meet
-                lib.cpSegmentShapeSetNeighbors(edge, points[max(k - 1, 0)],
-                                               points[min(k + 2, len(points) - 1)])
-            shapes.append(edge)
         self.bodies: list[object] = []
         for part, m, i in zip(layout.bodies, plan.mass, plan.inertia):
             b = lib.cpBodyNew(m, i)
@@ -104,10 +127,15 @@ class _Creature:
             lib.cpShapeSetElasticity(shape, 0.0)
             shapes.append(shape)
             self.bodies.append(b)
+        return shapes
 
+    def _joints(self, layout: Layout, plan: _Plan) -> list[object]:
+        """Each hinge's motor, limit and pivot, and each weld's pivot and gear, in the
+        layout's order (``self.motors``, and ``self.settled``: the corrections that are off
+        while settling); returns the constraints."""
         joints = layout.joint_settings
         self.motors: list[object | None] = [None] * len(layout.hinges)
-        self.settled: list[object] = []  # joint corrections off while settling
+        self.settled: list[object] = []
         constraints: list[object] = []
         for kind, i in plan.order:
             if kind == "hinge":
@@ -136,17 +164,7 @@ class _Creature:
                 constraints.append(c)
         for c in self.settled:
             lib.cpConstraintSetMaxBias(c, 0.0)
-        for index, s in enumerate(shapes):
-            lib.cpShapeSetHashID(s, index)
-        # pymunk's space.add: the bodies, then the shapes and constraints in turn
-        for b in self.bodies:
-            lib.cpSpaceAddBody(space, b)
-        for s in shapes:
-            lib.cpSpaceAddShape(space, s)
-        for c in constraints:
-            lib.cpSpaceAddConstraint(space, c)
-        self.pointer = ffi.gc(space, functools.partial(
-            _free, shapes=shapes, constraints=constraints, bodies=[static, *self.bodies]))
+        return constraints
 
     def end_settling(self) -> None:
         for c in self.settled:

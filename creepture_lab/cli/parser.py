@@ -1,0 +1,264 @@
+"""The ``creepture-lab`` command line's arguments: one function a subcommand, and the
+argument types that check a value at parse time (a one-line error, exit 2)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from collections.abc import Callable
+from typing import Any, NoReturn
+
+from .. import (
+    ADAPT_DEFAULTS,
+    DESCRIPTORS,
+    ENGINES,
+    MAX_POPULATION,
+    MAX_SEGMENTS,
+    PRESETS,
+    TERRAINS,
+    __version__,
+)
+from . import commands
+
+CONFIG_HELP = f"a preset ({', '.join(PRESETS)}; default paper) or a config YAML file"
+
+MAX_WORKERS = 512
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        sys.stderr.write(f"error: {message} (see {self.prog} --help)\n")
+        raise SystemExit(2)
+
+
+def _bounded(name: str, lo: int, hi: int) -> Callable[[str], int]:
+    """An argparse type: an integer in [lo, hi], refused before anything is allocated."""
+    def parse(text: str) -> int:
+        try:
+            n = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer; got {text!r}") \
+                from None
+        if not lo <= n <= hi:
+            raise argparse.ArgumentTypeError(f"{name} must be in [{lo}, {hi}]; got {n}")
+        return n
+    return parse
+
+
+_workers = _bounded("--workers", 1, MAX_WORKERS)
+
+
+def _fraction(name: str) -> Callable[[str], float]:
+    """An argparse type: a number in (0, 1]."""
+    def parse(text: str) -> float:
+        try:
+            x = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number; got {text!r}") \
+                from None
+        if not (math.isfinite(x) and 0 < x <= 1):
+            raise argparse.ArgumentTypeError(f"{name} must be in (0, 1]; got {text!r}")
+        return x
+    return parse
+
+
+def _seconds(text: str) -> float:
+    try:
+        t = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a time must be a number of seconds; got {text!r}") \
+            from None
+    if not (math.isfinite(t) and 0 < t <= 3600):
+        raise argparse.ArgumentTypeError(f"a time must be in (0, 3600] s; got {text!r}")
+    return t
+
+
+def _cell(text: str) -> tuple[int, int]:
+    """An argparse type: a map-elites cell I,J."""
+    try:
+        i, j = (int(x) for x in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--cell must be I,J (two integers); got {text!r}") \
+            from None
+    return i, j
+
+
+
+def _add_evolve(sub: Any) -> None:
+    """`evolve`'s arguments."""
+    e = sub.add_parser("evolve", help="run the GA (or MAP-Elites) headless into a run "
+                       "directory")
+    e.add_argument("--config", help=CONFIG_HELP)
+    e.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
+    e.add_argument("--segments", type=int)
+    e.add_argument("--population", type=int)
+    e.add_argument("--elites", type=int)
+    e.add_argument("--generations", type=int)
+    e.add_argument("--seed", type=int)
+    e.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
+    e.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster: "
+                   "tcp://HOST:PORT, or 'local' for a LocalCluster (needs the [cluster] extra)")
+    e.add_argument("--algorithm", choices=("ga", "map-elites"), help="the search (default: "
+                   "the config's): ga, or map-elites, a map of gaits (needs the [qd] extra)")
+    e.add_argument("--descriptors", metavar="X,Y", help="map-elites: the grid's two behaviour "
+                   f"descriptors, of {', '.join(d.name for d in DESCRIPTORS)}")
+    e.add_argument("--cells", metavar="N|NX,NY", help="map-elites: cells per axis")
+    e.add_argument("--batch", type=int, help="map-elites: genomes a generation after the first")
+    e.add_argument("--initial", type=int, help="map-elites: random genomes in the first "
+                   "generation")
+    e.add_argument("--emitter", metavar="KIND", help="map-elites: how a child is made, "
+                   "mutation (a mutant of one elite) or crossover (two elites crossed, then "
+                   "mutated)")
+    e.add_argument("--tournament", type=int, metavar="K", help="map-elites: each parent is "
+                   "the fittest of K elites drawn uniformly (1: uniform choice)")
+    e.add_argument("--out", help="run directory to write")
+    e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
+    e.set_defaults(func=commands.evolve)
+
+
+def _add_experiment(sub: Any) -> None:
+    """`experiment`'s arguments."""
+    x = sub.add_parser("experiment", help="the paper's Table 3: several runs per segment count")
+    x.add_argument("--config", help=CONFIG_HELP)
+    x.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
+    x.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), nargs="+",
+                   default=[2, 3, 4, 5])
+    x.add_argument("--runs", type=_bounded("--runs", 1, 1000), default=3)
+    x.add_argument("--generations", type=int, default=150)
+    x.add_argument("--population", type=int, default=100)
+    x.add_argument("--elites", type=int)
+    x.add_argument("--seed", type=_bounded("--seed", 0, 2**63 - 1), default=0)
+    x.add_argument("--workers", type=_workers)
+    x.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    x.add_argument("--seconds", type=_seconds, nargs="+", metavar="T",
+                   help="also replay each best to these times (beside 20, 40, 60 s)")
+    x.add_argument("--out", required=True, help="experiment directory (resumable)")
+    x.set_defaults(func=commands.experiment)
+
+
+def _add_replay(sub: Any) -> None:
+    """`replay`'s arguments."""
+    r = sub.add_parser("replay", help="re-simulate a saved genome (under its own config, or "
+                       "another)")
+    r.add_argument("genome", help="genome YAML (e.g. a run's best.yaml), or a run directory "
+                   "(its best.yaml, or with --cell a cell of its archive)")
+    r.add_argument("--cell", type=_cell, metavar="I,J", help="replay the elite of this cell "
+                   "of a map-elites run's archive")
+    r.add_argument("--stretch", type=_bounded("--stretch", 1, 1_000_000), metavar="N",
+                   help="replay the best of stretch N of a run's settings (each change of "
+                   "settings starts the next; a run directory's changes are listed after "
+                   "the replay)")
+    r.add_argument("--config", help=f"evaluate under this instead: {CONFIG_HELP}")
+    r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
+    r.add_argument("--terrain", choices=TERRAINS, help="evaluate on this terrain (its other "
+                   "parameters from the config)")
+    r.add_argument("--damage", metavar="SPEC", help="evaluate on a damaged body: dead:J, "
+                   "stuck:J[@DEG], lost:S, comma-separated, from 1 ('' for none)")
+    r.add_argument("--seconds", type=_seconds, nargs="+", default=[20.0, 40.0, 60.0])
+    r.add_argument("--json", action="store_true", help="print one JSON object")
+    r.set_defaults(func=commands.replay)
+
+
+def _add_adapt(sub: Any) -> None:
+    """`adapt`'s arguments."""
+    a = sub.add_parser("adapt", help="find a gait for a damaged body in a map-elites run's "
+                       "repertoire (map-guided trial and error)")
+    a.add_argument("run", help="a map-elites run directory (its archive.npz)")
+    a.add_argument("--damage", required=True, metavar="SPEC",
+                   help="the damage: dead:J, stuck:J[@DEG], lost:S, comma-separated, from 1")
+    a.add_argument("--max-trials", type=_bounded("--max-trials", 1, 10_000), default=20)
+    a.add_argument("--alpha", type=_fraction("--alpha"), default=ADAPT_DEFAULTS.alpha,
+                   help="stop once a trial reaches this fraction of the best prediction "
+                   f"(default {ADAPT_DEFAULTS.alpha:g}, piloted; the paper's "
+                   f"{ADAPT_DEFAULTS.paper_alpha:g})")
+    a.add_argument("--length-scale", type=_fraction("--length-scale"),
+                   help="the GP kernel's length scale, on descriptors in [0, 1] (default: "
+                   f"{ADAPT_DEFAULTS.cells_per_length:g} cells of the grid, piloted; the paper's "
+                   "0.4 on its "
+                   f"grid of 5 is {ADAPT_DEFAULTS.paper_cells_per_length:g} cells)")
+    a.add_argument("--every-elite", action="store_true",
+                   help="the baseline instead: try every elite")
+    a.add_argument("--save", metavar="FILE", help="write the gait found as a genome file")
+    a.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
+    a.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    a.add_argument("--json", action="store_true", help="print one JSON object")
+    a.set_defaults(func=commands.adapt)
+
+
+def _add_bench(sub: Any) -> None:
+    """`bench`'s arguments."""
+    b = sub.add_parser("bench", help="evaluations per second against the physics floor")
+    b.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), default=4)
+    b.add_argument("--population", type=_bounded("--population", 2, MAX_POPULATION),
+                   default=100)
+    b.add_argument("--workers", type=_workers)
+    b.add_argument("--repeats", type=_bounded("--repeats", 1, 100), default=5,
+                   help="timed samples (medians reported)")
+    b.add_argument("--seconds", type=_seconds, default=20.0, help="simulated seconds per eval")
+    b.add_argument("--scheduler", metavar="ADDRESS",
+                   help="also time a Dask cluster ('local': a LocalCluster) in the same run")
+    b.add_argument("--engine", choices=ENGINES, default="pymunk")
+    b.add_argument("--json", action="store_true")
+    b.set_defaults(func=commands.bench)
+
+
+def _add_render(sub: Any) -> None:
+    """`render`'s arguments."""
+    g = sub.add_parser("render", help="an animation of a saved genome's gait (GIF, or video "
+                       "with the [video] extra)")
+    g.add_argument("genome", help="genome YAML (e.g. a run's best.yaml), or a run directory")
+    g.add_argument("--out", required=True, help="file to write; its suffix picks the format: "
+                   ".gif, or .mp4/.webm (needs the [video] extra)")
+    g.add_argument("--engine", choices=ENGINES, help="physics engine (default: the genome's "
+                   "config's)")
+    g.add_argument("--seconds", type=float, default=6.0, help="simulated seconds (default 6)")
+    g.add_argument("--fps", type=float, default=15.0, help="frames a second (default 15)")
+    g.add_argument("--speed", type=float, default=1.0,
+                   help="playback speed, 2 = twice real time (default 1)")
+    g.add_argument("--width", type=int, default=480, help="pixels (default 480)")
+    g.add_argument("--height", type=int, default=200, help="pixels (default 200)")
+    g.set_defaults(func=commands.render)
+
+
+def _add_serve(sub: Any) -> None:
+    """`serve`'s arguments."""
+    s = sub.add_parser("serve", help="start the browser lab")
+    s.add_argument("--host", default="127.0.0.1", help="address to listen on (default "
+                   "127.0.0.1; any other requires a token, see --token)")
+    s.add_argument("--token", help="require this token of every visitor; the address "
+                   "printed at start carries it (?token=...). At least 16 letters, digits or "
+                   "- . _ ~. Default: $CREEPTURE_LAB_TOKEN if set, else a new one on any "
+                   "host but loopback (which stays open)")
+    s.add_argument("--port", type=_bounded("--port", 0, 65535), default=8080)
+    s.add_argument("--config", help=CONFIG_HELP)
+    s.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
+    s.add_argument("--out", default="runs/lab", help="where the lab's runs go (default: "
+                   "runs/lab); its newest run is continued if it was made under the config "
+                   "asked for (any, if no --config or --engine is given)")
+    s.add_argument("--resume", metavar="RUN", help="continue this run directory (what serve "
+                   "prints when stopped) under its own settings; with --config, that "
+                   "config's settings apply from its next generation, on its record")
+    s.add_argument("--workers", type=_workers)
+    s.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    s.add_argument("--start", action="store_true", help="start evolving at once")
+    s.add_argument("--fps", type=_bounded("--fps", 5, 60), default=30,
+                   help="playback frame-rate cap (default 30; also on the Playback tab): "
+                   "every frame is rendered by every open page")
+    s.set_defaults(func=commands.serve)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The command line, one subcommand at a time."""
+    p = _Parser(prog="creepture-lab", description="Evolve CPG-driven Creeptures (2014 paper) "
+                "headless, or in the browser lab.")
+    p.add_argument("--version", action="version", version=f"creepture-lab {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _add_evolve(sub)
+    _add_experiment(sub)
+    _add_replay(sub)
+    _add_adapt(sub)
+    _add_bench(sub)
+    _add_render(sub)
+    _add_serve(sub)
+    return p

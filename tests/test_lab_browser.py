@@ -7,6 +7,7 @@ to tests/artifacts/.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 import os
@@ -100,6 +101,27 @@ def page(lab, browser):
     dismiss_webgl_notice(page)
     playing(lab, False)
     return page
+
+
+@contextlib.contextmanager
+def lab_page(lab, profile, generations: int):
+    """A page of ``lab`` in a Chromium of its own, loaded (the status says generation 0 of
+    ``generations``), the WebGL notice closed and the playback paused."""
+    ARTIFACTS.mkdir(exist_ok=True)
+    with playwright_api.sync_playwright() as p:
+        ctx = p.chromium.launch_persistent_context(
+            str(profile), executable_path=CHROMIUM, headless=True, args=ARGS,
+            viewport=VIEWPORT, accept_downloads=True)
+        try:
+            page = ctx.new_page()
+            page.goto(lab.url)
+            page.get_by_text(re.compile(rf"generation\s+0\s*/\s*{generations}")).wait_for(
+                timeout=60_000)
+            dismiss_webgl_notice(page)
+            playing(lab, False)  # each test that needs it moving turns it on
+            yield page
+        finally:
+            ctx.close()
 
 
 def playing(lab, on: bool) -> None:

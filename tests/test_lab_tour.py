@@ -12,18 +12,16 @@ import numpy as np
 import pytest
 from conftest import free_port, main_cli, run_cli, wait_until
 from test_lab_browser import (
-    ARGS,
     ARTIFACTS,
-    CHROMIUM,
     TEST_FPS,
     VIEWPORT,
     beam_pixels,
     canvas_png,
     chart_png,
     colour_pixels,
-    dismiss_webgl_notice,
     in_view,
     input_for,
+    lab_page,
     playing,
     tab,
 )
@@ -62,20 +60,10 @@ def lab(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def page(lab, tmp_path_factory):
-    ARTIFACTS.mkdir(exist_ok=True)
-    with playwright_api.sync_playwright() as p:
-        ctx = p.chromium.launch_persistent_context(
-            str(tmp_path_factory.mktemp("profile")), executable_path=CHROMIUM, headless=True,
-            args=ARGS, viewport=VIEWPORT)
-        page = ctx.new_page()
-        page.goto(lab.url)
-        page.get_by_text(re.compile(r"generation\s+0\s*/\s*2000")).wait_for(timeout=60_000)
-        dismiss_webgl_notice(page)
-        playing(lab, False)  # each test that needs it moving turns it on
+    with lab_page(lab, tmp_path_factory.mktemp("profile"), CONFIG.ga.generations) as page:
         page.get_by_role("button", name="Start", exact=True).click()
         wait_until(lambda: lab.engine.status.generation >= 8, 240, what="8 generations")
         yield page
-        ctx.close()
 
 
 def run_dir(lab):

@@ -12,14 +12,11 @@ from pathlib import Path
 import pytest
 from conftest import free_port, wait_until
 from test_lab_browser import (
-    ARGS,
     ARTIFACTS,
-    CHROMIUM,
     TEST_FPS,
     VIEWPORT,
-    dismiss_webgl_notice,
+    lab_page,
     number_box,
-    playing,
     tab,
 )
 
@@ -47,18 +44,8 @@ def lab(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def page(lab, tmp_path_factory):
-    ARTIFACTS.mkdir(exist_ok=True)
-    with playwright_api.sync_playwright() as p:
-        ctx = p.chromium.launch_persistent_context(
-            str(tmp_path_factory.mktemp("profile")), executable_path=CHROMIUM, headless=True,
-            args=ARGS, viewport=VIEWPORT, accept_downloads=True)
-        page = ctx.new_page()
-        page.goto(lab.url)
-        page.get_by_text(re.compile(r"generation\s+0\s*/\s*2000")).wait_for(timeout=60_000)
-        dismiss_webgl_notice(page)
-        playing(lab, False)
+    with lab_page(lab, tmp_path_factory.mktemp("profile"), CONFIG.ga.generations) as page:
         yield page
-        ctx.close()
 
 
 def run_dir(lab) -> Path:

@@ -133,14 +133,7 @@ def libm_outputs(x: np.ndarray) -> dict[str, np.ndarray]:
     at2 = m.atan2
     at2.restype, at2.argtypes = d, [d, d]
     out["libm atan2"] = np.array([at2(v, 1.3 - 0.2 * v) for v in x.tolist()])
-    sc = m.sincos
-    sc.restype, sc.argtypes = None, [d, ctypes.POINTER(d), ctypes.POINTER(d)]
-    s_, c_ = d(), d()
-    pairs = []
-    for v in x.tolist():
-        sc(v, ctypes.byref(s_), ctypes.byref(c_))
-        pairs.append((s_.value, c_.value))
-    out["libm sincos"] = np.array(pairs)
+    out["libm sincos"] = np.array(_sincos(m.sincos, d, x.tolist()))
     x32 = x.astype(np.float32)
     for name in ("sinf", "cosf", "sqrtf"):
         fn = getattr(m, name)
@@ -151,15 +144,19 @@ def libm_outputs(x: np.ndarray) -> dict[str, np.ndarray]:
     at2f.restype, at2f.argtypes = f, [f, f]
     out["libm atan2f"] = np.array([at2f(v, 1.3 - 0.2 * v) for v in x32.tolist()],
                                   dtype=np.float32)
-    scf = m.sincosf
-    scf.restype, scf.argtypes = None, [f, ctypes.POINTER(f), ctypes.POINTER(f)]
-    sf, cf = f(), f()
-    pairs = []
-    for v in x32.tolist():
-        scf(v, ctypes.byref(sf), ctypes.byref(cf))
-        pairs.append((sf.value, cf.value))
-    out["libm sincosf"] = np.array(pairs, dtype=np.float32)
+    out["libm sincosf"] = np.array(_sincos(m.sincosf, f, x32.tolist()), dtype=np.float32)
     return out
+
+
+def _sincos(fn, kind, values):  # type: ignore[no-untyped-def]
+    """libm's sincos (or sincosf) of each value, as (sin, cos) pairs."""
+    fn.restype, fn.argtypes = None, [kind, ctypes.POINTER(kind), ctypes.POINTER(kind)]
+    s, c = kind(), kind()
+    pairs = []
+    for v in values:
+        fn(v, ctypes.byref(s), ctypes.byref(c))
+        pairs.append((s.value, c.value))
+    return pairs
 
 
 def primitives(per_set: int) -> dict[str, np.ndarray]:

@@ -15,6 +15,7 @@ from test_lab_browser import (
     ARTIFACTS,
     TEST_FPS,
     VIEWPORT,
+    input_for,
     lab_page,
     number_box,
     tab,
@@ -110,6 +111,24 @@ def test_a_value_that_is_not_a_number_is_refused_with_the_old_value_shown(page, 
                                 )).first.wait_for(timeout=20_000)
     wait_until(lambda: box.input_value() == "6", 20, what="elites back to 6")
     assert lab.engine.config.ga.elites == 6 == config_yaml(lab).ga.elites
+
+
+def test_a_dragged_slider_is_applied_once_when_released(page, lab):
+    tab(page, "Settings")
+    def sent():
+        return [v for _, k, v in lab.engine.received if k == "ga.mutation_range"]
+
+    slider = input_for(page, "mutation range")
+    track, thumb = slider.bounding_box(), slider.locator("[role=slider]").first.bounding_box()
+    x, y = thumb["x"] + thumb["width"] / 2, thumb["y"] + thumb["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for k in range(1, 7):  # a drag through several values, each sent to the server
+        page.mouse.move(x + k * track["width"] * 0.05, y, steps=3)
+    page.mouse.up()
+    value = wait_until(lambda: sent()[-1] if sent() else None, 30, what="the release")
+    assert len(sent()) == 1 and value > 0.01  # one value: where it was let go
+    wait_until(lambda: config_yaml(lab).ga.mutation_range == value, 30, what="config.yaml")
 
 
 def test_a_change_mid_run_is_in_the_change_log_and_marked_on_the_chart(page, lab):

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import DESCRIPTORS as NAMES  # the names, one tuple: the config's choices
+from .config import DESCRIPTORS as CONFIG_NAMES
 from .config import BodyConfig
 
 FREQUENCY_MAX = 1.0  # Hz: the top of the frequency axis (the gaits of Table 1's CPGs: 0.05-0.6)
@@ -45,6 +45,7 @@ class Descriptor:
     summary: str
 
 
+NAMES: tuple[str, ...] = CONFIG_NAMES  # the names, one tuple: the config's choices
 SUMMARIES = {
     "front_duty": "fraction of the time the front half's circles touch the ground",
     "back_duty": "fraction of the time the back half's circles touch the ground",

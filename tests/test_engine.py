@@ -85,3 +85,27 @@ def test_a_restarted_lab_continues_the_newest_run(tmp_path):
     assert again.resumed and again.evolution.generation == 3
     other = LabRunner(SMALL.with_value("cpg.beta", 3.0), LocalEvaluator(), tmp_path)
     assert not other.resumed and other.evolution.out.name == "run-002"
+
+
+def test_a_finished_run_says_step_cannot_act_and_extends_by_n(tmp_path):
+    engine = LabRunner(SMALL.with_value("ga.generations", 2), LocalEvaluator(), tmp_path)
+    errors = []
+    engine.subscribe(lambda name, payload: errors.append(payload) if name == "error" else None)
+    engine.start_thread()
+    try:
+        engine.start()
+        wait_until(lambda: engine.status.state == "finished", 60, what="the run's end")
+        engine.step()  # nothing to step: says so
+        wait_until(lambda: errors, 10, what="the refusal")
+        assert errors == ["the run is finished at generation 2: extend it to go on"]
+        engine.extend(3)
+        wait_until(lambda: engine.status.state == "finished" and
+                   engine.status.generation == 5, 60, what="three more generations")
+        change = engine.snapshot().changes[-1]
+        assert (change.key, change.old, change.new, change.generation) == \
+            ("ga.generations", 2, 5, 3)
+        assert change.stretch == 1  # the run's length: the same settings go on
+        with pytest.raises(ConfigError, match="whole number of generations"):
+            engine.extend(0)
+    finally:
+        engine.shutdown()

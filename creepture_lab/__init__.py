@@ -53,7 +53,7 @@ from .runs.evaluation import (
     stop_pool,
     worker_pool,
 )
-from .runs.lifecycle import Stopped, stop_on_signals
+from .runs.lifecycle import Stopped, check_stop, stop_on_signals, stop_requested, wait_for_stop
 from .runs.progress import ProgressBar
 from .runs.run import (
     Ancestor,
@@ -127,6 +127,7 @@ __all__ = [
                      "WorldConfig",
                      "__version__",
                      "check_engine",
+                     "check_stop",
                      "describe_changes",
                      "describe_stretch",
                      "diversity",
@@ -153,8 +154,10 @@ __all__ = [
                      "simulate",
                      "stop_on_signals",
                      "stop_pool",
+                     "stop_requested",
                      "stretch_file",
                      "trace",
+                     "wait_for_stop",
                      "worker_pool",
 ]
 

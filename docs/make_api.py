@@ -41,7 +41,8 @@ GROUPS = [
     ("Settings changed mid-run", ["Change", "read_changes", "describe_changes", "StretchBest",
                                   "describe_stretch", "stretch_file"]),
     ("The lab's engine", ["LabRunner", "Snapshot", "Status", "StretchSummary", "reset_keys"]),
-    ("Stopping cleanly", ["stop_on_signals", "Stopped", "ProgressBar"]),
+    ("Stopping cleanly", ["stop_on_signals", "Stopped", "check_stop", "stop_requested",
+                          "wait_for_stop", "ProgressBar"]),
     ("Errors", ["CreeptureError", "ConfigError", "GenomeError", "RunError", "RunLockedError"]),
 ]
 

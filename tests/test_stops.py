@@ -180,7 +180,7 @@ def test_a_stop_never_cuts_a_semaphores_cleanup_in_two():
 
 BLOCKED_IN_A_LOCK = """
 import multiprocessing, sys, threading, time
-from creepture_lab import Stopped, stop_on_signals
+from creepture_lab import stop_on_signals, stop_requested
 lock = multiprocessing.get_context("forkserver").Lock()
 lock.acquire()  # held for good: the main thread waits inside multiprocessing's code
 def ready():  # once the main thread is waiting there
@@ -188,26 +188,33 @@ def ready():  # once the main thread is waiting there
     while not sys._current_frames()[main].f_code.co_filename.endswith("synchronize.py"):
         time.sleep(0.001)
     print("ready", flush=True)
+    while not stop_requested():
+        time.sleep(0.001)
+    print(f"asked by {stop_requested()}", flush=True)
 threading.Thread(target=ready, daemon=True).start()
-try:
-    with stop_on_signals():
-        with lock:
-            pass
-except Stopped:
-    print("stopped", flush=True)
+with stop_on_signals(deadline=1.0, last_words=lambda s: f"forced after signal {s}"):
+    with lock:  # no safe point here, ever
+        pass
 """
 
 
 def test_a_stop_is_never_held_back_for_long_by_multiprocessing_code():
+    # A stop no longer cares where the main thread is: it is recorded at once (the signal's
+    # number reaches the stop thread through the wakeup pipe), and a main thread blocked
+    # where no safe point comes (here for good, in a multiprocessing lock) is finished by
+    # the deadline, as the CLI's STOP_WITHIN: the command still exits 128 + the signal's
+    # number, saying why, with no traceback.
     proc = subprocess.Popen([sys.executable, "-c", BLOCKED_IN_A_LOCK], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
     assert proc.stdout is not None and proc.stdout.readline() == "ready\n"
     os.kill(proc.pid, signal.SIGTERM)
     try:
         out, err = proc.communicate(timeout=30)
     finally:
         proc.kill()
-    assert out == "stopped\n", err
+    assert out == f"asked by {signal.SIGTERM.value}\n", err
+    assert proc.returncode == 128 + signal.SIGTERM
+    assert "forced after signal 15" in err and "Traceback" not in err, err
 
 
 STUCK = """

@@ -10,7 +10,15 @@ from pathlib import Path
 
 import viser
 
-from .. import CreeptureError, Evolution, LabConfig, LabRunner, make_evaluator
+from .. import (
+    CreeptureError,
+    Evolution,
+    LabConfig,
+    LabRunner,
+    check_stop,
+    make_evaluator,
+    wait_for_stop,
+)
 from . import access, guard
 from .app import Lab
 from .playback import FPS
@@ -102,14 +110,15 @@ def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
     if start:
         lab.engine.start()
     try:
-        threading.Event().wait()
-    except KeyboardInterrupt:
+        wait_for_stop()  # a stop (stop_on_signals) ends the wait at once
+    except KeyboardInterrupt:  # no stop_on_signals: Ctrl-C as Python has it
         pass
     finally:
         running = lab.engine.status.state == "running"
         lab.close()
         if on_stop is not None:
             on_stop(continue_line(lab.engine.evolution, running, port))
+    check_stop()
     return 0
 
 

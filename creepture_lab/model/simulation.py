@@ -74,6 +74,10 @@ class PhaseTimer:
         self._last = now
 
 
+def _no_check() -> None:
+    pass
+
+
 def _no_lap(phase: str) -> None:
     pass
 
@@ -226,12 +230,15 @@ class _Tally:
 
 
 def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float] = (),
-             record: bool = False, timer: PhaseTimer | None = None) -> list[Evaluation]:
+             record: bool = False, timer: PhaseTimer | None = None,
+             check: Callable[[], None] | None = None) -> list[Evaluation]:
     """Evaluate ``genomes`` under ``config``: fitness over the fitness window, plus the
     distance at each of ``times`` (s), and optionally every body's pose, the CPG outputs,
     the feet's contacts and the joint angles at every tick. ``timer`` adds up the time
-    each phase of the loop takes. Under ``search.algorithm: map-elites`` each result also
-    holds the behaviour descriptors of its fitness window (``descriptors``)."""
+    each phase of the loop takes; ``check`` is called before every tick and may raise to
+    abandon the batch (the runs pass a stop's safe point). Under ``search.algorithm:
+    map-elites`` each result also holds the behaviour descriptors of its fitness window
+    (``descriptors``)."""
     if not genomes:
         return []
     if timer is not None:
@@ -246,7 +253,7 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     world = physics.build(config, len(genomes))
     recording = Recording(ticks.total, len(genomes), len(world.layout.bodies), config.num) \
         if record or custom is not None else None
-    tally, recorder = _run(genomes, config, world, ticks, recording, lap)
+    tally, recorder = _run(genomes, config, world, ticks, recording, lap, check or _no_check)
     described = None if recorder is None else \
         recorder.descriptors(config.world.step, config.body,
                              tally.broken_at > ticks.fit).tolist()
@@ -264,8 +271,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
 
 
 def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
-         ticks: _Ticks, recording: Recording | None, lap: Callable[[str], None]
-         ) -> tuple[_Tally, Recorder | None]:
+         ticks: _Ticks, recording: Recording | None, lap: Callable[[str], None],
+         check: Callable[[], None]) -> tuple[_Tally, Recorder | None]:
     """The tick loop: CPGs, motors, physics; what the fitness needs read at its ticks."""
     n, dt = len(genomes), config.world.step
     mechanical = config.fitness.energy == "mechanical"
@@ -293,6 +300,7 @@ def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
         recorder is not None
 
     for tick in range(1, ticks.total + 1):
+        check()
         signal = None
         if feedback is not None:  # sensed after the last step, fed into this tick
             signal = feedback(measures.contacts(state) if feedback.needs_contacts else None,

@@ -3,11 +3,13 @@ LocalCluster on this machine). Optional: ``pip install 'creepture-lab[cluster]'`
 
 The same chunks and the same worker task as the process pool, so the results are
 bit-identical to ``--workers N``. Dask reruns a task whose worker is lost (``retries``).
+The wait for chunks is a stop's safe point (``lifecycle.check_stop``), as the pool's is.
 """
 
 from __future__ import annotations
 
 import os
+import threading
 from collections.abc import Sequence
 from typing import Any
 
@@ -15,8 +17,16 @@ from ..errors import ConfigError, RunError
 from ..model.config import LabConfig
 from ..model.genome import Genome
 from ..model.simulation import Evaluation
-from .evaluation import Evaluator, Progress, chunk_slices, evaluate_packed, pack
-from .lifecycle import parent_token, watch_parent
+from .evaluation import (
+    CLOSED_POLL,
+    Evaluator,
+    EvaluatorClosed,
+    Progress,
+    chunk_slices,
+    evaluate_packed,
+    pack,
+)
+from .lifecycle import check_stop, parent_token, watch_parent
 
 RETRIES = 3
 
@@ -42,6 +52,8 @@ class DaskEvaluator(Evaluator):
             raise ConfigError("--scheduler needs Dask: pip install 'creepture-lab[cluster]'") \
                 from None
         self._cluster = None
+        self._closing = threading.Lock()  # a stop may close it from another thread
+        self._closed = False
         try:
             if scheduler == "local":
                 self._cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
@@ -73,16 +85,28 @@ class DaskEvaluator(Evaluator):
         futures = {self._client.submit(evaluate_packed, *pack(genomes[p]), config, pure=False,
                                        retries=RETRIES): p for p in parts}
         results: list[Evaluation | None] = [None] * len(genomes)
-        done = 0
-        for fut in as_completed(futures):
-            part = futures[fut]
-            results[part] = fut.result()
-            done += part.stop - part.start
-            if progress:
-                progress(done, len(genomes))
+        done, finished = 0, as_completed(futures)
+        while not finished.is_empty():
+            check_stop()
+            if self._closed:
+                raise EvaluatorClosed()
+            if not finished.has_ready():  # as ``as_completed`` waits, a stop looked at
+                with finished.thread_condition:
+                    finished.thread_condition.wait(timeout=CLOSED_POLL)
+                continue
+            for fut in finished.next_batch(block=False):
+                part = futures[fut]
+                results[part] = fut.result()
+                done += part.stop - part.start
+                if progress:
+                    progress(done, len(genomes))
         return results  # type: ignore[return-value]
 
     def close(self, now: bool = False) -> None:
+        with self._closing:
+            if self._closed:
+                return
+            self._closed = True
         client = getattr(self, "_client", None)
         if client is not None:
             client.close()

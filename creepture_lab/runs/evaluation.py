@@ -4,6 +4,10 @@
 Work is cut into equal chunks, one per worker up to ``MAX_CHUNK`` genomes each, so that the
 vectorised CPG, the settle passes and the per-task overhead are paid as few times as
 possible. A chunk is simulated as one batch (``simulation.simulate``).
+
+A stop (``lifecycle``) is a safe point in every wait for chunks and between the ticks of an
+in-process batch: ``Stopped`` is raised there. An evaluator used as a context manager is
+also closed by the stop itself, so that a wait blocked on its workers returns at once.
 """
 
 from __future__ import annotations
@@ -34,7 +38,7 @@ from ..model.config import LabConfig
 from ..model.fitness import INVALID_FITNESS
 from ..model.genome import Genome
 from ..model.simulation import Evaluation, simulate
-from .lifecycle import parent_token, watch_parent
+from .lifecycle import check_stop, on_stop, parent_token, watch_parent
 
 log = logging.getLogger(__name__)
 
@@ -139,6 +143,7 @@ class Evaluator:
     """Evaluates genomes under a config; subclasses decide where."""
 
     workers = 1
+    _forget_stop: Callable[[], None] | None = None
 
     def evaluate(self, genomes: Sequence[Genome], config: LabConfig,
                  progress: Progress | None = None) -> list[Evaluation]:
@@ -152,9 +157,13 @@ class Evaluator:
         for the chunks being evaluated (a stop)."""
 
     def __enter__(self) -> Self:
+        self._forget_stop = on_stop(lambda: self.close(now=True))
         return self
 
     def __exit__(self, kind: type[BaseException] | None, *exc: object) -> None:
+        if self._forget_stop is not None:
+            self._forget_stop()
+            self._forget_stop = None
         self.close(now=kind is not None)
 
     def describe(self) -> str:
@@ -162,16 +171,32 @@ class Evaluator:
 
 
 class LocalEvaluator(Evaluator):
-    """Simulates in the calling process, chunk by chunk."""
+    """Simulates in the calling process, chunk by chunk; a stop is checked between the
+    ticks (``check_stop``), and ``close(now=True)`` from another thread abandons the batch
+    (``EvaluatorClosed``) at its next tick."""
+
+    _abandon = False
 
     def evaluate(self, genomes: Sequence[Genome], config: LabConfig,
                  progress: Progress | None = None) -> list[Evaluation]:
+        self._abandon = False
         results: list[Evaluation] = []
         for part in chunk_slices(len(genomes), 1):
-            results += simulate(genomes[part], config)
+            results += simulate(genomes[part], config, check=self._check)
             if progress:
                 progress(len(results), len(genomes))
         return results
+
+    def _check(self) -> None:
+        check_stop()
+        if self._abandon:
+            self._abandon = False
+            raise EvaluatorClosed()
+
+    def close(self, now: bool = False) -> None:
+        """``now``: abandon the batch being evaluated (from another thread) at its next
+        tick; nothing else to release, so the evaluator can be used again."""
+        self._abandon = now
 
 
 class ProcessEvaluator(Evaluator):
@@ -225,6 +250,7 @@ class ProcessEvaluator(Evaluator):
             if not batch:
                 batch = [suspects.pop(0)]
             alone = len(batch) == 1 and batch[0].stop - batch[0].start == 1
+            check_stop()
             pool = self._executor()
             futures: dict[Future[list[Evaluation]], slice] = {}
             retry: list[slice] = []
@@ -244,6 +270,7 @@ class ProcessEvaluator(Evaluator):
                 try:
                     out = fut.result()
                 except (BrokenProcessPool, CancelledError):
+                    check_stop()
                     if self._closed:
                         raise EvaluatorClosed() from None
                     broke = True
@@ -284,6 +311,7 @@ class ProcessEvaluator(Evaluator):
         stopped under running chunks may never finish their futures, so this polls)."""
         pending = set(futures)
         while pending:
+            check_stop()
             if self._closed:
                 raise EvaluatorClosed()
             finished, pending = wait(pending, timeout=CLOSED_POLL, return_when=FIRST_COMPLETED)

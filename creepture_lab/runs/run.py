@@ -43,7 +43,7 @@ from .changes import (
     stretch_file,
 )
 from .evaluation import Evaluator, Progress
-from .lifecycle import signals_held
+from .lifecycle import check_stop, signals_held
 from .rundir import AppendFile, RunLock, pack_record, read_records, read_steering, write_group
 
 CHECKPOINT_FORMAT = "creepture-checkpoint/2"
@@ -318,7 +318,9 @@ class Evolution:
 
     # --- the loop -----------------------------------------------------------------------
     def step(self, progress: Progress | None = None) -> GenerationStats:
-        """Run one generation and record it."""
+        """Run one generation and record it. A stop's safe point (``lifecycle``): at its
+        start, in the evaluator's waits, and right after its commit."""
+        check_stop()
         if self._unsaved:
             self.save()  # a generation that could not be written yet: try again first
         start = time.perf_counter()

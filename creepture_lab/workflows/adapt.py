@@ -38,6 +38,7 @@ from ..model.config import LabConfig
 from ..model.genome import Genome
 from ..model.simulation import Evaluation
 from ..runs.evaluation import Evaluator, LocalEvaluator
+from ..runs.lifecycle import check_stop
 
 PAPER_ALPHA, KAPPA, LENGTH_SCALE, NOISE = 0.9, 0.05, 0.4, 1e-3  # the paper's
 # The paper's rho = 0.4 was on a grid of 5 values per descriptor (cells 0.25 apart): 1.6 cells.
@@ -107,6 +108,7 @@ def map_guided(descriptors: np.ndarray, prior: np.ndarray, trial: Callable[[int]
     trials: list[Attempt] = []
     reason = f"{max_trials} trials"
     while len(trials) < max_trials:
+        check_stop()  # a stop's safe point, trial by trial (and in the evaluator's)
         score = mu + kappa * sigma
         score[tried] = -np.inf  # a trial is deterministic here: never the same cell twice
         if not np.isfinite(score).any():

@@ -20,7 +20,7 @@ from __future__ import annotations
 import pickle
 import statistics
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, wait
 from typing import Any, TextIO
 
 import numpy as np
@@ -30,6 +30,7 @@ from ..model.config import LabConfig
 from ..model.genome import Genome
 from ..model.simulation import PhaseTimer, simulate
 from ..runs.evaluation import (
+    CLOSED_POLL,
     Evaluator,
     LocalEvaluator,
     ProcessEvaluator,
@@ -38,6 +39,7 @@ from ..runs.evaluation import (
     pack,
     worker_pool,
 )
+from ..runs.lifecycle import check_stop
 
 PASSES = 3
 
@@ -52,7 +54,12 @@ def _floor_parallel(config: LabConfig, count: int, pool: ProcessPoolExecutor, wo
     machine's own ceiling for parallel physics (shared caches, memory, clock)."""
     share = [count // workers + (k < count % workers) for k in range(workers)]
     start = time.perf_counter()
-    list(pool.map(_floor_seconds, [config] * workers, share))
+    futures = [pool.submit(_floor_seconds, config, n) for n in share]
+    while not all(f.done() for f in futures):  # a stop's safe point while they run
+        check_stop()
+        wait(futures, timeout=CLOSED_POLL)
+    for f in futures:
+        f.result()
     return time.perf_counter() - start
 
 
@@ -90,6 +97,7 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
             for name, evaluator in evaluators:
                 start = time.perf_counter()
                 for _ in range(PASSES):
+                    check_stop()
                     results = evaluator.evaluate(genomes, config)
                 wall = time.perf_counter() - start
                 times[name].append(wall / PASSES)
@@ -127,10 +135,11 @@ def _breakdown(genomes: list[Genome], config: LabConfig) -> dict[str, float]:
     timer = PhaseTimer()
     transfer = 0.0
     for part in chunk_slices(len(genomes), 1):
+        check_stop()
         start = time.perf_counter()
         pickle.loads(pickle.dumps(pack(genomes[part])))
         transfer += time.perf_counter() - start
-        results = simulate(genomes[part], config, timer=timer)
+        results = simulate(genomes[part], config, timer=timer, check=check_stop)
         start = time.perf_counter()
         pickle.loads(pickle.dumps(results))
         transfer += time.perf_counter() - start

@@ -34,6 +34,7 @@ from ..model.genome import SavedGenome
 from ..model.simulation import simulate
 from ..model.yamlio import write_atomic
 from ..runs.evaluation import Evaluator
+from ..runs.lifecycle import check_stop
 from ..runs.progress import ProgressBar
 from ..runs.run import Evolution
 
@@ -52,7 +53,7 @@ def replay_distances(best_yaml: str, times: Sequence[float] = TIMES) -> dict[str
     ``times`` (s): what ``creepture-lab replay --json`` prints for it."""
     saved = SavedGenome.from_yaml(best_yaml)
     times = sorted({*TIMES, *times})
-    r = simulate([saved.genome], saved.config, times=times)[0]
+    r = simulate([saved.genome], saved.config, times=times, check=check_stop)[0]
     return {"fitness": r.fitness, "valid": r.valid,
             "distance": {f"{t:g}": r.distances[t] for t in times}}
 

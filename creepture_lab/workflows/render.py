@@ -26,6 +26,7 @@ from ..model.config import LabConfig
 from ..model.genome import Genome
 from ..model.physics import Layout, Terrain, check_engine
 from ..model.simulation import simulate
+from ..runs.lifecycle import check_stop
 
 SUFFIXES = (".gif", ".mp4", ".webm")
 MAX_SECONDS = 600.0
@@ -101,7 +102,8 @@ def _poses(genome: Genome, config: LabConfig, seconds: float,
     bodies = len(Layout.of(config.body).bodies)
     if poses is None:
         check_engine(config.body)
-        poses = simulate([genome], config, times=(seconds,), record=True)[0].frames
+        poses = simulate([genome], config, times=(seconds,), record=True,
+                         check=check_stop)[0].frames
         assert poses is not None
     poses = np.asarray(poses, dtype=np.float64)
     if poses.ndim != 3 or poses.shape[1:] != (bodies, 3) or not len(poses):
@@ -268,7 +270,11 @@ class _Painter:
 def _frames(genome: Genome, config: LabConfig, o: _Options,
             poses: np.ndarray | None) -> list[Image.Image]:
     painter = _Painter(_poses(genome, config, o.seconds, poses), config, o)
-    return [painter.frame(k) for k in range(o.frames)]
+    frames = []
+    for k in range(o.frames):
+        check_stop()  # a stop's safe point, frame by frame
+        frames.append(painter.frame(k))
+    return frames
 
 
 def _gif(frames: list[Image.Image], fps: float) -> bytes:

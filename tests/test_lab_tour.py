@@ -26,6 +26,7 @@ from test_lab_browser import (
     tab,
 )
 
+from creepture_lab.lab.population_panel import member_label
 from creepture_lab.lab.scene import CAMERA_LOOK_AT, LANE_WIDTH, PICKED_COLOUR
 from creepture_lab.model.config import LabConfig
 from creepture_lab.model.genome import Genome, SavedGenome
@@ -121,8 +122,15 @@ def test_a_favourite_of_low_fitness_passes_into_the_next_generations_elites(page
     wait_until(lambda: lab.engine.status.state == "paused", 60, what="pause")
     pop = lab.engine.snapshot().population
     worst = len(pop.fitness) - 1
+    # the panel has this generation (its events come through the relay, later on a busy
+    # machine): a favourite of an earlier one is refused as over
+    wait_until(lambda: lab.lab.population._pop is not None and
+               lab.lab.population._pop.generation == pop.generation, 60,
+               what="the Population tab to have the paused generation")
     tab(page, "Population")
-    choose(page, "Member", re.compile(rf"^#{worst + 1}\s"), exact=None)
+    label = member_label(pop, worst)  # as this generation labels it (not an earlier one)
+    choose(page, "Member", re.compile("^" + r"\s+".join(map(re.escape, label.split())) + "$"),
+           exact=None)
     page.get_by_role("button", name="Mark as favourite", exact=True).click()
     page.get_by_text(f"Favourites for the next generation: #{worst + 1}").wait_for(
         timeout=30_000)

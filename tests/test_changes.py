@@ -202,3 +202,12 @@ def test_serve_prints_a_command_that_continues_the_same_run_at_the_next_generati
     assert rows[stopped_at].stretch == 2 and rows[stopped_at - 1].stretch == 1
     assert LabConfig.from_yaml((run / "config.yaml").read_text()).cpg.tau == 0.8
     assert sorted(p.name for p in out.iterdir()) == ["run-001"]  # no new, empty run
+
+
+def test_a_run_stopped_before_its_first_generation_is_started_again_as_printed(tmp_path):
+    from creepture_lab.lab.server import continue_line
+
+    with Evolution(SMALL, LocalEvaluator(), tmp_path / "lab" / "run-001") as run:
+        line = continue_line(run, running=False, port=8080)
+    assert line.endswith(f"start it with: creepture-lab serve --out {tmp_path / 'lab'}")
+    assert "--resume" not in line  # which would refuse a run with no checkpoint

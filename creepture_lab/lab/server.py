@@ -125,5 +125,8 @@ def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
 def continue_line(ev: Evolution, running: bool, port: int) -> str:
     """What serve prints on a stop: the command that continues this run, as it was."""
     flags = (" --start" if running else "") + (f" --port {port}" if port != 8080 else "")
+    if ev.generation == 0 or ev.out is None:  # nothing to resume: the lab starts it afresh
+        return (f"{ev.out} holds no generation yet; start it with: creepture-lab serve --out "
+                f"{ev.out.parent if ev.out is not None else '...'}{flags}")
     return (f"{ev.out} holds generation {ev.generation}; continue it with: "
             f"creepture-lab serve --resume {ev.out}{flags}")

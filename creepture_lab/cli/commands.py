@@ -14,8 +14,10 @@ from typing import Any
 
 from .. import (
     DESCRIPTORS,
+    Change,
     ConfigError,
     CreeptureError,
+    Evaluation,
     LabConfig,
     Repertoire,
     SavedGenome,
@@ -150,16 +152,40 @@ def replay(args: argparse.Namespace) -> int:
     from .. import simulate
 
     path = Path(args.genome)
+    saved = _genome_to_replay(path, args)
+    config = _replay_config(saved, args)
+    check_engine(config.body)
+    times = sorted(set(args.seconds))
+    result = simulate([saved.genome], config, times)[0]
+    changes = read_changes(path) if path.is_dir() else []
+    if args.json:
+        _print_json(result, times, changes)
+    else:
+        _print_replay(result, times, saved, config)
+        if changes:
+            stretch = saved.result.get("stretch")
+            print(f"settings changed {len(changes)} times in {path}" +
+                  (f" (this genome is the best of stretch {stretch:g})" if stretch else "") +
+                  ":")
+            for c in changes:
+                print(f"  {c.describe()}, stretch {c.stretch}")
+    return 0
+
+
+def _genome_to_replay(path: Path, args: argparse.Namespace) -> SavedGenome:
+    """A genome file, or a run directory's best, map cell (--cell) or stretch's best."""
     if (args.cell is not None or args.stretch is not None) and not path.is_dir():
         what = "--cell needs a map-elites" if args.cell is not None else "--stretch needs a"
         raise ConfigError(f"{what} run directory; {path} is not a directory")
     if args.cell is not None:
-        saved = Repertoire.load(path).saved(args.cell)
-    elif args.stretch is not None:
-        saved = _stretch_best(path, args.stretch)
-    else:
-        saved = load_genome(path / "best.yaml" if path.is_dir() else path)
-    changes = read_changes(path) if path.is_dir() else []
+        return Repertoire.load(path).saved(args.cell)
+    if args.stretch is not None:
+        return _stretch_best(path, args.stretch)
+    return load_genome(path / "best.yaml" if path.is_dir() else path)
+
+
+def _replay_config(saved: SavedGenome, args: argparse.Namespace) -> LabConfig:
+    """The genome's own config, or what --config, --engine, --terrain, --damage ask."""
     config = saved.config
     if saved.legacy and not args.config:
         print(f"note: {args.genome} was written by creepture-lab 0.1 for its earlier body "
@@ -173,44 +199,39 @@ def replay(args: argparse.Namespace) -> int:
         config = config.with_value("world.terrain", args.terrain)
     if args.damage is not None:
         config = config.with_value("body.damage", args.damage)
-    check_engine(config.body)
-    times = sorted(set(args.seconds))
-    result = simulate([saved.genome], config, times)[0]
-    label = {t: f"{t:g}" for t in times}
-    stored = saved.result.get("fitness")
-    if args.json:
-        def finite(x: float) -> float | None:
-            return x if math.isfinite(x) else None
-        print(json.dumps({"fitness": finite(result.fitness),
-                          "distance": {label[t]: finite(result.distances[t]) for t in times},
-                          "valid": result.valid,
-                          **({"changes": [asdict(c) for c in changes]} if changes else {}),
-                          **({"descriptors": {k: finite(v) for k, v in
-                                              result.descriptors.items()}}
-                             if result.descriptors else {})}))
-        return 0
+    return config
+
+
+def _print_json(result: Evaluation, times: list[float], changes: list[Change]) -> None:
+    def finite(x: float) -> float | None:
+        return x if math.isfinite(x) else None
+
+    print(json.dumps({"fitness": finite(result.fitness),
+                      "distance": {f"{t:g}": finite(result.distances[t]) for t in times},
+                      "valid": result.valid,
+                      **({"changes": [asdict(c) for c in changes]} if changes else {}),
+                      **({"descriptors": {k: finite(v) for k, v in
+                                          result.descriptors.items()}}
+                         if result.descriptors else {})}))
+
+
+def _print_replay(result: Evaluation, times: list[float], saved: SavedGenome,
+                  config: LabConfig) -> None:
     for t in times:
-        print(f"distance at {label[t]} s: {result.distances[t]!r}")
-    window = f"{config.fitness.seconds:g} s window"
-    print(f"fitness ({window}): {result.fitness!r}")
+        print(f"distance at {t:g} s: {result.distances[t]!r}")
+    print(f"fitness ({config.fitness.seconds:g} s window): {result.fitness!r}")
     if result.descriptors:
         print("descriptors: " + ", ".join(f"{k} {v:.4g}" for k, v in
                                           result.descriptors.items()))
     if not result.valid:
         print(f"invalid: {result.reason}")
+    stored = saved.result.get("fitness")
     if stored is not None and config == saved.config:
         same = "identical" if stored == result.fitness else \
             f"DIFFERS by {result.fitness - stored!r}"
         print(f"stored fitness: {stored!r} ({same})")
     elif stored is not None:
         print(f"stored fitness: {stored!r} (under the genome's own config)")
-    if changes:
-        stretch = saved.result.get("stretch")
-        print(f"settings changed {len(changes)} times in {path}" +
-              (f" (this genome is the best of stretch {stretch:g})" if stretch else "") + ":")
-        for c in changes:
-            print(f"  {c.describe()}, stretch {c.stretch}")
-    return 0
 
 
 def _stretch_best(run: Path, stretch: int) -> SavedGenome:

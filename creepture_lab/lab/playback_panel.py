@@ -143,6 +143,16 @@ class PlaybackPanel:
                                   hint="Frames a second sent to each page: each is one more "
                                   "frame every open page renders, on the GA's cores")
         self.info = gui.add_markdown("")
+        self._add_gait_charts(gui)
+
+        self._guard_controls(notify)
+        self.playback = Playback(scene, self._on_tick, connections, fps=float(self.fps.value))
+        self.playback.start()
+        self.refresh()
+
+    def _add_gait_charts(self, gui: viser.GuiApi) -> None:
+        """The shown creature's CPG outputs, footfall, joint angles and network, hidden
+        (a hint in their place) until there is a gait to chart."""
         self.gait_hint = gui.add_markdown("_The shown creature's gait is charted here once it "
                                           "plays._")
         self.cpg_plot = gui.add_uplot(
@@ -163,6 +173,10 @@ class PlaybackPanel:
         for part in self._gait:  # until there is a gait to chart
             part.visible = False
 
+    # --- controls ----------------------------------------------------------------------
+    def _guard_controls(self, notify: Notify) -> None:
+        """Each control applied live, with what a client may send it (anything else is
+        refused and reverted)."""
         checks = [(self.show_mode, lambda v: v in SHOW_MODES),
                   (self.length, lambda v: v in LENGTHS), (self.speed, lambda v: v in SPEEDS),
                   (self.scrubber, lambda v: number_in(v, 0.0, 300.0)),
@@ -172,11 +186,7 @@ class PlaybackPanel:
                   (self.damage, lambda v: isinstance(v, str) and len(v) <= 200)]
         for handle, ok in checks:
             guarded(handle, ok, notify, self._control(handle))
-        self.playback = Playback(scene, self._on_tick, connections, fps=float(self.fps.value))
-        self.playback.start()
-        self.refresh()
 
-    # --- controls ----------------------------------------------------------------------
     def _number(self, gui: viser.GuiApi, label: str, lo: int, hi: int, hint: str) -> Any:
         """A whole-number box whose value is applied on commit (then re-simulated)."""
         def apply(draft: Any, _client: viser.ClientHandle | None) -> None:

@@ -251,20 +251,8 @@ class ProcessEvaluator(Evaluator):
                 batch = [suspects.pop(0)]
             alone = len(batch) == 1 and batch[0].stop - batch[0].start == 1
             check_stop()
-            pool = self._executor()
-            futures: dict[Future[list[Evaluation]], slice] = {}
-            retry: list[slice] = []
-            broke = False
-            for k, part in enumerate(batch):
-                try:
-                    futures[pool.submit(self.task, *pack(genomes[part]), config)] = part
-                except BrokenProcessPool:
-                    retry, broke = batch[k:], True
-                    break
-                except RuntimeError:  # shut down under us
-                    if self._closed:
-                        raise EvaluatorClosed() from None
-                    raise
+            futures, retry = self._submit(batch, genomes, config)
+            broke = bool(retry)
             for fut in self._completed(futures):
                 part = futures[fut]
                 try:
@@ -304,6 +292,23 @@ class ProcessEvaluator(Evaluator):
                                    "try --workers 1 to see why")
             batch = retry
         return results  # type: ignore[return-value]
+
+    def _submit(self, batch: list[slice], genomes: Sequence[Genome], config: LabConfig
+                ) -> tuple[dict[Future[list[Evaluation]], slice], list[slice]]:
+        """Each chunk of ``batch`` to the pool, by future; the chunks a broken pool did not
+        take (to run again on a new one)."""
+        pool = self._executor()
+        futures: dict[Future[list[Evaluation]], slice] = {}
+        for k, part in enumerate(batch):
+            try:
+                futures[pool.submit(self.task, *pack(genomes[part]), config)] = part
+            except BrokenProcessPool:
+                return futures, batch[k:]
+            except RuntimeError:  # shut down under us
+                if self._closed:
+                    raise EvaluatorClosed() from None
+                raise
+        return futures, []
 
     def _completed(self, futures: dict[Future[list[Evaluation]], slice]
                    ) -> Iterator[Future[list[Evaluation]]]:

@@ -114,6 +114,16 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
                 f"{workers} workers {times['many'][-1]:.2f} s, floor {times['floor'][-1]:.2f} s"
                 f" (on {workers} processes {times['floor_n'][-1]:.2f} s) for {population} "
                 "evaluations")
+    return _summary(times, busy, phases, engine=engine, segments=segments,
+                    population=population, seconds=seconds, repeats=repeats,
+                    workers=workers, scheduler=scheduler)
+
+
+def _summary(times: dict[str, list[float]], busy: list[float],
+             phases: list[dict[str, float]], *, engine: str, segments: int, population: int,
+             seconds: float, repeats: int, workers: int, scheduler: str | None
+             ) -> dict[str, Any]:
+    """The medians of the samples, as ``bench --json`` prints them."""
     one_s, many_s, floor_s, floor_n_s = (statistics.median(times[k])
                                          for k in ("one", "many", "floor", "floor_n"))
     e1, en, ef = population / one_s, population / many_s, population / floor_s

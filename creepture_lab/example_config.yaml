@@ -81,6 +81,8 @@ world:                  # the world it lives in
   terrain_seed: 0       # rough: seed of its bumps
   terrain_draw: fixed   # fixed (evolve on terrain_seed) or random (each generation draws
                         # its terrain seed, the same for all its members)
+  numerics: portable    # portable: the same bits on every machine (docs/numerics.md);
+                        # native: numpy's, BLAS's and libm's as the CPU picks them
 
 fitness:                # eq. 6: fitness = distance - gamma * energy / num
   seconds: 20.0         # evaluation window (simulated seconds)

@@ -26,6 +26,7 @@ GROUPS = [
                                               "check_engine",
                                               "Layout", "Terrain", "simulate", "Evaluation"]),
     ("A gait to share", ["render", "render_gif"]),
+    ("The same bits on every machine", ["machine", "machine_note", "restart_pinned_for"]),
     ("Your own fitness", ["register_fitness", "fitness_measures", "resolve_measure", "Trial"]),
     ("The search", ["GeneticAlgorithm", "Lineage", "diversity"]),
     ("A map of gaits: MAP-Elites", ["Repertoire", "DESCRIPTORS", "Descriptor"]),

@@ -13,6 +13,22 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def pytest_configure(config):
+    """Run the tests with libm pinned, as the ``creepture-lab`` command runs new work
+    (runs/pinning.py): a result computed here then equals one from a CLI subprocess. The
+    test process starts itself again (capture is suspended here, so its output stays on
+    the terminal); xdist's workers inherit the environment."""
+    from creepture_lab.model.numerics import libm_pinned
+    from creepture_lab.runs.pinning import can_pin, restart_pinned_for
+
+    if not can_pin() or libm_pinned():
+        return
+    capture = config.pluginmanager.getplugin("capturemanager")
+    if capture is not None:
+        capture.stop_global_capturing()
+    restart_pinned_for("portable")
+
+
 def run_cli(*args: str, timeout: float = 300, input: str | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-m", "creepture_lab", *map(str, args)],
                           capture_output=True, text=True, timeout=timeout, input=input, cwd=ROOT)

@@ -4,11 +4,18 @@ default run; all of them with ``-m slow``.
 
 55 of the 230 replay differently on this kind of machine than on the one that made them
 (docs/results/replay-machine-dependent.json says why: CPU-chosen BLAS and SIMD kernels in
-the CPG); each of those must replay to the stored fitness or to what it replays to here."""
+the CPG); each of those must replay to the stored fitness or to what it replays to here.
+
+Each best replays in a process of its own kind: one made with native numerics in a process
+whose libm is the CPU's choice (as it was made, and as ``creepture-lab replay`` replays it),
+one made with portable numerics with libm pinned."""
 
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from collections import defaultdict
 from pathlib import Path
 
@@ -16,7 +23,7 @@ import pytest
 from conftest import ROOT
 
 from creepture_lab.model.genome import SavedGenome
-from creepture_lab.model.simulation import simulate
+from creepture_lab.runs.pinning import pinned_environ, unpinned_environ
 
 RESULTS = ROOT / "docs" / "results"
 BESTS = sorted(RESULTS.rglob("best.yaml"))
@@ -34,19 +41,38 @@ def _one_per_folder() -> list[Path]:
     return list(seen.values())
 
 
+REPLAY = """
+import json, sys
+from collections import defaultdict
+from creepture_lab.model.genome import SavedGenome
+from creepture_lab.model.simulation import simulate
+by_config = defaultdict(list)
+for path in json.loads(sys.stdin.read()):
+    saved = SavedGenome.from_yaml(open(path).read())
+    by_config[saved.config].append((path, saved))
+out = []
+for config, items in by_config.items():  # genomes of one config simulated as a batch
+    results = simulate([s.genome for _, s in items], config)
+    out += [(p, s.result["fitness"], r.fitness) for (p, s), r in zip(items, results)]
+print(json.dumps(out))
+"""
+
+
 def _replay(paths: list[Path]) -> list[tuple[str, float, float]]:
-    """(path, stored fitness, replayed fitness), genomes of one config simulated as a batch."""
-    by_config = defaultdict(list)
+    """(path, stored fitness, replayed fitness), each in a process of its numerics' kind."""
+    kinds: dict[str, list[str]] = defaultdict(list)
     for path in paths:
         saved = SavedGenome.from_yaml(path.read_text())
         if saved.config.body.engine == "box2d":
             pytest.importorskip("Box2D")
-        by_config[saved.config].append((path, saved))
+        kinds[saved.config.world.numerics].append(str(path.relative_to(ROOT)))
     out = []
-    for config, items in by_config.items():
-        results = simulate([s.genome for _, s in items], config)
-        out += [(str(p.relative_to(ROOT)), s.result["fitness"], r.fitness)
-                for (p, s), r in zip(items, results)]
+    for numerics, group in kinds.items():
+        env = (pinned_environ if numerics == "portable" else unpinned_environ)(os.environ)
+        proc = subprocess.run([sys.executable, "-c", REPLAY], input=json.dumps(group),
+                              capture_output=True, text=True, env=env, cwd=ROOT, timeout=3000)
+        assert proc.returncode == 0, proc.stderr
+        out += [tuple(row) for row in json.loads(proc.stdout)]
     return out
 
 

@@ -1,10 +1,12 @@
 import math
 
 import numpy as np
+import pytest
 
 from creepture_lab.model.config import LabConfig
 from creepture_lab.model.cpg import trace
 from creepture_lab.model.genome import Genome
+from creepture_lab.model.numerics import NATIVE, PORTABLE
 
 CPG = LabConfig().cpg
 DT = 1 / 60
@@ -35,14 +37,16 @@ def reference_outputs(genome: Genome, steps: int) -> np.ndarray:
     return np.array(rows)
 
 
-def test_trace_matches_the_equations():
+@pytest.mark.parametrize("numerics", [NATIVE, PORTABLE], ids=["native", "portable"])
+def test_trace_matches_the_equations(numerics):
     rng = np.random.default_rng(42)
     for segments in (1, 2, 4):
         g = Genome.random(segments, rng)
-        got = trace(g, CPG, 600, DT)
+        got = trace(g, CPG, 600, DT, numerics)
         want = reference_outputs(g, 600)
         assert got.shape == (600, 2 * segments)
-        np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+        # outputs of size ~500 after 600 ticks of a chaotic network: last bits grow
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-11)
         assert np.abs(got).max() > 10  # it does something
 
 

@@ -24,6 +24,7 @@ from .. import (
     check_engine,
     load_config,
     load_genome,
+    machine_note,
     read_changes,
     resolve_measure,
     stretch_file,
@@ -157,6 +158,9 @@ def replay(args: argparse.Namespace) -> int:
     check_engine(config.body)
     times = sorted(set(args.seconds))
     result = simulate([saved.genome], config, times)[0]
+    note = None if saved.legacy else machine_note(saved.config.world.numerics, saved.machine)
+    if note:  # after the replay, so that an error stays the one line it is
+        print(f"note: {args.genome}: {note}", file=sys.stderr)
     changes = read_changes(path) if path.is_dir() else []
     if args.json:
         _print_json(result, times, changes)
@@ -253,7 +257,8 @@ def bench(args: argparse.Namespace) -> int:
     report = run_bench(segments=args.segments, population=args.population,
                        workers=args.workers or os.cpu_count() or 1, repeats=args.repeats,
                        seconds=args.seconds, log=None if args.json else sys.stderr,
-                       scheduler=args.scheduler, engine=args.engine)
+                       scheduler=args.scheduler, engine=args.engine,
+                       numerics=args.numerics)
     if args.json:
         print(json.dumps(report))
     else:

@@ -199,6 +199,8 @@ def _add_bench(sub: Any) -> None:
     b.add_argument("--scheduler", metavar="ADDRESS",
                    help="also time a Dask cluster ('local': a LocalCluster) in the same run")
     b.add_argument("--engine", choices=ENGINES, default="pymunk")
+    b.add_argument("--numerics", choices=("portable", "native"), default="portable",
+                   help="world.numerics of the evaluations (docs/numerics.md)")
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=commands.bench)
 

@@ -36,6 +36,12 @@ EMITTERS = ("mutation", "crossover")  # how map-elites makes a child (mapelites.
 SEARCH_KEYS_BEFORE_EMITTER = ("algorithm", "descriptor_x", "descriptor_y", "cells_x", "cells_y",
                               "batch", "initial", "qd_offset")
 LEGACY_EMITTER = {"emitter": "mutation", "tournament": 1}
+NUMERICS = ("portable", "native")  # model/numerics.py
+# Likewise a world section listing all of these and no ``numerics`` was written before the
+# key existed: its results were computed with the machine's own numerics.
+# (Its first six keys: later keys came and a file lists only those of its day.)
+WORLD_KEYS_BEFORE_NUMERICS = ("gravity", "step", "iterations", "position_iterations",
+                              "ground_friction", "ground_half_length")
 
 
 def _num(default: float, lo: float, hi: float, doc: str, *, lo_open: bool = False,
@@ -180,6 +186,11 @@ class WorldConfig:
     terrain_draw: str = _choice("fixed", ("fixed", "random"),
                                 "fixed: evolve on terrain_seed; random: each generation draws "
                                 "its terrain seed, the same for all its members", reset=True)
+    # the default for new work; a config written before the key existed means native
+    numerics: str = _choice("portable", NUMERICS,
+                            "portable: the lab's arithmetic gives the same bits on every "
+                            "machine (docs/numerics.md); native: numpy's, BLAS's and libm's "
+                            "as the CPU picks them (files made before 2026-12)")
 
 
 @dataclass(frozen=True)
@@ -382,7 +393,8 @@ class LabConfig:
     def from_dict(cls, data: Any) -> LabConfig:
         """Validate and build from nested mappings; missing keys keep their defaults (but a
         search section written in full before ``search.emitter`` existed keeps the emitter
-        it ran with, ``LEGACY_EMITTER``), and anything wrong raises a one-line ConfigError
+        it ran with, ``LEGACY_EMITTER``, and a world section written in full before
+        ``world.numerics`` keeps ``native``), and anything wrong raises a one-line ConfigError
         naming the key and its range."""
         if data is None:
             data = {}
@@ -392,6 +404,10 @@ class LabConfig:
         for name in data:
             if name not in _SECTIONS:
                 raise ConfigError(f"unknown section {name!r} (known: {', '.join(_SECTIONS)})")
+        world = data.get("world")
+        if isinstance(world, dict) and all(k in world for k in WORLD_KEYS_BEFORE_NUMERICS) \
+                and "numerics" not in world:
+            data = {**data, "world": {**world, "numerics": "native"}}  # an old file's config
         search = data.get("search")
         if isinstance(search, dict) and all(k in search for k in SEARCH_KEYS_BEFORE_EMITTER) \
                 and not any(k in search for k in LEGACY_EMITTER):

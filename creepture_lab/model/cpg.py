@@ -11,7 +11,8 @@ integrated with explicit Euler at the physics step. State is one array shaped
 (4, batch, num) holding u1, u2, v1, v2, so each tick is a fixed couple of dozen numpy
 operations whatever the batch size. Each creature's coupling sum (eqs. 3-4) is its own
 small vector-matrix product, which numpy computes matrix by matrix in the same order for any
-batch size or position, so a creature's numbers do not depend on its batch.
+batch size or position, so a creature's numbers do not depend on its batch. How the coupling
+sum and the sigmoid's exp are computed is ``numerics``'s (portable: the same bits anywhere).
 """
 
 from __future__ import annotations
@@ -20,13 +21,14 @@ import numpy as np
 
 from .config import CPGConfig
 from .genome import Genome
+from .numerics import PORTABLE, Numerics
 
 
 class CPGBatch:
     """The CPG networks of a batch of creatures, advanced one Euler tick at a time."""
 
     def __init__(self, weights: np.ndarray, initial_state: np.ndarray, cpg: CPGConfig,
-                 dt: float) -> None:
+                 dt: float, numerics: Numerics = PORTABLE) -> None:
         """``weights`` (batch, num, num) and ``initial_state`` (batch, num, 4 = u1 v1 u2 v2)."""
         batch, num, _ = weights.shape
         w = weights.astype(np.float64)
@@ -40,14 +42,15 @@ class CPGBatch:
         self._kt_prime = dt / cpg.tau_prime
         self._s = np.empty((2, batch, num))
         self._tmp = np.empty((2, batch, num))
-        self._wt = np.ascontiguousarray(w.transpose(0, 2, 1))  # row vector times matrix
+        self._couple = numerics.coupler(w)
+        self._exp = numerics.exp_into(self._s.shape)
 
     def coupling(self) -> np.ndarray:
         """s1, s2 (eqs. 3-4) as (2, batch, num)."""
         s = self._s
-        np.matmul(self.state[0:2, :, None, :], self._wt, out=s[:, :, None, :])
+        self._couple(self.state[0:2], s)
         s *= -1.0 / self.num
-        np.exp(s, out=s)
+        self._exp(s, s)
         s += 1.0
         np.divide(2.0, s, out=s)
         s -= 1.0
@@ -79,10 +82,11 @@ class CPGBatch:
         return output, drive
 
 
-def trace(genome: Genome, cpg: CPGConfig, steps: int, dt: float) -> np.ndarray:
+def trace(genome: Genome, cpg: CPGConfig, steps: int, dt: float,
+          numerics: Numerics = PORTABLE) -> np.ndarray:
     """Output_i (eq. 5) of one genome's CPG network for ``steps`` ticks, no physics:
     (steps, num)."""
-    net = CPGBatch(genome.weights[None], genome.initial_state[None], cpg, dt)
+    net = CPGBatch(genome.weights[None], genome.initial_state[None], cpg, dt, numerics)
     out = np.empty((steps, genome.num))
     for t in range(steps):
         out[t] = net.step()[0][0]

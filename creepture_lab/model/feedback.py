@@ -43,18 +43,17 @@ ground based on biological concepts", Int. J. Robotics Research 26(5); S. Aoi, K
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from .config import CPGConfig
+from .numerics import PORTABLE, Numerics
 
 
 class Feedback:
     """The feedback signal of a batch of CPG networks, tick by tick."""
 
     def __init__(self, cpg: CPGConfig, dt: float, weights: np.ndarray,
-                 state: np.ndarray | None = None) -> None:
+                 state: np.ndarray | None = None, numerics: Numerics = PORTABLE) -> None:
         """``weights`` (batch, num, num): the creatures' w_ij, whose diagonal scales each
         CPG's gain unless ``cpg.feedback_gains`` is ``shared``. ``state``: the CPG network's
         live (4, batch, num) state, still at its start; ``contact_reset`` writes into it."""
@@ -64,7 +63,7 @@ class Feedback:
         if cpg.feedback_gains != "shared":
             self.gain = cpg.feedback_gain * np.diagonal(weights, axis1=1, axis2=2).astype(
                 np.float64)
-        self._decay = math.exp(-dt / cpg.feedback_tau)
+        self._decay = numerics.scalar_exp(-dt / cpg.feedback_tau)
         self._out = np.zeros((2, batch, num))
         self._memory: np.ndarray | None = None  # last contacts, or the angles' slow average
         self._signal = np.zeros((batch, num))

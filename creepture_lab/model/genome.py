@@ -114,6 +114,7 @@ class SavedGenome:
     config: LabConfig
     result: dict[str, Any] = field(default_factory=dict)
     legacy: bool = False  # a creepture-lab 0.1 file: config is the paper preset, not its own
+    machine: dict[str, str] = field(default_factory=dict)  # where result was computed
 
     def to_yaml(self) -> str:
         if self.config.body.segments != self.genome.segments:
@@ -129,6 +130,7 @@ class SavedGenome:
             "initial_state": self.genome.initial_state.tolist(),
             "config": self.config.to_dict(),
             "result": result,
+            **({"machine": dict(self.machine)} if self.machine else {}),
         })
 
     @classmethod
@@ -137,7 +139,7 @@ class SavedGenome:
         if not isinstance(data, dict):
             raise GenomeError("a genome file must be a mapping (format, segments, weights, ...)")
         unknown = set(data) - {"format", "segments", "weights", "initial_state", "config",
-                               "result"}
+                               "result", "machine"}
         if unknown:
             raise GenomeError(f"unknown key in genome file: {sorted(map(str, unknown))[0]}")
         legacy = data.get("format") == LEGACY_FORMAT
@@ -170,7 +172,19 @@ class SavedGenome:
                 raise GenomeError(f"unknown key result.{k} (known: {', '.join(RESULT_KEYS)})")
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 raise GenomeError(f"result.{k} must be a number; got {v!r}")
-        return cls(Genome(weights, states), config, {} if legacy else result, legacy)
+        return cls(Genome(weights, states), config, {} if legacy else result, legacy,
+                   _machine(data.get("machine")))
+
+
+def _machine(data: Any) -> dict[str, str]:
+    """A genome file's ``machine``: names to short strings (numerics.machine())."""
+    if data is None:
+        return {}
+    if not isinstance(data, dict) or len(data) > 32 or not all(
+            isinstance(k, str) and isinstance(v, (str, int, float)) and len(str(v)) <= 200
+            for k, v in data.items()):
+        raise GenomeError("machine must be a mapping of names to short values")
+    return {k: str(v) for k, v in data.items()}
 
 
 def load_genome(path: str | os.PathLike[str]) -> SavedGenome:

@@ -28,6 +28,8 @@ from .descriptors import Recorder
 from .feedback import Feedback
 from .fitness import INVALID_FITNESS, Trial, fitness_value, resolve, worst_window_fitness
 from .genome import Genome
+from .numerics import PORTABLE, Numerics
+from .numerics import of as numerics_of
 from .physics import ANGLE, SPIN, VX, VY, X, Y
 
 CHECK_EVERY = 30          # ticks between blow-up checks (0.5 s)
@@ -89,9 +91,11 @@ def ticks_for(seconds: float, step: float) -> int:
 class _Measures:
     """What the loop reads off the engine's state: distance, contacts, joint angles."""
 
-    def __init__(self, layout: physics.Layout, terrain: physics.Terrain, measure: str) -> None:
+    def __init__(self, layout: physics.Layout, terrain: physics.Terrain, measure: str,
+                 numerics: Numerics) -> None:
         self.head = layout.head
-        self.weights = layout.masses / layout.masses.sum()
+        self.numerics = numerics
+        self.weights = layout.masses / float(numerics.sum_last(layout.masses))
         self.com = measure == "com"
         self.feet = layout.hinge_circles
         self.beams = layout.hinge_beams
@@ -101,7 +105,7 @@ class _Measures:
 
     def x(self, state: np.ndarray) -> np.ndarray:
         if self.com:
-            return np.asarray((state[:, :, X] * self.weights).sum(axis=1))
+            return self.numerics.weighted(state[:, :, X], self.weights)
         return state[:, self.head, X]
 
     def contacts(self, state: np.ndarray) -> np.ndarray:
@@ -114,7 +118,7 @@ class _Measures:
         """Per creature, why its physics is not believable any more, or ''."""
         with np.errstate(invalid="ignore"):
             ground = self.terrain.height(state[..., X])
-        return broken(state, ground)
+        return broken(state, ground, self.numerics)
 
     def joint_angles(self, state: np.ndarray) -> np.ndarray:
         return np.asarray(state[:, self.feet, ANGLE] - state[:, self.beams, ANGLE])
@@ -129,7 +133,8 @@ class _Measures:
         return np.asarray(state[:, self.feet, SPIN] - state[:, self.beams, SPIN])
 
 
-def servo_rates(output: np.ndarray, angles: np.ndarray, body: BodyConfig) -> np.ndarray:
+def servo_rates(output: np.ndarray, angles: np.ndarray, body: BodyConfig,
+                numerics: Numerics = PORTABLE) -> np.ndarray:
     """The servo drive's motor speeds (``body.drive: servo``, beyond the paper): joint i is
     driven towards a target angle that follows its CPG's output,
 
@@ -138,16 +143,17 @@ def servo_rates(output: np.ndarray, angles: np.ndarray, body: BodyConfig) -> np.
     so, unlike the paper's speed drive (speed_i = Output_i, nearly always torque-limited),
     a joint that drifts from its posture is pulled back: the restoring force a speed-driven
     joint lacks (docs/notebook.md, "Why a gait slows")."""
-    target = math.radians(body.joint_limit) * np.tanh(output / body.servo_span)
+    target = math.radians(body.joint_limit) * numerics.tanh(output / body.servo_span)
     return np.asarray(body.servo_gain * (target - angles))
 
 
-def broken(state: np.ndarray, ground: np.ndarray | float = 0.0) -> list[str]:
+def broken(state: np.ndarray, ground: np.ndarray | float = 0.0,
+           numerics: Numerics = PORTABLE) -> list[str]:
     """Per creature, why its physics is not believable any more, or '': ``ground`` is the
     ground's height under each body (sinking below it is not believable either)."""
     finite: np.ndarray = np.isfinite(state).all(axis=(1, 2))
     with np.errstate(invalid="ignore"):
-        fast = np.any(np.hypot(state[..., VX], state[..., VY]) > MAX_SPEED, axis=1)
+        fast = np.any(numerics.hypot(state[..., VX], state[..., VY]) > MAX_SPEED, axis=1)
         sunk = np.any(state[..., Y] < ground, axis=1)
         flown = np.any(state[..., Y] > MAX_HEIGHT, axis=1)
     out = []
@@ -276,10 +282,12 @@ def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
     """The tick loop: CPGs, motors, physics; what the fitness needs read at its ticks."""
     n, dt = len(genomes), config.world.step
     mechanical = config.fitness.energy == "mechanical"
+    numerics = numerics_of(config.world.numerics)
     measures = _Measures(world.layout, physics.Terrain.of(config.world, world.layout),
-                         config.fitness.distance)
+                         config.fitness.distance, numerics)
     weights = np.stack([g.weights for g in genomes])
-    cpg = CPGBatch(weights, np.stack([g.initial_state for g in genomes]), config.cpg, dt)
+    cpg = CPGBatch(weights, np.stack([g.initial_state for g in genomes]), config.cpg, dt,
+                   numerics)
     lap("build")
     world.step()  # the pre-step, motors at rest
     lap("physics")
@@ -288,8 +296,8 @@ def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
     tally = _Tally(n, config.num, ticks.total)
     if recording is not None:
         recording.at(0, state, measures)
-    feedback = (Feedback(config.cpg, dt, weights, cpg.state) if config.cpg.feedback != "none"
-                else None)
+    feedback = (Feedback(config.cpg, dt, weights, cpg.state, numerics)
+                if config.cpg.feedback != "none" else None)
     servo = config.body.drive == "servo"
     recorder = None
     if config.search.algorithm == "map-elites":
@@ -308,7 +316,8 @@ def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
         output, drive = cpg.step(signal)
         if tick <= ticks.fit:
             tally.drive_sum += drive
-        rates = servo_rates(output, measures.joint_angles(state), config.body) if servo else output
+        rates = (servo_rates(output, measures.joint_angles(state), config.body, numerics)
+                 if servo else output)
         lap("cpg")
         world.set_rates(rates)
         lap("motors")
@@ -318,7 +327,8 @@ def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
             continue
         state = world.state()
         if mechanical and tick <= ticks.fit:
-            tally.mech_sum += np.abs(world.motor_impulses() * measures.spins(state)).sum(axis=1)
+            tally.mech_sum += numerics.sum_last(np.abs(world.motor_impulses() *
+                                                       measures.spins(state)))
         if recording is not None:
             recording.at(tick, state, measures, output)
         if recorder is not None and tick <= ticks.fit:
@@ -352,7 +362,7 @@ def _check(tick: int, state: np.ndarray, measures: _Measures, world: physics.Cre
     if tick in ticks.stops:
         tally.at_tick[:, tick] = np.where(tally.alive, measures.x(state) - x0, np.nan)
         tally.energy_at[:, tick] = tally.mech_sum if mechanical else \
-            tally.drive_sum.sum(axis=1)
+            measures.numerics.sum_last(tally.drive_sum)
 
 
 def _result(b: int, config: LabConfig, layout: physics.Layout, ticks: _Ticks, tally: _Tally,
@@ -360,7 +370,8 @@ def _result(b: int, config: LabConfig, layout: physics.Layout, ticks: _Ticks, ta
     """Creature ``b``'s evaluation: eq. 6 (or its windowed form, or a custom measure)."""
     fit = config.fitness
     mechanical = fit.energy == "mechanical"
-    energy = float(tally.mech_sum[b]) if mechanical else sum(tally.drive_sum[b].tolist())
+    total = numerics_of(config.world.numerics).total
+    energy = float(tally.mech_sum[b]) if mechanical else total(tally.drive_sum[b].tolist())
     valid = bool(tally.broken_at[b] > ticks.fit)
     distance = float(tally.at_tick[b, ticks.fit])
     if not valid:
@@ -373,7 +384,7 @@ def _result(b: int, config: LabConfig, layout: physics.Layout, ticks: _Ticks, ta
                                        fit.gamma, config.num)
     if custom is not None and valid and recording is not None:
         fitness = float(custom(recording.trial(b, config, layout, ticks.fit,
-                                               sum(tally.drive_sum[b].tolist()), distance)))
+                                               total(tally.drive_sum[b].tolist()), distance)))
     if fit.scale != 1.0 and valid:
         fitness *= fit.scale
     result = Evaluation(fitness=fitness, distance=distance, energy=energy, valid=valid,

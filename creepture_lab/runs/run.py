@@ -28,8 +28,9 @@ from .. import __version__
 from ..errors import ConfigError, RunError
 from ..model.config import LabConfig
 from ..model.genome import Genome, SavedGenome
+from ..model.numerics import machine
 from ..model.simulation import Evaluation
-from ..model.yamlio import read_text, write_atomic
+from ..model.yamlio import dump_yaml, load_yaml, read_text, write_atomic
 from ..search.ga import Best, Lineage, check_favourites, diversity
 from ..search.interface import Search, make_search
 from ..search.repertoire import ARCHIVE_FILE
@@ -47,6 +48,7 @@ from .lifecycle import check_stop, signals_held
 from .rundir import AppendFile, RunLock, pack_record, read_records, read_steering, write_group
 
 CHECKPOINT_FORMAT = "creepture-checkpoint/2"
+MACHINE_FILE = "machine.yaml"
 ANCESTRY_DEPTH = 500  # generations of lineage kept in memory for ancestry (all are on disk)
 _LINEAGE_KEYS = ("fitness", "parent", "partner", "from_partner", "mutations", "carried",
                  "favourite")
@@ -224,7 +226,14 @@ class Evolution:
             for old in self.out.glob(f"{BESTS_DIR}/stretch-*.yaml"):
                 old.unlink(missing_ok=True)
             write_group([(self.out / "config.yaml", config.to_yaml().encode()),
-                         (self.out / "history.csv", history_header(self._columns).encode())])
+                         (self.out / "history.csv", history_header(self._columns).encode()),
+                         (self.out / MACHINE_FILE, _machines_text(self.out, 1).encode())])
+
+    def _note_machine(self) -> None:
+        """machine.yaml: the machine each part of the run was computed on (a resume on
+        another machine adds one)."""
+        assert self.out is not None
+        write_atomic(self.out / MACHINE_FILE, _machines_text(self.out, self.generation + 1))
 
     def _lock_directory(self) -> None:
         assert self.out is not None
@@ -436,7 +445,7 @@ class Evolution:
         result = {"fitness": best.fitness, "distance": extra.distance, "energy": extra.energy,
                   "generation": best.generation, "seed": kept.config.ga.seed,
                   "stretch": kept.stretch}
-        return SavedGenome(best.genome, kept.config, result).to_yaml()
+        return SavedGenome(best.genome, kept.config, result, machine=machine()).to_yaml()
 
     def _best_files(self) -> list[tuple[Path, bytes]]:
         """best.yaml, and each stretch's best once the settings have changed."""
@@ -585,6 +594,7 @@ class Evolution:
             ga.set_config(pending)
             run.config, run.stretch = pending, waiting[-1].stretch
             run.changes += waiting
+        run._note_machine()
         return run
 
     def _load_stretches(self, meta: dict[str, Any], arrays: dict[str, np.ndarray]) -> None:
@@ -635,3 +645,20 @@ def _tail(path: Path, start: int) -> bytes:
             return f.read()
     except FileNotFoundError:
         return b""
+
+
+def _machines_text(out: Path, from_generation: int) -> str:
+    """machine.yaml's text: the entries already there (a fresh run: none), and this
+    machine's from ``from_generation`` on, unless the last entry is this machine already."""
+    entries: list[Any] = []
+    path = out / MACHINE_FILE
+    if from_generation > 1 and path.exists():
+        try:
+            entries = list(load_yaml(path.read_bytes(), "machine.yaml").get("machines", []))
+        except (ConfigError, OSError, AttributeError, TypeError):
+            entries = []  # unreadable: start the list again rather than refuse the resume
+    here = machine()
+    last = entries[-1] if entries and isinstance(entries[-1], dict) else {}
+    if {k: v for k, v in last.items() if k != "from_generation"} != here:
+        entries.append({"from_generation": from_generation, **here})
+    return dump_yaml({"machines": entries})

@@ -65,13 +65,15 @@ def _floor_parallel(config: LabConfig, count: int, pool: ProcessPoolExecutor, wo
 
 def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeats: int = 5,
               seconds: float = 20.0, log: TextIO | None = None,
-              scheduler: str | None = None, engine: str = "pymunk") -> dict[str, Any]:
+              scheduler: str | None = None, engine: str = "pymunk",
+              numerics: str = "portable") -> dict[str, Any]:
     """Evaluations per second of ``population`` random genomes on 1 and ``workers``
     processes (and a Dask ``scheduler``), against the engine's physics floor; medians of
     ``repeats`` samples. The keys are those ``creepture-lab bench --json`` prints."""
     config = LabConfig().with_overrides({"body.engine": engine, "body.segments": segments,
                                          "ga.population": max(population, 2),
-                                         "ga.elites": 1, "fitness.seconds": seconds})
+                                         "ga.elites": 1, "fitness.seconds": seconds,
+                                         "world.numerics": numerics})
     rng = np.random.default_rng(12345)
     genomes = [Genome.random(segments, rng) for _ in range(population)]
 
@@ -114,9 +116,9 @@ def run_bench(segments: int = 4, population: int = 100, workers: int = 2, repeat
                 f"{workers} workers {times['many'][-1]:.2f} s, floor {times['floor'][-1]:.2f} s"
                 f" (on {workers} processes {times['floor_n'][-1]:.2f} s) for {population} "
                 "evaluations")
-    return _summary(times, busy, phases, engine=engine, segments=segments,
-                    population=population, seconds=seconds, repeats=repeats,
-                    workers=workers, scheduler=scheduler)
+    return {**_summary(times, busy, phases, engine=engine, segments=segments,
+                       population=population, seconds=seconds, repeats=repeats,
+                       workers=workers, scheduler=scheduler), "numerics": numerics}
 
 
 def _summary(times: dict[str, list[float]], busy: list[float],

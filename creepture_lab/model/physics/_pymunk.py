@@ -30,6 +30,7 @@ import pymunk
 from pymunk._chipmunk import ffi, lib
 
 from ..config import WorldConfig
+from ..numerics import of as numerics_of
 from . import _structs
 from ._settle import JointSolver
 from .layout import Layout
@@ -203,7 +204,8 @@ class PymunkCreatures:
         self._steps = 0
         self.settle_seconds = 0.0  # spent in _settle (bench's breakdown)
         mass, inertia = mass_properties(layout)
-        self._solver = JointSolver(layout, 1.0 / mass, 1.0 / inertia, world.position_iterations)
+        self._solver = JointSolver(layout, 1.0 / mass, 1.0 / inertia, world.position_iterations,
+                                   numerics_of(world.numerics))
         self._motor_ptrs = [m for c in self._creatures for m in c.motors if m is not None]
         self._body_ptrs = [b for c in self._creatures for b in c.bodies]
         self._rates = _fields(self._motor_ptrs, _rate_offsets())

@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from ..numerics import Numerics
 from .layout import Layout
 
 LINEAR_SLOP = 0.005                  # b2_linearSlop
@@ -29,8 +30,9 @@ class JointSolver:
     """The joints of a layout, with each body's inverse mass and inertia."""
 
     def __init__(self, layout: Layout, inv_mass: np.ndarray, inv_inertia: np.ndarray,
-                 iterations: int) -> None:
+                 iterations: int, numerics: Numerics) -> None:
         self.iterations = iterations
+        self.numerics = numerics
         self.inv_mass, self.inv_inertia = inv_mass, inv_inertia
         self.joints: list[tuple[bool, int, int, tuple[float, float], tuple[float, float]]] = []
         for kind, i in layout.box2d_solve_order():
@@ -55,17 +57,25 @@ class JointSolver:
             if not active.any():
                 return
 
+    def _rotations(self, aa: np.ndarray, ab: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """cos and sin of both bodies' angles (portable: in one call, for its cost)."""
+        if self.numerics.name == "native":
+            return np.cos(aa), np.sin(aa), np.cos(ab), np.sin(ab)
+        s, c = self.numerics.sincos(np.stack([aa, ab]))
+        return c[0], s[0], c[1], s[1]
+
     def _joint(self, active: np.ndarray, weld: bool, a: int, b: int, la: tuple[float, float],
                lb: tuple[float, float], x: np.ndarray, y: np.ndarray, angle: np.ndarray
                ) -> np.ndarray:
         ma, mb = self.inv_mass[a], self.inv_mass[b]
         ia, ib = self.inv_inertia[a], self.inv_inertia[b]
         xa, ya, aa, xb, yb, ab = x[a], y[a], angle[a], x[b], y[b], angle[b]
-        ca, sa, cb, sb = np.cos(aa), np.sin(aa), np.cos(ab), np.sin(ab)
+        ca, sa, cb, sb = self._rotations(aa, ab)
         rax, ray = ca * la[0] - sa * la[1], sa * la[0] + ca * la[1]
         rbx, rby = cb * lb[0] - sb * lb[1], sb * lb[0] + cb * lb[1]
         cx, cy = xb + rbx - xa - rax, yb + rby - ya - ray
-        ok = np.hypot(cx, cy) <= LINEAR_SLOP
+        ok = self.numerics.hypot(cx, cy) <= LINEAR_SLOP
         k11 = ma + mb + ia * ray * ray + ib * rby * rby
         k12 = -ia * rax * ray - ib * rbx * rby
         k22 = ma + mb + ia * rax * rax + ib * rbx * rbx

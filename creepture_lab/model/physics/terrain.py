@@ -23,6 +23,8 @@ from functools import cached_property
 import numpy as np
 
 from ..config import WorldConfig
+from ..numerics import PORTABLE, Numerics
+from ..numerics import of as numerics_of
 from .layout import Layout
 
 PAD = 4.0            # flat ground beyond the creature's ends at the start
@@ -39,6 +41,7 @@ class Terrain:
     xs: np.ndarray
     ys: np.ndarray
     flat: bool
+    numerics: Numerics = PORTABLE  # for clearance's hypot
 
     @classmethod
     def of(cls, world: WorldConfig, layout: Layout) -> Terrain:
@@ -46,14 +49,14 @@ class Terrain:
         xs_body = [p.x for p in layout.bodies]
         left = min(xs_body) - layout.body.radius - PAD
         right = max(xs_body) + layout.body.radius + PAD
-        kind = world.terrain
+        kind, numerics = world.terrain, numerics_of(world.numerics)
         if kind == "flat":
-            return cls(np.array([-half, half]), np.zeros(2), True)
+            return cls(np.array([-half, half]), np.zeros(2), True, numerics)
         if kind == "slope":
-            rise = math.tan(math.radians(world.slope_angle))
+            rise = numerics.scalar_tan(math.radians(world.slope_angle))
             xs = np.array([-half, left, right, half])
             ys = np.array([(-half - left) * rise, 0.0, 0.0, (half - right) * rise])
-            return cls(xs, ys, False)
+            return cls(xs, ys, False, numerics)
         if kind == "steps":
             edges = np.arange(right, half, world.stair_spacing)
             px: list[float] = [-half]
@@ -63,7 +66,7 @@ class Terrain:
                 py += [k * world.stair_height, (k + 1) * world.stair_height]
             px.append(half)
             py.append(len(edges) * world.stair_height)
-            return cls(np.array(px), np.array(py), False)
+            return cls(np.array(px), np.array(py), False, numerics)
         return cls._rough(world, left, right)
 
     @classmethod
@@ -78,14 +81,16 @@ class Terrain:
         spacing = wavelength / 4
         inner = np.concatenate([np.arange(lo, left, spacing), [left, right],
                                 np.arange(right + spacing, hi, spacing), [hi]])
-        waves = np.sin(2 * math.pi * inner[:, None] / lengths + phases) @ weights
+        numerics = numerics_of(world.numerics)
+        angles = 2 * math.pi * inner[:, None] / lengths + phases
+        waves = numerics.weighted(numerics.sincos(angles)[0], weights)
         # The highest bump is the amplitude; eased in from the pad, out at the rough ends.
         ease = np.clip(np.minimum.reduce([np.maximum(left - inner, inner - right),
                                           inner - lo, hi - inner]) / wavelength, 0.0, 1.0)
         ys = amplitude * ease * waves / np.abs(waves).max()
         xs = np.concatenate([[-half] if lo > -half else [], inner, [half] if hi < half else []])
         ys = np.concatenate([[0.0] if lo > -half else [], ys, [0.0] if hi < half else []])
-        return cls(xs, ys, False)
+        return cls(xs, ys, False, numerics)
 
     # --- queries ---------------------------------------------------------------------------
     @cached_property
@@ -114,6 +119,6 @@ class Terrain:
         length2 = dx * dx + dy * dy
         t = np.clip(np.divide(px * dx + py * dy, length2, out=np.zeros_like(px),
                               where=length2 > 0), 0.0, 1.0)
-        distance = np.hypot(px - t * dx, py - t * dy).min(axis=-1)
+        distance = self.numerics.hypot(px - t * dx, py - t * dy).min(axis=-1)
         below = y < self.height(x)
         return np.asarray(np.where(below, -distance, distance))

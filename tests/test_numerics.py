@@ -1,0 +1,164 @@
+"""Portable numerics (docs/numerics.md): the lab's own arithmetic gives the same bits on any
+machine, and the processes the package starts pin libm, so a genome evaluates to the same
+bits under every switch that changes a CPU-dispatched kernel on this machine; native
+numerics (the files made before) do not."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import ROOT, run_cli
+
+from creepture_lab.model import numerics as nm
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import SavedGenome
+from creepture_lab.runs.pinning import MARK, can_pin, pinned_environ, unpinned_environ
+
+REFERENCE = ROOT.parent / "shared" / "reference" / "box2d-reference.json"
+
+
+def test_portable_functions_agree_with_libm_to_a_few_ulp():
+    x = np.linspace(-700, 700, 200_001)
+    assert np.max(np.abs(nm.portable_exp(x) / np.exp(x) - 1)) < 1e-15
+    for reach in (0.09, 3.0, 1e4):  # the settle passes' small angles, and the table's path
+        a = np.linspace(-reach, reach, 100_001)
+        s, c = nm.portable_sincos(a)
+        assert np.max(np.abs(s - np.sin(a))) < 5e-16 and np.max(np.abs(c - np.cos(a))) < 5e-16
+    t = np.linspace(-20, 20, 10_001)
+    assert np.max(np.abs(nm.portable_tanh(t) - np.tanh(t))) < 5e-16
+    # the clamp: beyond e^709 a finite value, below e^-708 the smallest it gives; nan stays
+    out = nm.portable_exp(np.array([-1e9, 0.0, 1e9, np.nan]))
+    assert out[1] == 1.0 and 0 < out[0] < 1e-300 and np.isfinite(out[2]) and np.isnan(out[3])
+    assert nm.PORTABLE.scalar_exp(-1 / 60 / 0.2) == pytest.approx(math.exp(-1 / 60 / 0.2),
+                                                                   rel=1e-15)
+
+
+def test_the_sums_are_added_in_the_documented_order():
+    # tree order: (a0 + a2) + (a1 + a3); in sequence the 1s would be lost against 1e16
+    terms = np.array([1e16, 1.0, -1e16, 1.0])
+    assert float(nm.tree_sum(terms)) == 2.0 and sum(terms.tolist()) == 0.0 + 1.0
+    assert nm.PORTABLE.total([1e16, 1.0, -1e16]) == 1.0  # fsum: correctly rounded
+    rng = np.random.default_rng(5)
+    for num in (2, 3, 8, 13):  # odd counts too
+        w = rng.integers(-1, 2, (7, num, num)).astype(np.float64)
+        u = rng.uniform(-3, 3, (2, 7, num))
+        got = np.empty((2, 7, num))
+        nm.PORTABLE.coupler(w)(u, got)
+        want = nm.tree_sum(w.transpose(2, 0, 1)[:, None] * u.transpose(2, 0, 1)[..., None])
+        assert np.array_equal(got, want)
+        assert np.allclose(got, np.einsum("bij,kbj->kbi", w, u), rtol=0, atol=1e-13)
+
+
+def test_new_configs_are_portable_and_old_files_keep_native():
+    assert LabConfig().world.numerics == "portable"
+    partial = LabConfig.from_dict({"world": {"terrain": "rough", "rough_amplitude": 0.5}})
+    assert partial.world.numerics == "portable"  # a user's config: new work
+    saved = SavedGenome.from_yaml(
+        (ROOT / "docs/results/box2d-original/segments-2/run-3/best.yaml").read_text())
+    assert saved.config.world.numerics == "native" and saved.machine == {}
+    # and a file written now says what it is, and where it was made
+    again = SavedGenome.from_yaml(SavedGenome(saved.genome, LabConfig(
+        body=saved.config.body), saved.result, machine=nm.machine()).to_yaml())
+    assert again.config.world.numerics == "portable" and again.machine == nm.machine()
+
+
+def test_the_pin_is_added_and_removed_without_touching_a_users_tunables():
+    env = {"GLIBC_TUNABLES": "glibc.malloc.check=3", "HOME": "/x"}
+    pinned = pinned_environ(env)
+    assert pinned["GLIBC_TUNABLES"] == f"glibc.malloc.check=3:{nm.LIBM_PIN}"
+    assert nm.libm_pinned(pinned) or not nm.libm_pinned(pinned) and sys.platform != "linux"
+    assert unpinned_environ(pinned) == env
+    users = {"GLIBC_TUNABLES": nm.LIBM_PIN}  # a pin the user set is theirs
+    assert unpinned_environ(users) == users and pinned_environ(users) == users
+
+
+# --- every dispatch switch of docs/numerics.md, in subprocesses ------------------------------
+SWITCHES = {"plain": {}, "blas": {"OPENBLAS_CORETYPE": "Prescott"},
+            "libm": {"GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX2,-FMA"},
+            "numpy": {"NPY_DISABLE_CPU_FEATURES": "X86_V3"}}
+EVALUATE = """
+import json, sys
+import numpy as np
+from creepture_lab import Genome, LabConfig, simulate
+job = json.loads(sys.stdin.read())
+out = {}
+for engine in job["engines"]:
+    for segments, group in job["genomes"].items():
+        config = LabConfig.from_dict({"body": {"segments": int(segments), "engine": engine,
+                                               "drive": job["drive"]},
+                                      "world": {"numerics": job["numerics"]},
+                                      "fitness": {"seconds": job["seconds"]}})
+        genomes = [Genome(np.array(g["weights"]), np.array(g["initial_state"])) for g in group]
+        out[f"{engine}/{segments}"] = [r.fitness.hex() for r in simulate(genomes, config)]
+print(json.dumps(out))
+"""
+
+
+def _reference_sample(per_segments: int) -> dict[int, list[dict]]:
+    sets = json.loads(REFERENCE.read_text())["sets"]
+    return {s["segments"]: [{k: g[k] for k in ("weights", "initial_state")}
+                            for g in s["genomes"][:per_segments]]
+            for s in sets if s["segments"] in (2, 4, 5)}
+
+
+def _evaluate_under(switch: dict[str, str], numerics: str, drive: str) -> dict[str, list[str]]:
+    base = {k: v for k, v in os.environ.items() if k not in
+            ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES", "GLIBC_TUNABLES", MARK)}
+    env = {**base, **switch}
+    env = pinned_environ(env) if numerics == "portable" else env  # as the package starts it
+    engines = ["pymunk"] + (["box2d"] if _has_box2d() else [])
+    job = {"engines": engines, "genomes": _reference_sample(3), "numerics": numerics,
+           "drive": drive, "seconds": 5.0}
+    proc = subprocess.run([sys.executable, "-c", EVALUATE], input=json.dumps(job), env=env,
+                          capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    return json.loads(proc.stdout)
+
+
+def _has_box2d() -> bool:
+    try:
+        import Box2D  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+@pytest.mark.skipif(not REFERENCE.exists(), reason="needs ../shared/reference")
+@pytest.mark.parametrize("drive", ["speed", "servo"])
+def test_portable_results_are_the_same_bits_under_every_switch_and_native_ones_are_not(drive):
+    portable = {name: _evaluate_under(s, "portable", drive) for name, s in SWITCHES.items()}
+    for name, got in portable.items():
+        assert got == portable["plain"], name
+    native = {name: _evaluate_under(s, "native", drive) for name, s in SWITCHES.items()}
+    moved = [name for name, got in native.items() if got != native["plain"]]
+    assert moved, "no switch changed a native result: the test could not fail"
+
+
+def test_replay_says_when_a_file_was_made_with_cpu_dependent_numerics(tmp_path):
+    old = ROOT / "docs/results/box2d-original/segments-2/run-3/best.yaml"
+    proc = run_cli("replay", old, "--seconds", "1")
+    assert proc.returncode == 0, proc.stderr
+    note = [line for line in proc.stderr.splitlines() if line.startswith("note:")]
+    assert len(note) == 1 and "CPU-dependent numerics (native numerics)" in note[0] \
+        and "a machine it does not record" in note[0]
+    # a file made here with portable numerics, as the command makes it: no note
+    out, config = tmp_path / "run", tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 1.0}\n")
+    proc = run_cli("evolve", "--config", config, "--segments", "2", "--population", "6",
+                   "--elites", "2", "--generations", "1", "--workers", "1", "--out", out)
+    assert proc.returncode == 0, proc.stderr
+    best = SavedGenome.from_yaml((out / "best.yaml").read_text())
+    assert best.config.world.numerics == "portable"
+    assert best.machine["libm"] == ("pinned" if can_pin() else "as the CPU picks")
+    machines = (out / "machine.yaml").read_text()
+    assert "from_generation: 1" in machines and best.machine["cpu"] in machines
+    proc = run_cli("replay", out / "best.yaml")
+    assert proc.returncode == 0 and "note:" not in proc.stderr, proc.stderr
+    assert f"stored fitness: {best.result['fitness']!r}" in proc.stdout \
+        and "DIFFERS" not in proc.stdout

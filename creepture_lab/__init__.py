@@ -74,6 +74,7 @@ from .workflows.adapt import ADAPT_DEFAULTS, Adaptation, AdaptDefaults, Attempt,
 from .workflows.bench import run_bench
 from .workflows.experiment import PAPER_TABLE3, replay_distances, run_experiment
 from .workflows.render import render, render_gif
+from .workflows.spread import Spread, jitter_spread
 
 __all__ = [
     "ADAPT_DEFAULTS",
@@ -120,6 +121,7 @@ __all__ = [
     "SavedGenome",
     "SearchConfig",
     "Snapshot",
+    "Spread",
     "Status",
     "Stopped",
     "StretchBest",
@@ -136,6 +138,7 @@ __all__ = [
     "field_info",
     "fitness_measures",
     "history_csv",
+    "jitter_spread",
     "load_config",
     "load_genome",
     "machine",

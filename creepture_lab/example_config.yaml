@@ -100,6 +100,10 @@ fitness:                # eq. 6: fitness = distance - gamma * energy / num
                         # creepture_lab.register_fitness
   plugin: ""            # module that registers that measure, imported wherever it is
                         # evaluated (workers and cluster too); empty: none
+  jitters: 0            # robust fitness (docs/numerics.md): also evaluate this many copies
+                        # with initial states moved by up to jitter; 0: off (the paper)
+  jitter: 1.0e-09       # how far each initial state of a copy moves (uniform in +-jitter)
+  jitter_quantile: 0.0  # the quantile of the copies' fitnesses that scores it (0: the worst)
 
 search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, a map of gaits
   algorithm: ga         # ga (the paper's) or map-elites (the best genome of every cell of a

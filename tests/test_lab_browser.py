@@ -453,6 +453,23 @@ def test_genome_download_replays_to_the_same_fitness(page, lab, tmp_path):
     assert json.loads(proc.stdout)["fitness"] == saved.result["fitness"]
 
 
+def test_files_tab_shows_how_far_the_shown_creature_spreads_under_jitter(page, lab):
+    from creepture_lab import jitter_spread
+
+    tab(page, "Files")
+    before = lab.lab.playback.playback.recording
+    page.get_by_role("button", name="Jitter the shown creature").click()
+    text = page.get_by_text(re.compile(r"20 replays jittered by up to 1e-09: distance at 60 s"))
+    text.wait_for(timeout=120_000)
+    shown = text.inner_text()
+    after = lab.lab.playback.playback.recording
+    # what the page says is jitter_spread of the creature shown when it was clicked
+    wants = {jitter_spread(r.genome, r.config)[0].describe() for r in (before, after)
+             if r is not None}
+    assert any(w.replace("distance at 60 s: ", "") in shown for w in wants), (shown, wants)
+    page.screenshot(path=str(ARTIFACTS / "files-jitter.png"))
+
+
 def test_history_and_config_downloads(page, lab, tmp_path):
     tab(page, "Files")
     with page.expect_download(timeout=30_000) as info:

@@ -72,7 +72,7 @@ def test_the_pin_is_added_and_removed_without_touching_a_users_tunables():
     env = {"GLIBC_TUNABLES": "glibc.malloc.check=3", "HOME": "/x"}
     pinned = pinned_environ(env)
     assert pinned["GLIBC_TUNABLES"] == f"glibc.malloc.check=3:{nm.LIBM_PIN}"
-    assert nm.libm_pinned(pinned) or not nm.libm_pinned(pinned) and sys.platform != "linux"
+    assert nm.libm_pinned(pinned) == can_pin()
     assert unpinned_environ(pinned) == env
     users = {"GLIBC_TUNABLES": nm.LIBM_PIN}  # a pin the user set is theirs
     assert unpinned_environ(users) == users and pinned_environ(users) == users

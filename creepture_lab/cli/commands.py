@@ -21,7 +21,9 @@ from .. import (
     LabConfig,
     Repertoire,
     SavedGenome,
+    Spread,
     check_engine,
+    jitter_spread,
     load_config,
     load_genome,
     machine_note,
@@ -162,10 +164,17 @@ def replay(args: argparse.Namespace) -> int:
     if note:  # after the replay, so that an error stays the one line it is
         print(f"note: {args.genome}: {note}", file=sys.stderr)
     changes = read_changes(path) if path.is_dir() else []
+    spreads = jitter_spread(saved.genome, config, args.jitter, args.repeats, times) \
+        if args.jitter else []
     if args.json:
-        _print_json(result, times, changes)
+        _print_json(result, times, changes, spreads)
     else:
         _print_replay(result, times, saved, config)
+        if spreads:
+            print(f"over {args.repeats} replays with initial states jittered by up to "
+                  f"{args.jitter:g}:")
+            for s in spreads:
+                print(f"  {s.describe()}")
         if changes:
             stretch = saved.result.get("stretch")
             print(f"settings changed {len(changes)} times in {path}" +
@@ -206,7 +215,8 @@ def _replay_config(saved: SavedGenome, args: argparse.Namespace) -> LabConfig:
     return config
 
 
-def _print_json(result: Evaluation, times: list[float], changes: list[Change]) -> None:
+def _print_json(result: Evaluation, times: list[float], changes: list[Change],
+                spreads: list[Spread]) -> None:
     def finite(x: float) -> float | None:
         return x if math.isfinite(x) else None
 
@@ -214,6 +224,8 @@ def _print_json(result: Evaluation, times: list[float], changes: list[Change]) -
                       "distance": {f"{t:g}": finite(result.distances[t]) for t in times},
                       "valid": result.valid,
                       **({"changes": [asdict(c) for c in changes]} if changes else {}),
+                      **({"jitter": {f"{s.seconds:g}": s.to_dict() for s in spreads}}
+                         if spreads else {}),
                       **({"descriptors": {k: finite(v) for k, v in
                                           result.descriptors.items()}}
                          if result.descriptors else {})}))

@@ -63,6 +63,16 @@ def _fraction(name: str) -> Callable[[str], float]:
     return parse
 
 
+def _jitter(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not 0.0 < value <= 0.1:
+        raise argparse.ArgumentTypeError(f"--jitter must be a number in (0, 0.1]; got {text!r}")
+    return value
+
+
 def _seconds(text: str) -> float:
     try:
         t = float(text)
@@ -156,6 +166,11 @@ def _add_replay(sub: Any) -> None:
     r.add_argument("--damage", metavar="SPEC", help="evaluate on a damaged body: dead:J, "
                    "stuck:J[@DEG], lost:S, comma-separated, from 1 ('' for none)")
     r.add_argument("--seconds", type=_seconds, nargs="+", default=[20.0, 40.0, 60.0])
+    r.add_argument("--jitter", type=_jitter, metavar="EPS",
+                   help="also replay it --repeats times with its initial states moved by up "
+                   "to EPS, and report the spread of the distances (docs/numerics.md)")
+    r.add_argument("--repeats", type=_bounded("--repeats", 1, 1000), default=20,
+                   help="jittered replays (with --jitter; default 20)")
     r.add_argument("--json", action="store_true", help="print one JSON object")
     r.set_defaults(func=commands.replay)
 

@@ -18,6 +18,7 @@ from .. import (
     SavedGenome,
     StretchSummary,
     history_csv,
+    jitter_spread,
     render_gif,
 )
 from .common import Notify, put
@@ -27,6 +28,7 @@ from .playback_panel import PlaybackPanel
 from .settings_panel import SettingsPanel
 
 GIF_SECONDS, GIF_SPEED = 12.0, 2.0  # the animation: the first 12 s at twice real time
+JITTER, REPEATS, JITTER_SECONDS = 1e-9, 20, 60.0  # replay's --jitter defaults, docs/numerics.md
 RUN_BEST = "the run (best.yaml)"
 
 
@@ -57,6 +59,12 @@ class FilesPanel:
         gui.add_button("Download animation (GIF)", icon=viser.Icon.GIF,
                        hint="The creature shown in playback (the first lane): its first "
                        f"{GIF_SECONDS:g} s at {GIF_SPEED:g}x").on_click(self._gif)
+        gui.add_button("Jitter the shown creature", icon=viser.Icon.WAVE_SINE,
+                       hint=f"Replay the creature shown in playback (the first lane) "
+                       f"{REPEATS} times with its initial states moved by up to {JITTER:g}: "
+                       f"how far its distances at {JITTER_SECONDS:g} s spread says how much "
+                       "the gait hinges on the last bits of its start").on_click(self._jitter)
+        self.spread = gui.add_markdown("")
         up_genome = gui.add_upload_button("Upload genome", icon=viser.Icon.UPLOAD,
                                           hint="A genome YAML to replay (under its own config)")
         up_config = gui.add_upload_button("Upload config", icon=viser.Icon.UPLOAD,
@@ -145,6 +153,22 @@ class FilesPanel:
                      lambda rec: render_gif(rec.genome, rec.config,
                                             seconds=min(GIF_SECONDS, rec.seconds),
                                             speed=GIF_SPEED, poses=rec.frames[0]))
+
+    def _jitter(self, event: viser.GuiEvent) -> None:
+        """The spread of the shown creature's distance under jitters of its start."""
+        rec = self.playback.playback.recording
+        if rec is None:
+            self._notify(event.client, "Nothing shown", "Start the run first.")
+            return
+        note = self._notify(event.client, "Jittering", f"{REPEATS} replays of "
+                            f"{JITTER_SECONDS:g} s...", loading=True)
+        try:
+            spread = jitter_spread(rec.genome, rec.config, JITTER, REPEATS, (JITTER_SECONDS,))[0]
+        finally:
+            if note is not None:
+                note.remove()
+        self.spread.content = (f"**{rec.labels[0]}**, {REPEATS} replays jittered by up to "
+                               f"{JITTER:g}: {spread.describe()}")
 
     def _upload_genome(self, client: viser.ClientHandle | None, file: Any) -> None:
         try:

@@ -216,6 +216,13 @@ class FitnessConfig:
                          "with creepture_lab.register_fitness")
     plugin: str = _name("", "module that registers the measure, imported wherever it is "
                         "evaluated (workers and cluster included); empty: none")
+    jitters: int = _num(0, 0, 100, "robust fitness: also evaluate this many copies with "
+                        "initial states moved by up to jitter, and score the genome by a low "
+                        "quantile of them all (0: off, the paper)")
+    jitter: float = _num(1e-9, 0.0, 0.1, "robust fitness: how far each initial state of a "
+                         "copy moves (uniform in +-jitter)", lo_open=True)
+    jitter_quantile: float = _num(0.0, 0.0, 0.5, "robust fitness: the quantile of the "
+                                  "fitnesses that scores the genome (0: the worst)")
 
 
 @dataclass(frozen=True)

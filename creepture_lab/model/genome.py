@@ -7,6 +7,7 @@ written with full precision (repr): the model is chaotic, so rounding a state mo
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 from dataclasses import dataclass, field
@@ -53,6 +54,15 @@ class Genome:
         num = 2 * segments
         return cls(rng.integers(-1, 2, size=(num, num), dtype=np.int8),
                    rng.uniform(-1.0, 1.0, size=(num, 4)))
+
+    def jittered(self, eps: float, count: int) -> list[Genome]:
+        """``count`` copies with each initial state moved by eps * U(-1, 1) (kept in
+        [-1, 1]), drawn from a seed made of the genome's own bits: the same copies in any
+        batch, process or machine."""
+        digest = hashlib.sha256(self.weights.tobytes() + self.initial_state.tobytes()).digest()
+        rng = np.random.default_rng(int.from_bytes(digest[:8], "little"))
+        return [Genome(self.weights, np.clip(self.initial_state + eps * rng.uniform(
+            -1.0, 1.0, self.initial_state.shape), -1.0, 1.0)) for _ in range(count)]
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, Genome) and np.array_equal(self.weights, other.weights)

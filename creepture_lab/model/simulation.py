@@ -244,7 +244,34 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     each phase of the loop takes; ``check`` is called before every tick and may raise to
     abandon the batch (the runs pass a stop's safe point). Under ``search.algorithm:
     map-elites`` each result also holds the behaviour descriptors of its fitness window
-    (``descriptors``)."""
+    (``descriptors``).
+
+    With ``fitness.jitters`` K > 0 (robust fitness), each genome is evaluated with K
+    jittered copies (``Genome.jittered``) in the same batch; its fitness is the
+    ``jitter_quantile`` of the K + 1 fitnesses (``robust_fitness``), and everything else in
+    its result (distance, energy, recording) is the genome's own."""
+    k = config.fitness.jitters
+    if not k or not genomes:
+        return _simulate(genomes, config, times, record, timer, check)
+    batch = [h for g in genomes for h in (g, *g.jittered(config.fitness.jitter, k))]
+    results = _simulate(batch, config, times, record, timer, check)
+    own = results[::k + 1]
+    for i, result in enumerate(own):
+        result.fitness = robust_fitness([r.fitness for r in results[i * (k + 1):(i + 1) * (k + 1)]],
+                                        config.fitness.jitter_quantile)
+    return own
+
+
+def robust_fitness(fitnesses: Sequence[float], quantile: float) -> float:
+    """The lower ``quantile`` of ``fitnesses`` (0: the worst): the sorted value at index
+    floor(quantile * (n - 1)), so no interpolation and no machine in it."""
+    ranked = sorted(fitnesses)
+    return ranked[math.floor(quantile * (len(ranked) - 1))]
+
+
+def _simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float],
+              record: bool, timer: PhaseTimer | None, check: Callable[[], None] | None
+              ) -> list[Evaluation]:
     if not genomes:
         return []
     if timer is not None:

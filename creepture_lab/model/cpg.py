@@ -21,7 +21,7 @@ import numpy as np
 
 from .config import CPGConfig
 from .genome import Genome
-from .numerics import PORTABLE, Numerics
+from .numerics import PORTABLE, UNITS, Exp, Numerics
 
 
 class CPGBatch:
@@ -42,14 +42,24 @@ class CPGBatch:
         self._kt_prime = dt / cpg.tau_prime
         self._s = np.empty((2, batch, num))
         self._tmp = np.empty((2, batch, num))
-        self._couple = numerics.coupler(w)
-        self._exp = numerics.exp_into(self._s.shape)
+        # portable: the weights carry the -1/num of eqs. 3-4 and exp's 2048/ln2 (Exp.of_units),
+        # and step is fused (_fused_step)
+        self._fused = numerics.name == "portable"
+        self._couple = numerics.coupler(w * (-UNITS / num) if self._fused else w)
+        self._exp = Exp(self._s.shape).of_units if self._fused else \
+            numerics.exp_into(self._s.shape)
+        if self._fused:
+            kt, ktp = self._kt, self._kt_prime
+            self._y, self._d = np.empty((2, batch, num)), np.empty((batch, num))
+            self._rates = np.empty((4, batch, num))
+            self._decay = np.array([1 - kt, 1 - kt, 1 - ktp, 1 - ktp])[:, None, None]
 
     def coupling(self) -> np.ndarray:
         """s1, s2 (eqs. 3-4) as (2, batch, num)."""
         s = self._s
         self._couple(self.state[0:2], s)
-        s *= -1.0 / self.num
+        if not self._fused:
+            s *= -1.0 / self.num
         self._exp(s, s)
         s += 1.0
         np.divide(2.0, s, out=s)
@@ -62,6 +72,8 @@ class CPGBatch:
         Output (batch, num) is eq. 5; drive (batch, num) is |y2 - y1|, the paper's energy term.
         ``feedback`` (2, batch, num), if given, is added to the coupling input s.
         """
+        if self._fused:
+            return self._fused_step(feedback)
         c, tmp = self._cfg, self._tmp
         u, v = self.state[0:2], self.state[2:4]
         y = np.maximum(u, 0.0)
@@ -79,6 +91,34 @@ class CPGBatch:
         tmp *= self._kt_prime
         u += du
         v += tmp
+        return output, drive
+
+    def _fused_step(self, feedback: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+        """The same Euler tick in fewer numpy calls (portable numerics: its own bits):
+
+            u' = (1 - kt) u + 2 kt / (1 + e^z) + kt (ue - 1 + feedback) - kt w0 y_other
+                 - kt beta v,     v' = (1 - kt') v + kt' y,
+
+        with z = -sum_j w_ij u_j / num (computed in exp's units), kt = dt/tau, kt' = dt/tau'."""
+        c, kt, state = self._cfg, self._kt, self.state
+        y, d, z, rates = self._y, self._d, self._s, self._rates
+        np.maximum(state[0:2], 0.0, out=y)
+        np.subtract(y[1], y[0], out=d)
+        output = d * c.m2 if c.m1 == c.m2 else c.m2 * y[1] - c.m1 * y[0]
+        drive = np.abs(d)
+        self._couple(state[0:2], z)
+        self._exp(z, z)
+        z += 1.0
+        du = rates[0:2]
+        np.divide(2.0 * kt, z, out=du)
+        if feedback is not None:
+            du += np.multiply(feedback, kt, out=z)
+        du -= np.multiply(y[::-1], kt * c.w0, out=z)
+        du -= np.multiply(state[2:4], kt * c.beta, out=z)
+        du += kt * (c.ue - 1.0)
+        np.multiply(y, self._kt_prime, out=rates[2:4])
+        state *= self._decay
+        state += rates
         return output, drive
 
 

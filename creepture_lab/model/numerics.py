@@ -67,7 +67,8 @@ def _decimal_sincos(x: Decimal) -> tuple[Decimal, Decimal]:
     return s, c
 
 
-EXP_TABLE = 256   # e^x = 2^m 2^(j/256) e^r with |r| <= ln2/512
+EXP_TABLE = 2048  # e^x = 2^m 2^(j/2048) e^r with |r| <= ln2/4096
+EXP_SHIFT = EXP_TABLE.bit_length() - 1
 TRIG_TABLE = 32   # sin x from sin/cos of j pi/16 and of |r| <= pi/32
 with localcontext() as _ctx:
     _ctx.prec = 60
@@ -82,12 +83,18 @@ with localcontext() as _ctx:
     _TRIG_PARTS = _split(2 * _PI / TRIG_TABLE)
     _TABLE_SIN, _TABLE_COS = (np.array(v) for v in zip(*[
         [float(p) for p in _decimal_sincos(2 * _PI * j / TRIG_TABLE)] for j in range(TRIG_TABLE)]))
-_EXP_POLY = [1.0 / math.factorial(n) for n in range(5)]            # error < 4e-17
+_EXP_POLY = [1.0 / math.factorial(n) for n in range(4)]            # error < 4e-17
+with localcontext() as _ctx:
+    _ctx.prec = 60
+    # e^(f ln2/2048) = sum (f ln2/2048)^n / n!, |f| <= 1/2
+    _UNIT_POLY = [float((_LN2 / EXP_TABLE) ** n / math.factorial(n)) for n in range(4)]
 _SIN_POLY = [(-1) ** n / math.factorial(2 * n + 1) for n in range(1, 5)]  # to r^9
 _COS_POLY = [(-1) ** n / math.factorial(2 * n) for n in range(1, 5)]      # to r^8
 _SHIFT = 1.5 * 2.0**52  # x + SHIFT - SHIFT rounds x to an integer, which SHIFT's bits hold
 _SHIFT_BITS = int(np.array(_SHIFT).view(np.int64))
 EXP_LIMITS = (-708.0, 709.0)  # exp clamps its argument here: e^-708 is still a normal number
+UNIT_LIMITS = (EXP_LIMITS[0] * _EXP_INV, EXP_LIMITS[1] * _EXP_INV)
+UNITS = _EXP_INV  # 2048/ln2: what of_units's argument is scaled by
 SMALL_ANGLE = math.pi / TRIG_TABLE
 
 
@@ -103,8 +110,9 @@ def _horner(coefficients: list[float], x: np.ndarray, out: np.ndarray) -> np.nda
 
 class Exp:
     """Portable e^x for arrays of one shape, in buffers kept between calls (the CPG's
-    sigmoid calls it every tick): x = (256 m + j) ln2/256 + r, e^x = 2^m 2^(j/256) e^r,
-    2^m 2^(j/256) assembled from the table's bits, e^r by its Taylor polynomial."""
+    sigmoid calls it every tick): x = (2048 m + j) ln2/2048 + r, e^x = 2^m 2^(j/2048) e^r,
+    2^m 2^(j/2048) assembled from the table's bits, e^r by its Taylor polynomial (to r^3).
+    Each step is one numpy call: their number is what it costs."""
 
     def __init__(self, shape: tuple[int, ...]) -> None:
         self._k, self._r, self._p = np.empty(shape), np.empty(shape), np.empty(shape)
@@ -112,10 +120,11 @@ class Exp:
 
     def __call__(self, x: np.ndarray, out: np.ndarray) -> np.ndarray:
         k, r, p, ki, j = self._k, self._r, self._p, self._ki, self._j
-        np.clip(x, *EXP_LIMITS, out=r)
+        np.minimum(x, EXP_LIMITS[1], out=r)   # np.clip's Python wrapper costs 2 of these
+        np.maximum(r, EXP_LIMITS[0], out=r)
         np.multiply(r, _EXP_INV, out=k)
         k += _SHIFT
-        np.subtract(k.view(np.int64), _SHIFT_BITS, out=ki)  # k = rint(x 256/ln2)
+        np.subtract(k.view(np.int64), _SHIFT_BITS, out=ki)  # k = rint(x 2048/ln2)
         k -= _SHIFT
         np.multiply(k, _EXP_HEAD, out=p)
         r -= p
@@ -124,9 +133,28 @@ class Exp:
         _horner(_EXP_POLY, r, p)
         np.bitwise_and(ki, EXP_TABLE - 1, out=j)
         np.take(_EXP_BITS, j, out=j)
-        np.right_shift(ki, 8, out=ki)
+        np.right_shift(ki, EXP_SHIFT, out=ki)
         np.left_shift(ki, 52, out=ki)
-        ki += j                                                # bits of 2^m 2^(j/256)
+        ki += j                                                # bits of 2^m 2^(j/2048)
+        return np.multiply(p, ki.view(np.float64), out=out)
+
+    def of_units(self, x: np.ndarray, out: np.ndarray) -> np.ndarray:
+        """e^(x ln2/2048), for an x already in those units (the CPG's coupling weights
+        carry the 2048/ln2): x = k + f with k = rint(x), e^(f ln2/2048) by its Taylor
+        polynomial in f. Four calls fewer than e^x."""
+        k, f, p, ki, j = self._k, self._r, self._p, self._ki, self._j
+        np.minimum(x, UNIT_LIMITS[1], out=f)
+        np.maximum(f, UNIT_LIMITS[0], out=f)
+        np.add(f, _SHIFT, out=k)
+        np.subtract(k.view(np.int64), _SHIFT_BITS, out=ki)
+        k -= _SHIFT
+        f -= k                                                 # exact: |f| <= 1/2
+        _horner(_UNIT_POLY, f, p)
+        np.bitwise_and(ki, EXP_TABLE - 1, out=j)
+        np.take(_EXP_BITS, j, out=j)
+        np.right_shift(ki, EXP_SHIFT, out=ki)
+        np.left_shift(ki, 52, out=ki)
+        ki += j
         return np.multiply(p, ki.view(np.float64), out=out)
 
 
@@ -276,22 +304,25 @@ class Portable(Numerics):
         return tree_sum(np.moveaxis(a * weights, -1, 0))
 
     def coupler(self, weights: np.ndarray) -> Coupler:
-        """w_ij u_j is exact (w_ij is -1, 0 or 1); the terms are added by ``tree_sum``'s
-        order, in place in a buffer kept between ticks."""
+        """Each term w_ij u_j is one rounding at most (exact for w_ij in {-1, 0, 1}); the
+        terms are added in ``tree_sum``'s order, in place, in buffers kept between ticks,
+        laid out batch-innermost so that every numpy call runs over long rows."""
         batch, num, _ = weights.shape
-        wj = np.ascontiguousarray(weights.transpose(2, 0, 1))[:, None]  # (j, 1, batch, i)
-        terms = np.empty((num, 2, batch, num))
+        w = np.ascontiguousarray(weights.transpose(2, 1, 0))[:, None]  # (j, 1, i, batch)
+        u_j = np.empty((num, 2, 1, batch))
+        terms = np.empty((num, 2, num, batch))                        # (j, k, i, batch)
 
         def couple(u: np.ndarray, out: np.ndarray) -> None:
-            np.multiply(wj, u.transpose(2, 0, 1)[:, :, :, None], out=terms)
+            np.copyto(u_j[:, :, 0, :], u.transpose(2, 0, 1))
+            np.multiply(w, u_j, out=terms)
             n = num
-            while n > 1:  # tree_sum's order, in place
+            while n > 1:  # tree_sum's order
                 half = n // 2
                 np.add(terms[:half], terms[half:2 * half], out=terms[:half])
                 if n % 2:
                     terms[half] = terms[2 * half]
                 n = half + n % 2
-            out[...] = terms[0]
+            np.copyto(out, terms[0].transpose(0, 2, 1))
         return couple
 
 

@@ -162,3 +162,104 @@ def test_replay_says_when_a_file_was_made_with_cpu_dependent_numerics(tmp_path):
     assert proc.returncode == 0 and "note:" not in proc.stderr, proc.stderr
     assert f"stored fitness: {best.result['fitness']!r}" in proc.stdout \
         and "DIFFERS" not in proc.stdout
+
+
+# --- gaits that survive the last bit -------------------------------------------------------
+def _gait() -> SavedGenome:
+    return SavedGenome.from_yaml((ROOT / "tests/data/gait-2-segments.yaml").read_text())
+
+
+def test_robust_fitness_is_the_worst_of_the_genome_and_its_jittered_copies():
+    from creepture_lab.model.simulation import simulate
+
+    saved = _gait()
+    plain = LabConfig(body=saved.config.body, cpg=saved.config.cpg).with_value(
+        "fitness.seconds", 5.0)
+    robust = plain.with_overrides({"fitness.jitters": 3, "fitness.jitter": 1e-6})
+    copies = saved.genome.jittered(1e-6, 3)
+    assert copies == saved.genome.jittered(1e-6, 3)  # from the genome's own bits
+    assert all(0 < np.abs(c.initial_state - saved.genome.initial_state).max() <= 1e-6
+               for c in copies)
+    each = simulate([saved.genome, *copies], plain)
+    got = simulate([saved.genome], robust)[0]
+    assert got.fitness == min(r.fitness for r in each)
+    assert got.distance == each[0].distance and got.energy == each[0].energy
+    # the median of 4 (quantile 0.5: sorted index 1) and the same in any batch position
+    half = robust.with_value("fitness.jitter_quantile", 0.5)
+    assert simulate([saved.genome], half)[0].fitness == sorted(r.fitness for r in each)[1]
+    other = copies[0]
+    assert simulate([other, saved.genome], robust)[1].fitness == got.fitness
+
+
+def test_replay_jitter_reports_the_spread_the_python_api_gives(tmp_path):
+    from creepture_lab import jitter_spread
+
+    old = _gait()  # as a file made now: portable numerics
+    saved = SavedGenome(old.genome, old.config.with_value("world.numerics", "portable"))
+    path = tmp_path / "gait.yaml"
+    path.write_text(saved.to_yaml())
+    proc = run_cli("replay", path, "--seconds", "5", "--jitter", "1e-9", "--repeats", "4",
+                   "--json")
+    assert proc.returncode == 0, proc.stderr
+    got = json.loads(proc.stdout)["jitter"]["5"]
+    want = jitter_spread(saved.genome, saved.config, 1e-9, 4, (5.0,))[0]
+    assert got == want.to_dict()  # the command's process and this one: the same bits
+    assert got["low"] <= got["median"] <= got["high"] and got["width"] > 0
+    text = run_cli("replay", path, "--seconds", "5", "--jitter", "1e-9", "--repeats", "4")
+    assert "over 4 replays with initial states jittered by up to 1e-09:" in text.stdout
+    assert "distance at 5 s: median" in text.stdout
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (["--jitter", "0"], "--jitter must be a number in (0, 0.1]"),
+    (["--jitter", "abc"], "--jitter must be a number in (0, 0.1]"),
+    (["--jitter", "1e-9", "--repeats", "0"], "--repeats"),
+])
+def test_bad_jitter_arguments_are_one_line(args, fragment):
+    from conftest import assert_clean_error, main_cli
+
+    assert_clean_error(main_cli("replay", ROOT / "tests/data/gait-2-segments.yaml", *args),
+                       fragment)
+
+
+def test_bad_robust_fitness_settings_are_one_line(tmp_path):
+    from conftest import assert_clean_error, main_cli
+
+    for text, fragment in (("fitness: {jitters: 1000}", "fitness.jitters must be in [0, 100]"),
+                           ("fitness: {jitter: 0}", "fitness.jitter must be in (0, 0.1]"),
+                           ("fitness: {jitter_quantile: 0.9}", "fitness.jitter_quantile"),
+                           ("world: {numerics: fast}", "world.numerics must be one of")):
+        bad = tmp_path / "bad.yaml"
+        bad.write_text(text + "\n")
+        assert_clean_error(main_cli("evolve", "--config", bad, "--out", tmp_path / "r"),
+                           fragment)
+
+
+PORTABLE_BESTS = sorted(p for p in (ROOT / "docs" / "results").rglob("best.yaml")
+                        if SavedGenome.from_yaml(p.read_text()).config.world.numerics
+                        == "portable")
+REPLAY = """
+import json, sys
+from creepture_lab import load_genome, simulate
+out = {}
+for path in json.loads(sys.stdin.read()):
+    saved = load_genome(path)
+    out[path] = simulate([saved.genome], saved.config)[0].fitness.hex()
+print(json.dumps(out))
+"""
+
+
+@pytest.mark.skipif(not PORTABLE_BESTS, reason="no committed best made with portable numerics")
+def test_every_committed_portable_best_replays_to_its_stored_bits_under_every_switch():
+    paths = [str(p.relative_to(ROOT)) for p in PORTABLE_BESTS]
+    stored = {p: float(SavedGenome.from_yaml((ROOT / p).read_text()).result["fitness"]).hex()
+              for p in paths}
+    for name, switch in SWITCHES.items():
+        base = {k: v for k, v in os.environ.items() if k not in
+                ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES", "GLIBC_TUNABLES", MARK)}
+        proc = subprocess.run([sys.executable, "-c", REPLAY], input=json.dumps(paths),
+                              env=pinned_environ({**base, **switch}), capture_output=True,
+                              text=True, cwd=ROOT, timeout=1200)
+        assert proc.returncode == 0, proc.stderr
+        moved = [p for p, h in json.loads(proc.stdout).items() if h != stored[p]]
+        assert not moved, (name, moved)

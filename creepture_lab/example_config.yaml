@@ -108,7 +108,9 @@ fitness:                # eq. 6: fitness = distance - gamma * energy / num
 search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, a map of gaits
   algorithm: ga         # ga (the paper's) or map-elites (the best genome of every cell of a
                         # grid over two behaviour descriptors; pip extra [qd]); map-elites
-                        # mutates as ga.mutation says and takes ga.seed and ga.generations
+                        # mutates as ga.mutation says and takes ga.seed and ga.generations;
+                        # or random (random sampling, the baseline: ga.elites kept, the
+                        # rest of each generation drawn afresh)
   descriptor_x: front_duty  # the grid's first axis: front_duty, back_duty (fraction of the
                         # time the front or back half's circles touch the ground), frequency
                         # (the joints' dominant frequency), height (of the beams), swing (of

@@ -109,8 +109,9 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
     e.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster: "
                    "tcp://HOST:PORT, or 'local' for a LocalCluster (needs the [cluster] extra)")
-    e.add_argument("--algorithm", choices=("ga", "map-elites"), help="the search (default: "
-                   "the config's): ga, or map-elites, a map of gaits (needs the [qd] extra)")
+    e.add_argument("--algorithm", choices=("ga", "map-elites", "random"),
+                   help="the search (default: the config's): ga; map-elites, a map of gaits "
+                   "(needs the [qd] extra); or random, random sampling (the baseline)")
     e.add_argument("--descriptors", metavar="X,Y", help="map-elites: the grid's two behaviour "
                    f"descriptors, of {', '.join(d.name for d in DESCRIPTORS)}")
     e.add_argument("--cells", metavar="N|NX,NY", help="map-elites: cells per axis")

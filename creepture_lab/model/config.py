@@ -232,9 +232,11 @@ class SearchConfig:
     MAP-Elites takes its mutation (``ga.mutation``, ``mutation_rate``, ``mutation_range``,
     ``state_grid``), its seed and its number of generations from the ``ga`` section."""
 
-    algorithm: str = _choice("ga", ("ga", "map-elites"),
+    algorithm: str = _choice("ga", ("ga", "map-elites", "random"),
                              "ga: the paper's genetic algorithm; map-elites: a map of the "
-                             "best gait of every kind (needs the [qd] extra)", reset=True)
+                             "best gait of every kind (needs the [qd] extra); random: random "
+                             "sampling, the baseline (the GA's elites kept, the rest drawn "
+                             "afresh)", reset=True)
     descriptor_x: str = _choice("front_duty", DESCRIPTORS,
                                 "map-elites: the behaviour descriptor along the grid's "
                                 "first axis (I of a cell I,J)", reset=True)

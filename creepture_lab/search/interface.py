@@ -1,5 +1,6 @@
-"""The searches a run can use, behind one interface: the paper's GA (``ga.py``) or
-MAP-Elites (``mapelites.py``, with the ``[qd]`` extra), as ``search.algorithm`` says."""
+"""The searches a run can use, behind one interface: the paper's GA (``ga.py``),
+MAP-Elites (``mapelites.py``, with the ``[qd]`` extra) or random sampling (``random.py``,
+the baseline), as ``search.algorithm`` says."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from ..errors import ConfigError
 from ..model.config import LabConfig
 from ..model.genome import Genome
 from .ga import Best, GeneticAlgorithm, Lineage
+from .random import RandomSearch
 
 
 class Search(Protocol):
@@ -55,6 +57,8 @@ def make_search(config: LabConfig) -> Search:
     """The search ``config.search.algorithm`` names."""
     if config.search.algorithm == "ga":
         return GeneticAlgorithm(config)
+    if config.search.algorithm == "random":
+        return RandomSearch(config)
     try:
         from .mapelites import MapElites
     except ImportError as exc:

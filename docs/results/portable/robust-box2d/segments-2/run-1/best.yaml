@@ -1,15 +1,15 @@
 format: creepture-genome/2
 segments: 2
 weights:
-- [0, 0, -1, -1]
-- [0, 0, 1, 1]
-- [1, 0, 1, 1]
-- [-1, 0, 1, 0]
+- [1, 1, -1, -1]
+- [1, -1, 0, 1]
+- [-1, -1, 0, -1]
+- [-1, 1, -1, 0]
 initial_state:
-- [-0.818, -0.163, 0.221, 0.799]
-- [-0.401, 0.038, 0.414, -0.745]
-- [-0.483, 0.272, 0.847, 0.671]
-- [-0.687, 0.787, 0.821, 0.467]
+- [-0.9569042999999999, 0.309, 0.221, -0.194]
+- [0.694, 0.13167, 0.014, 0.693]
+- [0.181, -0.398, -0.13, 0.7171]
+- [-0.055, 0.35248999999999997, 0.462, 0.009]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -25,6 +25,6 @@ config:
     measure: eq6, plugin: '', jitters: 2, jitter: 1.0e-09, jitter_quantile: 0.0}
   search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
     tournament: 4, initial: 100, qd_offset: -100.0}
-result: {fitness: 26.78612465800525, distance: 29.399704933166504, energy: 866.2710382251049, generation: 1, seed: 290143582464564963,
+result: {fitness: 60.41732530319901, distance: 62.74035358428955, energy: 929.2113124362164, generation: 52, seed: 290143582464564963,
   stretch: 1}
 machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

@@ -22,18 +22,18 @@ from creepture_lab.runs.pinning import pinned_environ, unpinned_environ
 
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE.parent
-BESTS = "segments-2/run-*/best.yaml"
-
-
-def _group(folder: Path) -> list[Path]:
-    return sorted(folder.glob(BESTS))
+def _group(folder: Path, segments: int) -> list[Path]:
+    return sorted(folder.glob(f"segments-{segments}/run-*/best.yaml"))
 
 
 GROUPS = {  # name: (engine, the champions' best.yaml files)
-    "today's: box2d-original (Table 3)": ("box2d", _group(RESULTS / "box2d-original")),
-    "today's: pymunk-paper": ("pymunk", _group(RESULTS / "pymunk-paper")),
-    **{f"{kind} fitness, {engine}, portable": (engine, _group(HERE / f"{kind}-{engine}"))
-       for engine in ("box2d", "pymunk") for kind in ("plain", "robust")},
+    **{f"{s} segments: today's, box2d-original (Table 3, 150 generations)":
+       ("box2d", _group(RESULTS / "box2d-original", s)) for s in (2, 4)},
+    **{f"{s} segments: today's, pymunk-paper (150 generations)":
+       ("pymunk", _group(RESULTS / "pymunk-paper", s)) for s in (2, 4)},
+    **{f"{s} segments: {kind} fitness, {engine}, portable (60 generations)":
+       (engine, _group(HERE / f"{kind}-{engine}", s))
+       for s in (2, 4) for engine in ("box2d", "pymunk") for kind in ("plain", "robust")},
 }
 SPREAD = """
 import json, sys
@@ -41,8 +41,8 @@ from creepture_lab import jitter_spread, load_genome
 out = []
 for path in json.loads(sys.stdin.read()):
     saved = load_genome(path)
-    s = jitter_spread(saved.genome, saved.config, 1e-9, 20, (60.0,))[0]
-    out.append({"path": path, **s.to_dict()})
+    s20, s60 = jitter_spread(saved.genome, saved.config, 1e-9, 20, (20.0, 60.0))
+    out.append({"path": path, **s60.to_dict(), "relative_20s": s20.relative})
 print(json.dumps(out))
 """
 
@@ -67,20 +67,23 @@ def main() -> None:
     for name, (engine, files) in GROUPS.items():
         rows = [got[str(p)] for p in files]
         for p, r in zip(files, rows):
-            table.append({"group": name, "engine": engine, "run": p.parent.name,
+            table.append({"group": name, "engine": engine,
+                          "run": f"{p.parent.parent.name}/{p.parent.name}",
                           "distance_60s": r["own"], "median": r["median"], "low": r["low"],
                           "high": r["high"], "spread": r["width"],
-                          "spread_pct": 100 * r["relative"]})
+                          "spread_pct": 100 * r["relative"],
+                          "spread_pct_20s": 100 * r["relative_20s"]})
         if rows:
             summary.append((name, len(rows), statistics.median(r["own"] for r in rows),
-                            statistics.median(100 * r["relative"] for r in rows)))
+                            statistics.median(100 * r["relative"] for r in rows),
+                            statistics.median(100 * r["relative_20s"] for r in rows)))
     with open(HERE / "spread.csv", "w", newline="") as f:
         w = csv.DictWriter(f, list(table[0]))
         w.writeheader()
         w.writerows(table)
-    lines = ["| champions (2 segments) | runs | median 60 s distance | median spread, % of "
-             "the median distance |", "|---|---:|---:|---:|"]
-    lines += [f"| {n} | {k} | {d:.1f} | {s:.1f} |" for n, k, d, s in summary]
+    lines = ["| champions | runs | median 60 s distance | spread at 60 s, % | spread at 20 s "
+             "(the fitness window), % |", "|---|---:|---:|---:|---:|"]
+    lines += [f"| {n} | {k} | {d:.1f} | {s:.1f} | {s20:.1f} |" for n, k, d, s, s20 in summary]
     (HERE / "spread.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

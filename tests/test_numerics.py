@@ -20,7 +20,7 @@ from creepture_lab.model.config import LabConfig
 from creepture_lab.model.genome import SavedGenome
 from creepture_lab.runs.pinning import MARK, can_pin, pinned_environ, unpinned_environ
 
-REFERENCE = ROOT.parent / "shared" / "reference" / "box2d-reference.json"
+REFERENCE = ROOT / "tests" / "data" / "box2d-reference.json"  # the original program's 400
 
 
 def test_portable_functions_agree_with_libm_to_a_few_ulp():
@@ -129,7 +129,6 @@ def _has_box2d() -> bool:
     return True
 
 
-@pytest.mark.skipif(not REFERENCE.exists(), reason="needs ../shared/reference")
 @pytest.mark.parametrize("drive", ["speed", "servo"])
 def test_portable_results_are_the_same_bits_under_every_switch_and_native_ones_are_not(drive):
     portable = {name: _evaluate_under(s, "portable", drive) for name, s in SWITCHES.items()}

@@ -119,7 +119,7 @@ class Exp:
         self._ki, self._j = np.empty(shape, np.int64), np.empty(shape, np.int64)
 
     def __call__(self, x: np.ndarray, out: np.ndarray) -> np.ndarray:
-        k, r, p, ki, j = self._k, self._r, self._p, self._ki, self._j
+        k, r, p, ki = self._k, self._r, self._p, self._ki
         np.minimum(x, EXP_LIMITS[1], out=r)   # np.clip's Python wrapper costs 2 of these
         np.maximum(r, EXP_LIMITS[0], out=r)
         np.multiply(r, _EXP_INV, out=k)
@@ -131,18 +131,13 @@ class Exp:
         np.multiply(k, _EXP_TAIL, out=p)
         r -= p
         _horner(_EXP_POLY, r, p)
-        np.bitwise_and(ki, EXP_TABLE - 1, out=j)
-        np.take(_EXP_BITS, j, out=j)
-        np.right_shift(ki, EXP_SHIFT, out=ki)
-        np.left_shift(ki, 52, out=ki)
-        ki += j                                                # bits of 2^m 2^(j/2048)
-        return np.multiply(p, ki.view(np.float64), out=out)
+        return self._scale(p, out)
 
     def of_units(self, x: np.ndarray, out: np.ndarray) -> np.ndarray:
         """e^(x ln2/2048), for an x already in those units (the CPG's coupling weights
         carry the 2048/ln2): x = k + f with k = rint(x), e^(f ln2/2048) by its Taylor
         polynomial in f. Four calls fewer than e^x."""
-        k, f, p, ki, j = self._k, self._r, self._p, self._ki, self._j
+        k, f, p, ki = self._k, self._r, self._p, self._ki
         np.minimum(x, UNIT_LIMITS[1], out=f)
         np.maximum(f, UNIT_LIMITS[0], out=f)
         np.add(f, _SHIFT, out=k)
@@ -150,12 +145,18 @@ class Exp:
         k -= _SHIFT
         f -= k                                                 # exact: |f| <= 1/2
         _horner(_UNIT_POLY, f, p)
+        return self._scale(p, out)
+
+    def _scale(self, p: np.ndarray, out: np.ndarray) -> np.ndarray:
+        """out = p 2^m 2^(j/2048), for k = 2048 m + j in the k buffer's integer twin."""
+        ki, j = self._ki, self._j
         np.bitwise_and(ki, EXP_TABLE - 1, out=j)
         np.take(_EXP_BITS, j, out=j)
         np.right_shift(ki, EXP_SHIFT, out=ki)
         np.left_shift(ki, 52, out=ki)
-        ki += j
-        return np.multiply(p, ki.view(np.float64), out=out)
+        ki += j                                                # bits of 2^m 2^(j/2048)
+        np.multiply(p, ki.view(np.float64), out=out)
+        return out
 
 
 def portable_exp(x: np.ndarray) -> np.ndarray:

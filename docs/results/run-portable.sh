@@ -20,3 +20,8 @@ for engine in box2d pymunk; do
 done
 # This session ran: the 2-segment robust and plain runs first (SEGMENTS=2), then TABLE3="2 3 4"
 # and the 4-segment ones (SEGMENTS=4); Table 3's 5 segments were not run (see results.md).
+# The never-stall servo runs (run-never-stall-S.sh) under portable numerics: this session ran
+# one 2-segment run of the 18 (RUNS=1 SEGMENTS_NS=2); the rest is the same command.
+creepture-lab experiment --config docs/results/pilots/never-stall-S.yaml \
+    --segments ${SEGMENTS_NS:-2 3 4 5 6 8} --runs ${RUNS:-3} --generations 150 --population 100 \
+    --seed 2014 --workers 2 --seconds 120 300 600 --out $OUT/never-stall

@@ -26,8 +26,6 @@ from decimal import Decimal, localcontext
 
 import numpy as np
 
-NAMES = ("portable", "native")
-
 
 # --- constants, computed in software (Decimal), so the same everywhere ----------------------
 def _head(value: float) -> float:

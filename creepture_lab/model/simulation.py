@@ -326,21 +326,13 @@ def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
     feedback = (Feedback(config.cpg, dt, weights, cpg.state, numerics)
                 if config.cpg.feedback != "none" else None)
     servo = config.body.drive == "servo"
-    recorder = None
-    if config.search.algorithm == "map-elites":
-        recorder = Recorder(ticks.fit, n, config.num, len(world.layout.beams))
-        recorder.record(0, measures.contacts(state), measures.joint_angles(state),
-                        measures.beam_heights(state))
+    recorder = _recorder(config, ticks, n, world, measures, state)
     every_tick = recording is not None or feedback is not None or mechanical or servo or \
         recorder is not None
 
     for tick in range(1, ticks.total + 1):
         check()
-        signal = None
-        if feedback is not None:  # sensed after the last step, fed into this tick
-            signal = feedback(measures.contacts(state) if feedback.needs_contacts else None,
-                              measures.joint_angles(state) if feedback.needs_angles else None)
-        output, drive = cpg.step(signal)
+        output, drive = _cpg_step(cpg, feedback, measures, state)
         if tick <= ticks.fit:
             tally.drive_sum += drive
         rates = (servo_rates(output, measures.joint_angles(state), config.body, numerics)
@@ -365,6 +357,27 @@ def _run(genomes: Sequence[Genome], config: LabConfig, world: physics.Creatures,
             _check(tick, state, measures, world, ticks, tally, x0, mechanical)
             lap("checks")
     return tally, recorder
+
+
+def _recorder(config: LabConfig, ticks: _Ticks, n: int, world: physics.Creatures,
+              measures: _Measures, state: np.ndarray) -> Recorder | None:
+    """Under map-elites, what records the descriptors' inputs, from the start."""
+    if config.search.algorithm != "map-elites":
+        return None
+    recorder = Recorder(ticks.fit, n, config.num, len(world.layout.beams))
+    recorder.record(0, measures.contacts(state), measures.joint_angles(state),
+                    measures.beam_heights(state))
+    return recorder
+
+
+def _cpg_step(cpg: CPGBatch, feedback: Feedback | None, measures: _Measures,
+              state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One CPG tick: (Output, drive), fed what was sensed after the last step."""
+    signal = None
+    if feedback is not None:
+        signal = feedback(measures.contacts(state) if feedback.needs_contacts else None,
+                          measures.joint_angles(state) if feedback.needs_angles else None)
+    return cpg.step(signal)
 
 
 def _describe(recorder: Recorder, tick: int, state: np.ndarray, measures: _Measures,

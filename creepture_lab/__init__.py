@@ -16,13 +16,17 @@ the weights ``w_ij`` in {-1, 0, 1} and each CPG's initial state ``u1, v1, u2, v2
 follow eqs. 1-5 with Table 1's ``tau, tau', beta, w0, ue, m1, m2``; fitness is eq. 6,
 ``distance - gamma * energy / num``; the GA is Table 2's. With ``search.algorithm:
 map-elites`` a run keeps a map of gaits instead, the best genome of every kind of gait
-(``Repertoire`` reads it; docs/qd.md).
+(``Repertoire`` reads it; docs/qd.md); ``random`` samples (the baseline) and ``cma-es``
+adapts a distribution (``CMAES``). With ``genome.encoding: wave`` the genes are a 2-segment
+genome copied along the body (``grow``).
 """
 
 __version__ = "0.2.0"
 
 from .errors import ConfigError, CreeptureError, GenomeError, RunError, RunLockedError
 from .model.config import (
+    ALGORITHMS,
+    ENCODINGS,
     MAX_POPULATION,
     MAX_SEGMENTS,
     PRESETS,
@@ -30,6 +34,7 @@ from .model.config import (
     CPGConfig,
     FitnessConfig,
     GAConfig,
+    GenomeConfig,
     LabConfig,
     SearchConfig,
     WorldConfig,
@@ -39,6 +44,7 @@ from .model.config import (
 )
 from .model.cpg import CPGBatch, trace
 from .model.descriptors import DESCRIPTORS, Descriptor
+from .model.encoding import grow
 from .model.fitness import Trial, fitness_measures, register_fitness
 from .model.fitness import resolve as resolve_measure
 from .model.genome import Genome, SavedGenome, load_genome
@@ -68,17 +74,22 @@ from .runs.run import (
 )
 from .runs.rundir import RunLock, read_records, read_steering
 from .runs.runner import LabRunner, Snapshot, Status, StretchSummary, reset_keys
+from .search.cma_es import CMAES
 from .search.ga import GeneticAlgorithm, Lineage, diversity
 from .search.repertoire import Repertoire
 from .workflows.adapt import ADAPT_DEFAULTS, Adaptation, AdaptDefaults, Attempt, Recovery, recover
 from .workflows.bench import run_bench
+from .workflows.compare import Curve, Group, plot_groups, read_groups, table_of_groups
 from .workflows.experiment import PAPER_TABLE3, replay_distances, run_experiment
 from .workflows.render import render, render_gif
 from .workflows.spread import Spread, jitter_spread
 
 __all__ = [
     "ADAPT_DEFAULTS",
+    "ALGORITHMS",
+    "CMAES",
     "DESCRIPTORS",
+    "ENCODINGS",
     "ENGINES",
     "MAX_POPULATION",
     "MAX_SEGMENTS",
@@ -95,6 +106,7 @@ __all__ = [
     "Change",
     "ConfigError",
     "CreeptureError",
+    "Curve",
     "Descriptor",
     "Evaluation",
     "Evaluator",
@@ -104,7 +116,9 @@ __all__ = [
     "GenerationStats",
     "GeneticAlgorithm",
     "Genome",
+    "GenomeConfig",
     "GenomeError",
+    "Group",
     "LabConfig",
     "LabRunner",
     "Layout",
@@ -137,6 +151,7 @@ __all__ = [
     "diversity",
     "field_info",
     "fitness_measures",
+    "grow",
     "history_csv",
     "jitter_spread",
     "load_config",
@@ -144,8 +159,10 @@ __all__ = [
     "machine",
     "machine_note",
     "make_evaluator",
+    "plot_groups",
     "preset_text",
     "read_changes",
+    "read_groups",
     "read_history",
     "read_records",
     "read_steering",
@@ -164,6 +181,7 @@ __all__ = [
     "stop_pool",
     "stop_requested",
     "stretch_file",
+    "table_of_groups",
     "trace",
     "wait_for_stop",
     "worker_pool",

@@ -110,7 +110,9 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
                         # grid over two behaviour descriptors; pip extra [qd]); map-elites
                         # mutates as ga.mutation says and takes ga.seed and ga.generations;
                         # or random (random sampling, the baseline: ga.elites kept, the
-                        # rest of each generation drawn afresh)
+                        # rest of each generation drawn afresh); or cma-es (CMA-ES with
+                        # margin for the ternary weights; takes ga.seed, ga.state_grid and
+                        # ga.generations, each generation cma_population genomes)
   descriptor_x: front_duty  # the grid's first axis: front_duty, back_duty (fraction of the
                         # time the front or back half's circles touch the ground), frequency
                         # (the joints' dominant frequency), height (of the beams), swing (of
@@ -127,3 +129,11 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
                         # (1: uniform choice; with the emitter, 1 when missing as above)
   initial: 100          # random genomes evaluated in the first generation
   qd_offset: -100.0     # QD score = sum over filled cells of (fitness - qd_offset)
+  sigma: 0.3            # cma-es: the initial step size (every gene lies in [-1, 1])
+  cma_population: 0     # cma-es: genomes a generation; 0: its default, 4 + 3 ln(genes)
+                        # (17 at 4 segments; give at least 2 x workers on a cluster)
+
+genome:                 # what the search evolves (docs/config.md)
+  encoding: direct      # direct: every weight and state (the paper; 32 genes at 2 segments,
+                        # 96 at 4); wave: a 2-segment genome copied along the body (32
+                        # genes at any length; grows with replay --segments N)

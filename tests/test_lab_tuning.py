@@ -217,6 +217,36 @@ def test_the_runs_tab_lists_a_runs_changes_in_order(page, lab):
     wait_until(lambda: lab.engine.status.state == "paused", 60, what="pause")
 
 
+def test_choosing_cma_es_starts_a_run_of_it_drawn_against_evaluations(page, lab):
+    from test_lab_tour import choose
+
+    tab(page, "Settings")
+    page.get_by_text("Search", exact=True).first.click()  # open the folder
+    choose(page, "search", "cma-es")
+    wait_until(lambda: lab.engine.status.pending.get("search.algorithm") == "cma-es", 30,
+               what="search.algorithm pending until Reset")
+    tab(page, "Run")
+    before = run_dir(lab)
+    page.get_by_role("button", name="Reset (same seed)", exact=True).click()
+    wait_until(lambda: run_dir(lab) != before, 60, what="a new run")
+    page.get_by_role("button", name="Start", exact=True).click()
+    history = run_dir(lab) / "history.csv"
+    rows = wait_until(lambda: len(read_history(history)) >= 3 and read_history(history), 180,
+                      what="3 CMA-ES generations")
+    assert config_yaml(lab).search.algorithm == "cma-es"
+    per_generation = rows[0].evaluations  # CMA-ES' default population at 2 segments: 14
+    assert per_generation == 14 and rows[2].evaluations == 3 * per_generation
+    chart = page.locator(".uplot").filter(has_text="Fitness per generation").first
+    wait_until(lambda: "evaluations" in chart.inner_text(), 60,
+               what=f"the chart against evaluations (it reads {chart.inner_text()!r})")
+    assert input_for(page, "plot against").input_value() == "evaluations"
+    wait_until(lambda: lab.lab.run.fitness_plot.data[0][:3].tolist() == [14, 28, 42], 60,
+               what="the chart's x: the evaluations of history.csv")
+    page.screenshot(path=ARTIFACTS / "tuning-cma-es.png")
+    page.get_by_role("button", name="Pause", exact=True).click()
+    wait_until(lambda: lab.engine.status.state == "paused", 60, what="pause")
+
+
 def shots(page, name: str, stem: str) -> None:
     """The tab at the two window sizes the docs show (docs/images/tab-*.png)."""
     for width, height in ((1500, 950), (1280, 720)):

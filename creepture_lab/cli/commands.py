@@ -52,6 +52,7 @@ _QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament"
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
+                           "genome.encoding": args.encoding, "search.sigma": args.sigma,
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament}
     if args.descriptors is not None:
@@ -78,7 +79,8 @@ def evolve(args: argparse.Namespace) -> int:
     qd_flags = [f"--{f}" for f in _QD_FLAGS if getattr(args, f) is not None]
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
-                args.seed is not None or args.engine or args.algorithm or qd_flags:
+                args.seed is not None or args.engine or args.algorithm or qd_flags or \
+                args.encoding or args.sigma is not None:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -130,7 +132,11 @@ def _describe_search(config: LabConfig) -> str:
                 f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
                 f"genomes then {s.batch} a generation ({s.emitter}, tournament "
                 f"{s.tournament})")
-    return f"{config.body.segments} segments, population {config.ga.population}"
+    genes = "" if config.genome.encoding == "direct" else f", {config.genome.encoding} genes"
+    if s.algorithm == "cma-es":
+        return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}){genes}"
+    return f"{config.body.segments} segments by {s.algorithm}, population " \
+        f"{config.ga.population}{genes}"
 
 
 def experiment(args: argparse.Namespace) -> int:
@@ -156,6 +162,8 @@ def replay(args: argparse.Namespace) -> int:
 
     path = Path(args.genome)
     saved = _genome_to_replay(path, args)
+    if args.segments is not None:
+        saved = _grown(saved, args.segments)
     config = _replay_config(saved, args)
     check_engine(config.body)
     times = sorted(set(args.seconds))
@@ -195,6 +203,14 @@ def _genome_to_replay(path: Path, args: argparse.Namespace) -> SavedGenome:
     if args.stretch is not None:
         return _stretch_best(path, args.stretch)
     return load_genome(path / "best.yaml" if path.is_dir() else path)
+
+
+def _grown(saved: SavedGenome, segments: int) -> SavedGenome:
+    """A wave genome (or a 2-segment one) on ``segments``, under its config for that body."""
+    from .. import grow
+
+    config = saved.config.with_overrides({"body.segments": segments, "body.damage": ""})
+    return SavedGenome(grow(saved.genome, segments), config, {}, saved.legacy, saved.machine)
 
 
 def _replay_config(saved: SavedGenome, args: argparse.Namespace) -> LabConfig:
@@ -291,6 +307,19 @@ def bench(args: argparse.Namespace) -> int:
         print(f"  {'sum':<{width}}{sum(parts.values()):8.3f}   "
               f"(the evaluation: {report['ms_per_eval_1']:.3f}; the floor: "
               f"{report['floor_ms']:.3f})")
+    return 0
+
+
+def compare(args: argparse.Namespace) -> int:
+    from .. import plot_groups, read_groups, table_of_groups
+
+    args.hint.say("compare keeps no state: nothing to resume")
+    groups = read_groups(args.groups)
+    print("best fitness within N evaluations, median [interquartile range] over runs:")
+    print(table_of_groups(groups, sorted(set(args.at))), end="")
+    if args.out:
+        plot_groups(groups, Path(args.out), args.title)
+        print(f"saved {args.out}")
     return 0
 
 

@@ -11,7 +11,9 @@ from typing import Any, NoReturn
 
 from .. import (
     ADAPT_DEFAULTS,
+    ALGORITHMS,
     DESCRIPTORS,
+    ENCODINGS,
     ENGINES,
     MAX_POPULATION,
     MAX_SEGMENTS,
@@ -109,9 +111,14 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
     e.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster: "
                    "tcp://HOST:PORT, or 'local' for a LocalCluster (needs the [cluster] extra)")
-    e.add_argument("--algorithm", choices=("ga", "map-elites", "random"),
+    e.add_argument("--algorithm", choices=ALGORITHMS,
                    help="the search (default: the config's): ga; map-elites, a map of gaits "
-                   "(needs the [qd] extra); or random, random sampling (the baseline)")
+                   "(needs the [qd] extra); random, random sampling (the baseline); or "
+                   "cma-es")
+    e.add_argument("--encoding", choices=ENCODINGS, help="the genes (default: the config's): "
+                   "direct, every weight and state; or wave, a 2-segment genome copied along "
+                   "the body")
+    e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
     e.add_argument("--descriptors", metavar="X,Y", help="map-elites: the grid's two behaviour "
                    f"descriptors, of {', '.join(d.name for d in DESCRIPTORS)}")
     e.add_argument("--cells", metavar="N|NX,NY", help="map-elites: cells per axis")
@@ -161,6 +168,9 @@ def _add_replay(sub: Any) -> None:
                    "settings starts the next; a run directory's changes are listed after "
                    "the replay)")
     r.add_argument("--config", help=f"evaluate under this instead: {CONFIG_HELP}")
+    r.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), metavar="N",
+                   help="grow a wave genome (or any 2-segment genome) to N segments and "
+                   "replay that (docs/config.md, genome.encoding)")
     r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
     r.add_argument("--terrain", choices=TERRAINS, help="evaluate on this terrain (its other "
                    "parameters from the config)")
@@ -239,6 +249,20 @@ def _add_render(sub: Any) -> None:
     g.set_defaults(func=commands.render)
 
 
+def _add_compare(sub: Any) -> None:
+    """`compare`'s arguments."""
+    c = sub.add_parser("compare", help="best fitness against evaluations for groups of runs "
+                       "(median and interquartile range)")
+    c.add_argument("groups", nargs="+", metavar="RUNS", help="a run directory, a directory "
+                   "of run directories (one group), or NAME=DIR,DIR,...")
+    c.add_argument("--at", type=_bounded("--at", 1, 10**9), nargs="+", metavar="N",
+                   default=[1000, 2100, 10530], help="evaluation counts of the table "
+                   "(default 1000 2100 10530)")
+    c.add_argument("--title", default="", help="the figure's title")
+    c.add_argument("--out", help="the figure to write (.png; needs the [plot] extra)")
+    c.set_defaults(func=commands.compare)
+
+
 def _add_serve(sub: Any) -> None:
     """`serve`'s arguments."""
     s = sub.add_parser("serve", help="start the browser lab")
@@ -278,5 +302,6 @@ def build_parser() -> argparse.ArgumentParser:
     _add_adapt(sub)
     _add_bench(sub)
     _add_render(sub)
+    _add_compare(sub)
     _add_serve(sub)
     return p

@@ -101,6 +101,19 @@ def generation_scale(generations: np.ndarray) -> up.Scale:
                                                                      * step))))
 
 
+def x_scale(values: np.ndarray, against: str) -> up.Scale:
+    """``generation_scale``, or for evaluations its like in steps of 1,000 to 25,000."""
+    if against == "generation":
+        return generation_scale(values)
+    last = float(np.nanmax(values)) if len(values) else 0.0
+    step = 1000 if last <= 10_000 else 5000 if last <= 50_000 else 25_000
+    return up.Scale(time=False, auto=False,
+                    range=(0.0, float(max(step, np.ceil(last / step) * step))))
+
+
+AGAINST = ("generation", "evaluations")  # what a chart's x axis counts
+
+
 def axis(label: str, scale_name: str | None = None, side: int | None = None,
          size: float = 64) -> up.Axis:
     """An axis wide enough for labels such as '-1,000' (uPlot's default clips them)."""

@@ -16,7 +16,17 @@ import viser.uplot as up
 
 from .. import Change, ConfigError, GenerationStats, LabRunner, Status, describe_changes
 from . import assets
-from .common import PADDING, Notify, axis, duration, generation_scale, put, scale
+from .common import (
+    AGAINST,
+    PADDING,
+    Notify,
+    axis,
+    duration,
+    generation_scale,
+    put,
+    scale,
+    x_scale,
+)
 
 STATUS_EVERY = 0.25  # s between redraws of the status within one generation
 MARKS = 8            # changes of settings marked on the fitness chart (the latest)
@@ -77,6 +87,11 @@ class RunPanel:
         self.resets[1].on_click(lambda _: engine.reset(engine.pending_config().ga.seed + 1))
         self.hint = gui.add_markdown("_Press **Start**: the fitness and diversity curves grow "
                                      "here, a point a generation._")
+        self.against = gui.add_dropdown(
+            "plot against", AGAINST, initial_value=self._default_against(),
+            hint="The charts' x axis: generations, or evaluations (to compare searches "
+            "whose generations differ in size; CMA-ES runs start with it)")
+        self.against.on_update(lambda _: self._redraw())
         self.fitness_plot = gui.add_uplot(
             self._fitness_data(()),
             (up.Series(label="generation"),
@@ -128,15 +143,37 @@ class RunPanel:
         for button in self.resets:
             button.disabled = empty
     # --- charts ------------------------------------------------------------------------
-    @staticmethod
-    def _fitness_data(history: Any) -> tuple[np.ndarray, ...]:
-        return tuple(column(history, c) for c in ("generation", "best_fitness", "mean_fitness",
+    def _default_against(self) -> str:
+        """Evaluations for a search whose generations are not the GA's."""
+        cma = self.engine.snapshot().config.search.algorithm == "cma-es"
+        return "evaluations" if cma else "generation"
+
+    def _redraw(self) -> None:
+        snap = self.engine.snapshot()
+        self.show_history(snap.history, snap.changes)
+
+    def _x(self) -> str:
+        return str(self.against.value)
+
+    def _fitness_data(self, history: Any) -> tuple[np.ndarray, ...]:
+        return tuple(column(history, c) for c in (self._x(), "best_fitness", "mean_fitness",
                                                   "worst_fitness", "best_distance"))
 
-    @staticmethod
-    def _diversity_data(history: Any) -> tuple[np.ndarray, ...]:
-        return tuple(column(history, c) for c in ("generation", "weight_diversity",
+    def _diversity_data(self, history: Any) -> tuple[np.ndarray, ...]:
+        return tuple(column(history, c) for c in (self._x(), "weight_diversity",
                                                   "state_spread"))
+
+    def _set_axis(self, plot: Any, data: np.ndarray) -> None:
+        """The x axis's label and range for what the charts are plotted against."""
+        against = self._x()
+        old = plot.scales or {}
+        x = x_scale(data, against)
+        if x != old.get("x"):
+            plot.scales = {**old, "x": x}
+        axes = (axis(against, size=40), *tuple(plot.axes or ())[1:])
+        if tuple(plot.axes or ())[:1] != axes[:1]:
+            plot.axes = axes
+            plot.series = (up.Series(label=against), *tuple(plot.series)[1:])
 
     def show_history(self, history: tuple[GenerationStats, ...],
                      changes: tuple[Change, ...] = ()) -> None:
@@ -147,20 +184,18 @@ class RunPanel:
         labels = tuple(label for label, _ in marks)
         if labels != self._marks:  # a new change: one more marked series
             self._marks = labels
-            self.fitness_plot.series = (*self.fitness_plot.series[:5], *(
+            self.fitness_plot.series = (*tuple(self.fitness_plot.series)[:5], *(
                 up.Series(label=label, stroke=MARK, width=0, points={
                     "show": True, "size": 11, "fill": MARK, "stroke": "#ffffff", "width": 1.5})
                 for label in labels))
-        scales = {"x": generation_scale(data[0]), "y": scale(*data[1:4]),
+        scales = {"x": x_scale(data[0], self._x()), "y": scale(*data[1:4]),
                   "d": scale(data[4])}
         if scales != self.fitness_plot.scales:
             self.fitness_plot.scales = scales
+        self._set_axis(self.fitness_plot, data[0])
         self.fitness_plot.data = (*data, *(y for _, y in marks))
         div = self._diversity_data(history)
-        old = self.diversity_plot.scales or {}
-        x = generation_scale(div[0])
-        if x != old.get("x"):
-            self.diversity_plot.scales = {**old, "x": x}
+        self._set_axis(self.diversity_plot, div[0])
         self.diversity_plot.data = div
 
     # --- status ------------------------------------------------------------------------
@@ -192,4 +227,5 @@ class RunPanel:
             snap = self.engine.snapshot()
             self.show_history(snap.history, snap.changes)
         elif event == "reset":
+            put(self.against, self._default_against())
             self.show_history(())

@@ -33,7 +33,7 @@ from .. import (
     read_history,
     stretch_file,
 )
-from .common import PADDING, Notify, axis, colour, generation_scale, scale
+from .common import AGAINST, PADDING, Notify, axis, colour, scale, x_scale
 from .playback_panel import PlaybackPanel
 from .runs_table import Row, change_list, table
 from .settings_panel import SettingsPanel
@@ -64,6 +64,34 @@ def read_best(path: Path) -> SavedGenome | None:
         return load_genome(path)
     except CreeptureError:
         return None
+
+
+def overlay_x(histories: list[Any], against: str) -> np.ndarray:
+    """The overlay's shared x: generations 1..longest, or every run's evaluation counts."""
+    if against == "generation":
+        length = max((len(h) for h in histories), default=0)
+        return np.arange(1, length + 1, dtype=float)
+    counts = {float(r.evaluations) for h in histories for r in h}
+    return np.array(sorted(counts))
+
+
+def overlay_y(history: Any, name: str, x: np.ndarray, against: str) -> np.ndarray:
+    """A run's column at the shared x: by generation, or against evaluations its value
+    at the last generation within each count (NaN before its first and after its last)."""
+    values = np.array([getattr(r, name) for r in history], dtype=float)
+    values = np.where(np.isfinite(values), values, np.nan)
+    y = np.full(len(x), np.nan)
+    if not len(values):
+        return y
+    if against == "generation":
+        gens = np.array([r.generation for r in history], dtype=int)
+        ok = (gens >= 1) & (gens <= len(x))
+        y[gens[ok] - 1] = values[ok]
+        return y
+    counts = np.array([r.evaluations for r in history], dtype=float)
+    index = np.searchsorted(counts, x, side="right") - 1
+    reached = (index >= 0) & (x <= counts[-1])
+    return np.where(reached, values[np.maximum(index, 0)], np.nan)
 
 
 def find_runs(root: Path) -> list[Path]:
@@ -101,10 +129,15 @@ class RunsPanel:
         self.table = gui.add_html("")
         self.overlay_folder = gui.add_folder("Overlay")
         self.hint = gui.add_markdown(HINT)
+        self.against = gui.add_dropdown("plot against", AGAINST, initial_value="generation",
+                                        hint="The overlay's x axis: generations, or "
+                                        "evaluations (the best found within N of them), to "
+                                        "compare searches whose generations differ in size")
+        self.against.on_update(lambda _: self._draw())
         self.chart = gui.add_uplot(
             (np.zeros(0), np.zeros(0)), (up.Series(label="generation"),
                                          up.Series(label="(tick runs)")),
-            title="Best fitness (solid) and best distance (dashed) per generation", height=260,
+            title="Best fitness (solid) and best distance (dashed)", height=260,
             padding=PADDING,
             axes=(axis("generation", size=40), axis("best fitness"),
                   axis("best distance", "d", side=1)), visible=False)
@@ -212,23 +245,19 @@ class RunsPanel:
         self.hint.visible, self.chart.visible = not runs, bool(runs)
         if not runs:
             return
-        length = max((len(r.history) for r in runs), default=0)
-        x = np.arange(1, length + 1, dtype=float)
-        ys, series = [], [up.Series(label="generation")]
+        against = str(self.against.value)
+        x = overlay_x([r.history for r in runs], against)
+        ys, series = [], [up.Series(label=against)]
         for k, run in enumerate(runs):
             for name, dashed in (("best_fitness", False), ("best_distance", True)):
-                y = np.full(length, np.nan)
-                values = np.array([getattr(r, name) for r in run.history], dtype=float)
-                gens = np.array([r.generation for r in run.history], dtype=int)
-                ok = (gens >= 1) & (gens <= length)
-                y[gens[ok] - 1] = np.where(np.isfinite(values[ok]), values[ok], np.nan)
-                ys.append(y)
+                ys.append(overlay_y(run.history, name, x, against))
                 label = f"{run.name} {'distance' if dashed else 'fitness'}"
                 series.append(up.Series(label=label, stroke=colour(k), width=1.8,
                                         scale="d" if dashed else "y",
                                         **({"dash": (6.0, 4.0)} if dashed else {})))
         self.chart.series = tuple(series)
-        self.chart.scales = {"x": generation_scale(x), "y": scale(*ys[0::2]),
+        self.chart.axes = (axis(against, size=40), *tuple(self.chart.axes or ())[1:])
+        self.chart.scales = {"x": x_scale(x, against), "y": scale(*ys[0::2]),
                              "d": scale(*ys[1::2])}
         self.chart.data = (x, *ys)
 

@@ -92,6 +92,10 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("search.batch", "map-elites batch", "number", 1, 2000, 1),
         Control("search.emitter", "map-elites children", "dropdown"),
         Control("search.tournament", "parent tournament", "number", 1, 100, 1),
+        Control("search.sigma", "CMA-ES step size", "slider", 0.01, 2.0, 0.01),
+        Control("search.cma_population", "CMA-ES population (0: default)", "number", 0,
+                2000, 1),
+        Control("genome.encoding", "genes", "dropdown"),
     )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),

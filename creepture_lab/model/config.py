@@ -29,6 +29,8 @@ DRIVES = ("speed", "servo")  # how Output_i drives a joint's motor (simulation.p
 MAX_POPULATION = 10_000
 DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # see descriptors.py
 MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
+ALGORITHMS = ("ga", "map-elites", "random", "cma-es")  # search/interface.py
+ENCODINGS = ("direct", "wave")  # model/encoding.py
 EMITTERS = ("mutation", "crossover")  # how map-elites makes a child (mapelites.py)
 # A config file's search section written before the emitter keys existed (every run
 # directory's config.yaml, checkpoint, archive.npz and genome file list each key of the
@@ -232,11 +234,12 @@ class SearchConfig:
     MAP-Elites takes its mutation (``ga.mutation``, ``mutation_rate``, ``mutation_range``,
     ``state_grid``), its seed and its number of generations from the ``ga`` section."""
 
-    algorithm: str = _choice("ga", ("ga", "map-elites", "random"),
+    algorithm: str = _choice("ga", ALGORITHMS,
                              "ga: the paper's genetic algorithm; map-elites: a map of the "
                              "best gait of every kind (needs the [qd] extra); random: random "
                              "sampling, the baseline (the GA's elites kept, the rest drawn "
-                             "afresh)", reset=True)
+                             "afresh); cma-es: CMA-ES with margin for the ternary weights "
+                             "(Hamano et al. 2022)", reset=True)
     descriptor_x: str = _choice("front_duty", DESCRIPTORS,
                                 "map-elites: the behaviour descriptor along the grid's "
                                 "first axis (I of a cell I,J)", reset=True)
@@ -260,11 +263,26 @@ class SearchConfig:
     qd_offset: float = _num(-100.0, -1e6, 1e6, "map-elites: the QD score is the sum over "
                             "filled cells of fitness - qd_offset (set it below any fitness, "
                             "so every new cell adds to it)", reset=True)
+    sigma: float = _num(0.3, 0.0, 2.0, "cma-es: the initial step size (genes lie in [-1, 1])",
+                        lo_open=True, reset=True)
+    cma_population: int = _num(0, 0, MAX_POPULATION, "cma-es: genomes a generation (0: "
+                               "its default, 4 + 3 ln(genes), at least 2 x workers)",
+                               reset=True)
+
+
+@dataclass(frozen=True)
+class GenomeConfig:
+    """What a search evolves (model/encoding.py)."""
+
+    encoding: str = _choice("direct", ENCODINGS,
+                            "direct: every weight and state (the paper; grows with the body); "
+                            "wave: a 2-segment genome copied along the body (32 genes at any "
+                            "length)", reset=True)
 
 
 _SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,
                               "world": WorldConfig, "fitness": FitnessConfig,
-                              "search": SearchConfig}
+                              "search": SearchConfig, "genome": GenomeConfig}
 
 
 def _check_value(key: str, meta: dict[str, Any], kind: type, value: Any) -> Any:
@@ -321,7 +339,7 @@ def _kind(f: dataclasses.Field[Any]) -> type:
 @dataclass(frozen=True)
 class LabConfig:
     """The whole configuration: ``cpg`` (Table 1), ``ga`` (Table 2), ``body``, ``world``,
-    ``fitness``, ``search``. The defaults are the ``paper`` preset."""
+    ``fitness``, ``search``, ``genome``. The defaults are the ``paper`` preset."""
 
     cpg: CPGConfig = field(default_factory=CPGConfig)
     ga: GAConfig = field(default_factory=GAConfig)
@@ -329,6 +347,7 @@ class LabConfig:
     world: WorldConfig = field(default_factory=WorldConfig)
     fitness: FitnessConfig = field(default_factory=FitnessConfig)
     search: SearchConfig = field(default_factory=SearchConfig)
+    genome: GenomeConfig = field(default_factory=GenomeConfig)
 
     SECTIONS: ClassVar[dict[str, type]] = _SECTIONS
 
@@ -365,6 +384,9 @@ class LabConfig:
         search = self.search
         if search.algorithm != "map-elites":
             return
+        if self.genome.encoding != "direct":
+            raise ConfigError("genome.encoding wave works with search.algorithm ga, random and "
+                              "cma-es; a map-elites archive keeps whole genomes (direct)")
         if search.descriptor_x == search.descriptor_y:
             raise ConfigError(f"search.descriptor_x and search.descriptor_y must differ; both "
                               f"are {search.descriptor_x}")

@@ -1,6 +1,7 @@
 """The searches a run can use, behind one interface: the paper's GA (``ga.py``),
-MAP-Elites (``mapelites.py``, with the ``[qd]`` extra) or random sampling (``random.py``,
-the baseline), as ``search.algorithm`` says."""
+MAP-Elites (``mapelites.py``, with the ``[qd]`` extra), random sampling (``random.py``,
+the baseline) or CMA-ES (``cma_es.py``), as ``search.algorithm``
+says; over a ``wave`` genome's genes (``encoded.py``) when ``genome.encoding`` says so."""
 
 from __future__ import annotations
 
@@ -12,6 +13,8 @@ import numpy as np
 from ..errors import ConfigError
 from ..model.config import LabConfig
 from ..model.genome import Genome
+from .cma_es import CMAES
+from .encoded import EncodedSearch
 from .ga import Best, GeneticAlgorithm, Lineage
 from .random import RandomSearch
 
@@ -21,15 +24,29 @@ class Search(Protocol):
     and show its current population (best first) and the state to checkpoint."""
 
     config: LabConfig
-    rng: np.random.Generator
-    generation: int
+    generation: int   # set on resume, as is best
     best: Best | None
-    evaluation_config: LabConfig  # what the asked genomes are evaluated under
-    weights: np.ndarray
-    states: np.ndarray
-    fitness: np.ndarray
-    extras: list[Any]
-    lineage: Lineage
+
+    @property
+    def rng(self) -> np.random.Generator:
+        """Its generator (a checkpoint holds its state)."""
+
+    @property
+    def evaluation_config(self) -> LabConfig:
+        """What the asked genomes are evaluated under."""
+
+    @property
+    def weights(self) -> np.ndarray:
+        """The population's weights, (size, num, num), best first; ``states`` likewise."""
+
+    @property
+    def states(self) -> np.ndarray: ...
+    @property
+    def fitness(self) -> np.ndarray: ...
+    @property
+    def extras(self) -> list[Any]: ...
+    @property
+    def lineage(self) -> Lineage: ...
 
     @property
     def elite_count(self) -> int:
@@ -54,7 +71,16 @@ class Search(Protocol):
 
 
 def make_search(config: LabConfig) -> Search:
-    """The search ``config.search.algorithm`` names."""
+    """The search ``config.search.algorithm`` names, over the genes ``genome.encoding``
+    names."""
+    if config.genome.encoding != "direct":
+        return EncodedSearch(config, _make)
+    return _make(config)
+
+
+def _make(config: LabConfig) -> Search:
+    if config.search.algorithm == "cma-es":
+        return CMAES(config)
     if config.search.algorithm == "ga":
         return GeneticAlgorithm(config)
     if config.search.algorithm == "random":

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Issue 34: the searches at the paper GA's budget (10,530 evaluations: 100 + 149 x 70),
+# Box2D with `original`, portable numerics. Resumable: rerunning skips finished runs and
+# continues the one in progress. Seeds 9001-9003 were the library pilot's
+# (pilot_cma_libraries.py): left out here.
+#   SEGMENTS="4" SEEDS="1 2 3" SEARCHES="ga random cma-es ga-wave cma-es-wave" run-search.sh
+set -euo pipefail
+cd "$(dirname "$0")/../../.."
+OUT=docs/results/search/runs
+BUDGET=10530
+for segments in ${SEGMENTS:-4}; do
+for seed in ${SEEDS:-1 2 3}; do
+for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
+  algorithm=${search%-wave}
+  encoding=direct; [[ $search == *-wave ]] && encoding=wave
+  genes=$(( segments * 2 ))
+  [[ $encoding == wave ]] && genes=4
+  case $algorithm in
+    cma-es) lambda=$(python3 -c "import math; n=$genes*$genes+4*$genes; print(4+int(3*math.log(n)))")
+            generations=$(( (BUDGET + lambda - 1) / lambda ));;
+    *) generations=150;;
+  esac
+  out=$OUT/segments-$segments/$search/seed-$seed
+  if [[ -f $out/best.yaml && $(($(wc -l < $out/history.csv) - 1)) -ge $generations ]]; then
+    continue
+  fi
+  if [[ -f $out/checkpoint.npz ]]; then
+    creepture-lab evolve --resume $out --workers 2
+  else
+    creepture-lab evolve --config original --engine box2d --segments $segments \
+        --algorithm $algorithm --encoding $encoding --generations $generations --seed $seed \
+        --workers 2 --out $out
+  fi
+  creepture-lab replay $out --seconds 20 60 --json > $out/replay.json
+done
+done
+done

@@ -1,0 +1,142 @@
+"""search.algorithm: cma-es (search/cma_es.py), directly and over wave genes, with the GA's
+guarantees: a seed gives one run on 1 or 2 workers and either engine, a resume after SIGKILL
+equals the uninterrupted run on either engine, a clean stop, one-line errors."""
+
+from __future__ import annotations
+
+import signal
+
+import numpy as np
+import pytest
+from conftest import main_cli, run_cli, wait_until
+from test_faults import checkpoints_seen, fitness_columns, kill_all, start
+from test_stops import SMALL, rows, stop_and_check
+from test_stops import start as start_in_session
+
+from creepture_lab.errors import ConfigError
+from creepture_lab.model.config import LabConfig
+from creepture_lab.search.cma_es import CMAES, default_population
+from creepture_lab.search.interface import make_search
+
+SEARCHES = [("cma-es", "direct"), ("cma-es", "wave"), ("ga", "wave"), ("random", "wave")]
+
+
+def _config(**overrides) -> LabConfig:
+    return LabConfig().with_overrides({"search.algorithm": "cma-es", "body.segments": 2,
+                                       "ga.seed": 4, **overrides})
+
+
+def test_it_asks_ternary_weights_and_states_on_the_grid_and_keeps_the_best():
+    search = make_search(_config(**{"ga.state_grid": 0.001}))
+    assert isinstance(search, CMAES)
+    assert search.population_size == default_population(16 + 16) == 14
+    asked = search.ask()
+    assert asked == search.ask()  # asking twice without telling: the same genomes
+    weights = np.stack([g.weights for g in asked])
+    states = np.stack([g.initial_state for g in asked])
+    assert set(np.unique(weights).tolist()) <= {-1, 0, 1} and len(np.unique(weights)) == 3
+    assert np.array_equal(np.rint(states * 1000) / 1000, states) and np.abs(states).max() <= 1
+    rng = np.random.default_rng(0)
+    best = []
+    for _ in range(6):
+        search.tell(rng.normal(size=len(search.ask())))
+        assert (np.diff(search.fitness) <= 0).all()  # the population, best first
+        best.append(search.best.fitness)
+    assert best == sorted(best) and search.generation == 6 and search.elite_count == 0
+    with pytest.raises(ValueError, match="expected 14 fitness values"):
+        search.ask()
+        search.tell([1.0])
+
+
+def test_an_invalid_fitness_is_the_worst_and_the_population_grows_with_cma_population():
+    search = make_search(_config(**{"search.cma_population": 9}))
+    asked = search.ask()
+    assert len(asked) == 9
+    search.tell([np.nan, *range(8)])
+    assert search.fitness[-1] == -np.inf and search.best.fitness == 7.0
+
+
+def test_settings_that_shape_the_distribution_wait_for_a_new_run():
+    search = make_search(_config())
+    for key, value in (("search.sigma", 0.5), ("search.cma_population", 30), ("ga.seed", 5)):
+        with pytest.raises(ConfigError, match=f"{key} takes effect on a new run"):
+            search.set_config(_config().with_value(key, value))
+    search.set_config(_config().with_value("ga.generations", 7))  # a longer run is fine
+    with pytest.raises(ConfigError, match="a CMA-ES run has none"):
+        search.favour([0])
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("search.sigma", 0, r"search.sigma must be in \(0, 2\]"),
+    ("search.cma_population", -1, r"search.cma_population must be in \[0, 10000\]"),
+    ("search.algorithm", "cmaes", "search.algorithm must be one of ga, map-elites, random, "
+                                  "cma-es"),
+])
+def test_bad_settings_get_one_line(key, value, message):
+    with pytest.raises(ConfigError, match=message):
+        _config(**{key: value})
+
+
+def test_bad_flags_get_one_line_from_the_command(tmp_path):
+    proc = run_cli("evolve", "--algorithm", "cma-es", "--sigma", "3", "--out", tmp_path / "r")
+    assert proc.returncode != 0 and proc.stderr.strip().count("\n") == 0, proc.stderr
+    assert "search.sigma must be in (0, 2]" in proc.stderr
+
+
+@pytest.mark.parametrize("engine", ["pymunk", "box2d"])
+@pytest.mark.parametrize("algorithm, encoding", SEARCHES)
+def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine, algorithm, encoding):
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 2.0}\nsearch: {cma_population: 8}\n")
+    args = ("evolve", "--algorithm", algorithm, "--encoding", encoding, "--config", config,
+            "--engine", engine, "--segments", 3, "--population", 10, "--elites", 2,
+            "--generations", 3, "--seed", 9)
+    outs = []
+    for workers in (1, 2):
+        out = tmp_path / f"w{workers}"
+        proc = run_cli(*args, "--workers", workers, "--out", out)
+        assert proc.returncode == 0, proc.stderr
+        outs.append(out)
+    assert fitness_columns(outs[0]) == fitness_columns(outs[1])
+    assert (outs[0] / "best.yaml").read_text() == (outs[1] / "best.yaml").read_text()
+    text = (outs[0] / "config.yaml").read_text()
+    assert f"algorithm: {algorithm}" in text and f"encoding: {encoding}" in text
+    proc = run_cli("replay", outs[0] / "best.yaml")
+    assert proc.returncode == 0 and "DIFFERS" not in proc.stdout, proc.stdout
+
+
+@pytest.mark.parametrize("engine", ["pymunk", "box2d"])
+@pytest.mark.parametrize("encoding", ["direct", "wave"])
+def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, encoding):
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 2.0}\n")
+    args = ["evolve", "--algorithm", "cma-es", "--encoding", encoding, "--config", config,
+            "--engine", engine, "--segments", "3", "--generations", "8", "--seed", "3",
+            "--workers", "2"]
+    reference = tmp_path / "reference"
+    done = main_cli(*args, "--out", reference)
+    assert done.returncode == 0, done.stderr
+    out = tmp_path / "killed"
+    proc = start([*args, "--out", str(out)])
+    checkpoints_seen(out, 3)
+    kill_all(proc)
+    proc = start(["evolve", "--resume", str(out), "--workers", "1"])
+    assert proc.wait(timeout=300) == 0, proc.stderr.read()
+    assert fitness_columns(out) == fitness_columns(reference)
+    assert (out / "best.yaml").read_bytes() == (reference / "best.yaml").read_bytes()
+
+
+@pytest.mark.parametrize("engine", ["pymunk", "box2d"])
+def test_a_signal_stops_it_cleanly(tmp_path, engine):
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    out = tmp_path / "run"
+    proc, err = start_in_session(tmp_path, "evolve", "--algorithm", "cma-es", "--engine",
+                                 engine, *SMALL, "--generations", "500", "--out", str(out))
+    wait_until(lambda: out.exists() and rows(out) >= 2, 120, what="two generations")
+    last = stop_and_check(proc, err, signal.SIGTERM)
+    assert f"creepture-lab evolve --resume {out}" in last

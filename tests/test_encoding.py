@@ -1,0 +1,113 @@
+"""genome.encoding: wave (model/encoding.py): a 2-segment genome copied along the body, its
+file, and replaying it on another number of segments."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from conftest import main_cli, run_cli
+
+from creepture_lab.errors import ConfigError, GenomeError
+from creepture_lab.model import encoding
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome, load_genome
+
+# A hand-written 2-segment genome: blocks named as in model/encoding.py's docstring.
+W2 = np.array([[1, -1, 0, 1],     # rows 0-1: segment 0; [0:2, 0:2] tail's own block T,
+               [0, 1, -1, 0],     # [0:2, 2:4] input from the next segment N
+               [1, 1, -1, 0],     # rows 2-3: [2:4, 0:2] input from the previous one P,
+               [-1, 0, 1, 1]])    # [2:4, 2:4] every other segment's own block B
+A = np.array([[0.5, -0.5, 0.25, 0.0], [1.0, 0.0, -1.0, 0.5]])   # segment 0's states
+B = np.array([[-0.5, 0.5, 0.75, 1.0], [0.0, 0.0, 1.0, -0.5]])   # the last segment's
+GENES = Genome(W2, np.concatenate([A, B]))
+
+
+def test_a_hand_written_genome_expands_to_the_documented_three_segment_genome():
+    T, N, P, Bk, Z = W2[0:2, 0:2], W2[0:2, 2:4], W2[2:4, 0:2], W2[2:4, 2:4], np.zeros((2, 2))
+    expected = np.block([[T, N, Z],
+                         [P, Bk, N],
+                         [Z, P, Bk]])
+    grown = encoding.grow(GENES, 3)
+    assert np.array_equal(grown.weights, expected)
+    assert np.array_equal(grown.initial_state, np.concatenate([A, (A + B) / 2, B]))
+
+
+def test_at_two_segments_it_is_the_identity_and_the_genes_come_back_from_any_length():
+    assert encoding.grow(GENES, 2) == GENES
+    for segments in (1, 3, 5, 8):
+        grown = encoding.grow(GENES, segments)
+        assert grown.segments == segments
+        if segments > 1:
+            assert encoding.genes(grown) == GENES
+            assert encoding.grow(grown, 4) == encoding.grow(GENES, 4)
+
+
+def test_a_direct_genome_of_more_than_two_segments_does_not_grow():
+    genome = Genome.random(3, np.random.default_rng(1))
+    with pytest.raises(GenomeError, match="not a wave genome"):
+        encoding.grow(genome, 8)
+
+
+def test_bad_values_get_one_line():
+    with pytest.raises(ConfigError, match="genome.encoding must be one of direct, wave"):
+        LabConfig.from_dict({"genome": {"encoding": "indirect"}})
+    with pytest.raises(ConfigError, match="unknown key genome.size"):
+        LabConfig.from_dict({"genome": {"size": 3}})
+    with pytest.raises(ConfigError, match="map-elites archive keeps whole genomes"):
+        LabConfig.from_dict({"genome": {"encoding": "wave"},
+                             "search": {"algorithm": "map-elites"}})
+
+
+def test_a_config_without_the_section_is_direct():
+    assert LabConfig.from_dict({"ga": {"seed": 1}}).genome.encoding == "direct"
+
+
+def test_a_wave_run_records_its_encoding_and_replays_on_eight_segments(tmp_path):
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 2.0}\n")
+    out = tmp_path / "run"
+    done = main_cli("evolve", "--config", config, "--encoding", "wave", "--segments", "4",
+                    "--population", "8", "--elites", "2", "--generations", "2",
+                    "--workers", "1", "--out", out)
+    assert done.returncode == 0, done.stderr
+    saved = load_genome(out / "best.yaml")
+    assert saved.config.genome.encoding == "wave" and saved.genome.segments == 4
+    genes = encoding.genes(saved.genome)  # the file's genome is its genes grown to 4
+    proc = run_cli("replay", out, "--segments", "8", "--seconds", "2", "--json")
+    assert proc.returncode == 0, proc.stderr
+    replayed = json.loads(proc.stdout)
+    from creepture_lab import simulate
+
+    on_eight = saved.config.with_value("body.segments", 8)
+    expected = simulate([encoding.grow(genes, 8)], on_eight, [2.0])[0]
+    assert replayed["distance"]["2"] == expected.distances[2.0]
+    assert replayed["fitness"] == expected.fitness
+
+
+def test_replaying_a_direct_genome_on_another_length_is_one_line(tmp_path):
+    path = tmp_path / "g.yaml"
+    config = LabConfig().with_value("body.segments", 3)
+    path.write_text(Genome.random(3, np.random.default_rng(2)).to_yaml(config))
+    proc = main_cli("replay", path, "--segments", "6")
+    assert proc.returncode != 0 and "not a wave genome" in proc.stderr
+    assert proc.stderr.strip().count("\n") == 0, proc.stderr
+
+
+def test_at_two_segments_a_wave_run_is_the_direct_run():
+    from creepture_lab.search.interface import make_search
+
+    base = LabConfig().with_overrides({"body.segments": 2, "ga.population": 10,
+                                       "ga.elites": 3, "ga.seed": 5})
+    direct, wave = (make_search(base.with_value("genome.encoding", e)) for e in
+                    ("direct", "wave"))
+    rng = np.random.default_rng(0)
+    for _ in range(4):
+        asked = direct.ask()
+        assert wave.ask() == asked
+        fitness = rng.normal(size=len(asked))
+        direct.tell(fitness)
+        wave.tell(fitness)
+    assert wave.best.genome == direct.best.genome
+    assert np.array_equal(wave.weights, direct.weights)

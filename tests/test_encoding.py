@@ -111,3 +111,28 @@ def test_at_two_segments_a_wave_run_is_the_direct_run():
         wave.tell(fitness)
     assert wave.best.genome == direct.best.genome
     assert np.array_equal(wave.weights, direct.weights)
+
+
+def test_a_run_starts_from_a_grown_two_segment_genome(tmp_path):
+    path = tmp_path / "two.yaml"
+    path.write_text(GENES.to_yaml(LabConfig().with_value("body.segments", 2)))
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 2.0}\n")
+    for algorithm in ("ga", "cma-es"):
+        out = tmp_path / algorithm
+        done = main_cli("evolve", "--config", config, "--algorithm", algorithm, "--from", path,
+                        "--segments", "5", "--population", "6", "--elites", "2",
+                        "--generations", "1", "--workers", "1", "--out", out)
+        assert done.returncode == 0, done.stderr
+        start = load_genome(out / "start.yaml").genome
+        assert start == encoding.grow(GENES, 5)
+        best = load_genome(out / "best.yaml").genome
+        if algorithm == "ga":  # the first generation holds it
+            from creepture_lab import simulate
+
+            own = simulate([start], load_genome(out / "best.yaml").config)[0].fitness
+            assert load_genome(out / "best.yaml").result["fitness"] >= own
+        else:  # CMA-ES samples around it: ternary weights near the start's
+            assert (best.weights != start.weights).mean() < 0.5
+    proc = main_cli("evolve", "--resume", tmp_path / "ga", "--from", path)
+    assert proc.returncode != 0 and "--resume continues a run" in proc.stderr

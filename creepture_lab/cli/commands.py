@@ -18,6 +18,7 @@ from .. import (
     ConfigError,
     CreeptureError,
     Evaluation,
+    Genome,
     LabConfig,
     Repertoire,
     SavedGenome,
@@ -80,7 +81,7 @@ def evolve(args: argparse.Namespace) -> int:
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
-                args.encoding or args.sigma is not None:
+                args.encoding or args.sigma is not None or args.start:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -101,7 +102,7 @@ def evolve(args: argparse.Namespace) -> int:
                 run.set_config(run.config.with_value("ga.generations", args.generations), "cli")
         else:
             assert config is not None
-            run = Evolution(config, evaluator, args.out)
+            run = Evolution(config, evaluator, args.out, start=_start(args.start, config))
         with run:
             bar = ProgressBar(run.config.ga.generations)
             print(f"evolving {_describe_search(run.config)}, {run.config.ga.generations} "
@@ -123,6 +124,19 @@ def evolve(args: argparse.Namespace) -> int:
               f"saved {out / 'archive.npz'} (replay a cell: creepture-lab replay {out} "
               "--cell I,J)")
     return 0
+
+
+def _start(path: str | None, config: LabConfig) -> Genome | None:
+    """evolve --from: the genome, grown to the run's body if it has another length."""
+    if path is None:
+        return None
+    from .. import grow
+
+    saved = load_genome(Path(path) / "best.yaml" if Path(path).is_dir() else Path(path))
+    genome = saved.genome
+    if genome.segments != config.body.segments:
+        genome = grow(genome, config.body.segments)
+    return genome
 
 
 def _describe_search(config: LabConfig) -> str:

@@ -119,6 +119,10 @@ def _add_evolve(sub: Any) -> None:
                    "direct, every weight and state; or wave, a 2-segment genome copied along "
                    "the body")
     e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
+    e.add_argument("--from", dest="start", metavar="GENOME", help="start from this genome "
+                   "(a genome file or a run directory's best; a wave or 2-segment genome is "
+                   "grown to --segments): the GA's first generation holds it, CMA-ES' first "
+                   "mean is it; kept as start.yaml")
     e.add_argument("--descriptors", metavar="X,Y", help="map-elites: the grid's two behaviour "
                    f"descriptors, of {', '.join(d.name for d in DESCRIPTORS)}")
     e.add_argument("--cells", metavar="N|NX,NY", help="map-elites: cells per axis")

@@ -49,6 +49,7 @@ from .rundir import AppendFile, RunLock, pack_record, read_records, read_steerin
 
 CHECKPOINT_FORMAT = "creepture-checkpoint/2"
 MACHINE_FILE = "machine.yaml"
+START_FILE = "start.yaml"  # the genome a run started from (evolve --from), if any
 ANCESTRY_DEPTH = 500  # generations of lineage kept in memory for ancestry (all are on disk)
 _LINEAGE_KEYS = ("fitness", "parent", "partner", "from_partner", "mutations", "carried",
                  "favourite")
@@ -196,10 +197,11 @@ class Evolution:
     fittest of them all, so best.yaml never gets worse when settings change."""
 
     def __init__(self, config: LabConfig, evaluator: Evaluator,
-                 out: str | Path | None = None, *, _resuming: bool = False) -> None:
+                 out: str | Path | None = None, *, start: Genome | None = None,
+                 _resuming: bool = False) -> None:
         self.config = config
         self.evaluator = evaluator
-        self.search = make_search(config)
+        self.search = make_search(config, start)
         self._columns = QD_HISTORY_COLUMNS if config.search.algorithm == "map-elites" \
             else HISTORY_COLUMNS
         self.history: list[GenerationStats] = []
@@ -225,9 +227,13 @@ class Evolution:
                 (self.out / name).unlink(missing_ok=True)  # a fresh run in an old directory
             for old in self.out.glob(f"{BESTS_DIR}/stretch-*.yaml"):
                 old.unlink(missing_ok=True)
+            (self.out / START_FILE).unlink(missing_ok=True)
+            started = [] if start is None else [(self.out / START_FILE,
+                                                 start.to_yaml(config).encode())]
             write_group([(self.out / "config.yaml", config.to_yaml().encode()),
                          (self.out / "history.csv", history_header(self._columns).encode()),
-                         (self.out / MACHINE_FILE, _machines_text(self.out, 1).encode())])
+                         (self.out / MACHINE_FILE, _machines_text(self.out, 1).encode()),
+                         *started])
 
     def _note_machine(self) -> None:
         """machine.yaml: the machine each part of the run was computed on (a resume on

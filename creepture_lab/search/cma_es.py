@@ -7,7 +7,8 @@ marginal probability of leaving its value from vanishing, which a plain CMA-ES w
 rounding lets happen. The states are continuous, put on the ``ga.state_grid`` (1e-6 when
 it is 0) after sampling: the distribution's own linear algebra (BLAS, LAPACK) differs in
 the last bits between machines, the grid keeps those bits out of the genome. The first
-mean is a random genome drawn as the GA draws one, from ``ga.seed``.
+mean is a random genome drawn as the GA draws one, from ``ga.seed``, or the genome the run
+starts from (``evolve --from``).
 
 The pilot that chose this library over pycma's integer handling: docs/notebook.md,
 issue 34. A population is the last generation asked, best first; it has no elites and no
@@ -41,7 +42,7 @@ def default_population(genes: int) -> int:
 class CMAES:
     """``search.algorithm: cma-es``; see the module docstring."""
 
-    def __init__(self, config: LabConfig) -> None:
+    def __init__(self, config: LabConfig, start: Genome | None = None) -> None:
         self.config = config
         self.evaluation_config = config
         self.rng = np.random.default_rng(config.ga.seed)
@@ -52,6 +53,9 @@ class CMAES:
         self.population_size = config.search.cma_population or default_population(genes)
         mean = np.concatenate([random_weights(self.rng, config, 1).ravel().astype(float),
                                random_states(self.rng, config.ga, (4 * num,))])
+        if start is not None:  # fine-tuning: the first mean is the given genome
+            mean = np.concatenate([start.weights.ravel().astype(float),
+                                   start.initial_state.ravel()])
         steps = np.r_[np.ones(self._nw), np.zeros(4 * num)]
         self._cma = CMAwM(mean=mean, sigma=config.search.sigma,
                           bounds=np.tile([-1.0, 1.0], (genes, 1)), steps=steps,

@@ -34,9 +34,10 @@ def gene_config(config: LabConfig) -> LabConfig:
 class EncodedSearch:
     """``Search`` over genes, expanded to whole genomes (see the module docstring)."""
 
-    def __init__(self, config: LabConfig, make: Callable[[LabConfig], Search]) -> None:
+    def __init__(self, config: LabConfig, make: Callable[[LabConfig, Genome | None], Search],
+                 start: Genome | None = None) -> None:
         self.config = config
-        self.inner = make(gene_config(config))
+        self.inner = make(gene_config(config), None if start is None else encoding.genes(start))
         self._best: tuple[Best | None, Best | None] = (None, None)  # (inner's, expanded)
 
     def _expand(self, weights: np.ndarray, states: np.ndarray

@@ -183,8 +183,9 @@ def partner_mask(rows: int, genes: int, ga: GAConfig, rng: np.random.Generator
 class GeneticAlgorithm:
     """Elitist GA over CPG genomes; see the module docstring."""
 
-    def __init__(self, config: LabConfig) -> None:
+    def __init__(self, config: LabConfig, start: Genome | None = None) -> None:
         self.config = config
+        self.start = start  # the first generation's member 0, if given (the rest drawn)
         self.rng = np.random.default_rng(config.ga.seed)
         self.generation = 0
         num = config.num
@@ -317,6 +318,8 @@ class GeneticAlgorithm:
         size, num = self.config.ga.population, self.config.num
         self.weights = self._random_weights(size)
         self.states = self._random_states((size, num, 4))
+        if self.start is not None:  # drawn all the same: the rest is the plain run's
+            self.weights[0], self.states[0] = self.start.weights, self.start.initial_state
         self.fitness = np.full(size, -np.inf)
         self.extras = [None] * size
         self.cached = np.zeros(size, dtype=bool)

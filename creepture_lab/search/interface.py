@@ -70,21 +70,24 @@ class Search(Protocol):
         """Take back what ``state_arrays`` gave (from a checkpoint)."""
 
 
-def make_search(config: LabConfig) -> Search:
+def make_search(config: LabConfig, start: Genome | None = None) -> Search:
     """The search ``config.search.algorithm`` names, over the genes ``genome.encoding``
-    names."""
+    names; ``start``, a genome of the body (``grow``), is its starting point: a member of
+    the GA's first generation, CMA-ES' first mean."""
     if config.genome.encoding != "direct":
-        return EncodedSearch(config, _make)
-    return _make(config)
+        return EncodedSearch(config, _make, start)
+    return _make(config, start)
 
 
-def _make(config: LabConfig) -> Search:
+def _make(config: LabConfig, start: Genome | None = None) -> Search:
     if config.search.algorithm == "cma-es":
-        return CMAES(config)
+        return CMAES(config, start)
     if config.search.algorithm == "ga":
-        return GeneticAlgorithm(config)
+        return GeneticAlgorithm(config, start)
     if config.search.algorithm == "random":
-        return RandomSearch(config)
+        return RandomSearch(config, start)
+    if start is not None:
+        raise ConfigError("a map-elites run starts from random genomes (no --from)")
     try:
         from .mapelites import MapElites
     except ImportError as exc:

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..errors import ConfigError
 from ..model import encoding
 from ..model.config import LabConfig
 from ..model.genome import Genome
@@ -116,8 +117,6 @@ class EncodedSearch:
 
     def set_config(self, config: LabConfig) -> None:
         if config.genome != self.config.genome:
-            from ..errors import ConfigError
-
             raise ConfigError("genome.encoding changes the genes: start a new run (Reset)")
         self.inner.set_config(gene_config(config))
         self.config = config

@@ -1,0 +1,95 @@
+"""Issue 34's tables and figures from the committed runs (run-search.sh, transfer.sh).
+
+    .venv/bin/python docs/results/search/summarise.py
+
+Writes docs/results/search/summary.md, searches.csv and curves-segments-N.png."""
+
+from __future__ import annotations
+
+import csv
+import json
+import statistics
+from pathlib import Path
+
+import numpy as np
+
+from creepture_lab import plot_groups, read_groups, table_of_groups
+
+HERE = Path(__file__).parent
+RUNS = HERE / "runs"
+MARKS = (1000, 2100, 10530)
+ORDER = ("ga", "random", "cma-es", "ga-wave", "cma-es-wave")
+PAPER_60S = {2: 185.0, 3: 138.0, 4: 119.0, 5: 61.0}  # Table 3, 60 s
+
+
+def distance_60(run: Path) -> float | None:
+    path = run / "replay.json"
+    return json.loads(path.read_text())["distance"]["60"] if path.exists() else None
+
+
+def finished(run: Path) -> bool:
+    return (run / "replay.json").exists()
+
+
+def main() -> None:
+    lines, rows = ["# Searches at the GA's budget (issue 34)", ""], []
+    for seg_dir in sorted(RUNS.glob("segments-*"), key=lambda p: int(p.name.split("-")[1])):
+        segments = int(seg_dir.name.split("-")[1])
+        searches = [seg_dir / s for s in ORDER if (seg_dir / s).is_dir()]
+        specs = []
+        for s in searches:
+            done = [r for r in sorted(s.glob("seed-*")) if finished(r)]
+            if done:
+                specs.append(f"{s.name}=" + ",".join(map(str, done)))
+        if not specs:
+            continue
+        groups = read_groups(specs)
+        lines += [f"## {segments} segments", "",
+                  "Best fitness found within N evaluations, median [interquartile range]:",
+                  "", table_of_groups(groups, MARKS)]
+        lines += ["| search | 60 s distance of each run's best (median, runs) |", "|---|---|"]
+        for g in groups:
+            d = [distance_60(c.path) for c in g.curves]
+            d = [x for x in d if x is not None]
+            lines.append(f"| {g.name} | {statistics.median(d):.1f} ({', '.join(f'{x:.1f}' for x in d)}) |")
+            for c in g.curves:
+                rows.append({"segments": segments, "search": g.name, "run": c.path.name,
+                             **{f"best_at_{m}": float(c.at(np.array([m]))[0]) for m in MARKS},
+                             "evaluations": int(c.evaluations[-1]),
+                             "best": float(c.best[-1]), "distance_60": distance_60(c.path)})
+        if segments in PAPER_60S:
+            lines.append(f"\nTable 3 at {segments} segments, 60 s: {PAPER_60S[segments]:g}.")
+        lines.append("")
+        plot_groups(groups, HERE / f"curves-segments-{segments}.png",
+                    f"{segments} segments, Box2D, original (portable numerics)")
+    lines += transfer()
+    (HERE / "summary.md").write_text("\n".join(lines) + "\n")
+    with open(HERE / "searches.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    print((HERE / "summary.md").read_text())
+
+
+def transfer() -> list[str]:
+    out = HERE / "transfer"
+    if not out.exists():
+        return []
+    lines = ["## A 2-segment genome on longer bodies", "",
+             "| 2-segment run | on 4: 60 s | on 6 | on 8 | fine-tuned on 8 (1,008 evals): fitness, 60 s |",
+             "|---|---|---|---|---|"]
+    for first in sorted(out.glob("*-on-4.json")):
+        stem = first.name[:-len("-on-4.json")]
+        d = [json.loads((out / f"{stem}-on-{s}.json").read_text())["distance"]["60"]
+             for s in (4, 6, 8)]
+        tuned = out / "finetune-8" / stem
+        cell = "–"
+        if (tuned / "replay.json").exists():
+            r = json.loads((tuned / "replay.json").read_text())
+            cell = f"{r['fitness']:.1f}, {r['distance']['60']:.1f}"
+        lines.append(f"| {stem} | {d[0]:.1f} | {d[1]:.1f} | {d[2]:.1f} | {cell} |")
+    return [*lines, ""]
+
+
+if __name__ == "__main__":
+    main()

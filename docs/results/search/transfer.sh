@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Issue 34, "it transfers": each 2-segment run's best (a 2-segment genome is a wave genome)
+# replayed on 4, 6 and 8 segments with no further evaluation, then fine-tuned directly on 8
+# segments for 1,008 evaluations (CMA-ES from it, step 0.1: 48 generations of 21).
+# Resumable: a finished fine-tuning run is skipped.
+set -euo pipefail
+cd "$(dirname "$0")/../../.."
+RUNS=docs/results/search/runs
+OUT=docs/results/search/transfer
+mkdir -p $OUT
+for search in ${SEARCHES:-ga cma-es}; do
+for seed in ${SEEDS:-1 2 3}; do
+  best=$RUNS/segments-2/$search/seed-$seed/best.yaml
+  [[ -f $best ]] || continue
+  for segments in 4 6 8; do
+    creepture-lab replay $best --segments $segments --seconds 20 60 --json \
+        > $OUT/$search-seed-$seed-on-$segments.json
+  done
+  out=$OUT/finetune-8/$search-seed-$seed
+  if [[ -f $out/best.yaml && $(($(wc -l < $out/history.csv) - 1)) -ge 48 ]]; then continue; fi
+  if [[ -f $out/checkpoint.npz ]]; then
+    creepture-lab evolve --resume $out --workers 2
+  else
+    creepture-lab evolve --config original --engine box2d --segments 8 --algorithm cma-es \
+        --sigma 0.1 --from $best --generations 48 --seed $seed --workers 2 --out $out
+  fi
+  creepture-lab replay $out --seconds 20 60 --json > $out/replay.json
+done
+done

@@ -136,9 +136,6 @@ class CMAES:
     def files(self) -> dict[str, bytes]:
         return {}
 
-    def sigma(self) -> float:
-        return float(self._cma._cma._sigma)
-
     def state_arrays(self) -> dict[str, np.ndarray]:
         """The distribution (``cma_state``) and the last population, for the checkpoint."""
         extras = [e if e is not None else Evaluation(-np.inf, np.nan, np.nan, False)

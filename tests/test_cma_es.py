@@ -8,8 +8,8 @@ import signal
 
 import numpy as np
 import pytest
-from conftest import main_cli, run_cli, wait_until
-from test_faults import checkpoints_seen, fitness_columns, kill_all, start
+from conftest import run_cli, wait_until
+from test_random_search import resume_equals_uninterrupted, same_run_on_1_and_2_workers
 from test_stops import SMALL, rows, stop_and_check
 from test_stops import start as start_in_session
 
@@ -90,21 +90,12 @@ def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine, algorithm, en
         pytest.importorskip("Box2D")
     config = tmp_path / "short.yaml"
     config.write_text("fitness: {seconds: 2.0}\nsearch: {cma_population: 8}\n")
-    args = ("evolve", "--algorithm", algorithm, "--encoding", encoding, "--config", config,
-            "--engine", engine, "--segments", 3, "--population", 10, "--elites", 2,
-            "--generations", 3, "--seed", 9)
-    outs = []
-    for workers in (1, 2):
-        out = tmp_path / f"w{workers}"
-        proc = run_cli(*args, "--workers", workers, "--out", out)
-        assert proc.returncode == 0, proc.stderr
-        outs.append(out)
-    assert fitness_columns(outs[0]) == fitness_columns(outs[1])
-    assert (outs[0] / "best.yaml").read_text() == (outs[1] / "best.yaml").read_text()
-    text = (outs[0] / "config.yaml").read_text()
+    out = same_run_on_1_and_2_workers(tmp_path, (
+        "evolve", "--algorithm", algorithm, "--encoding", encoding, "--config", config,
+        "--engine", engine, "--segments", 3, "--population", 10, "--elites", 2,
+        "--generations", 3, "--seed", 9))
+    text = (out / "config.yaml").read_text()
     assert f"algorithm: {algorithm}" in text and f"encoding: {encoding}" in text
-    proc = run_cli("replay", outs[0] / "best.yaml")
-    assert proc.returncode == 0 and "DIFFERS" not in proc.stdout, proc.stdout
 
 
 @pytest.mark.parametrize("engine", ["pymunk", "box2d"])
@@ -114,20 +105,10 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, enco
         pytest.importorskip("Box2D")
     config = tmp_path / "short.yaml"
     config.write_text("fitness: {seconds: 2.0}\n")
-    args = ["evolve", "--algorithm", "cma-es", "--encoding", encoding, "--config", config,
-            "--engine", engine, "--segments", "3", "--generations", "8", "--seed", "3",
-            "--workers", "2"]
-    reference = tmp_path / "reference"
-    done = main_cli(*args, "--out", reference)
-    assert done.returncode == 0, done.stderr
-    out = tmp_path / "killed"
-    proc = start([*args, "--out", str(out)])
-    checkpoints_seen(out, 3)
-    kill_all(proc)
-    proc = start(["evolve", "--resume", str(out), "--workers", "1"])
-    assert proc.wait(timeout=300) == 0, proc.stderr.read()
-    assert fitness_columns(out) == fitness_columns(reference)
-    assert (out / "best.yaml").read_bytes() == (reference / "best.yaml").read_bytes()
+    resume_equals_uninterrupted(tmp_path, [
+        "evolve", "--algorithm", "cma-es", "--encoding", encoding, "--config", config,
+        "--engine", engine, "--segments", "3", "--generations", "8", "--seed", "3",
+        "--workers", "2"])
 
 
 @pytest.mark.parametrize("engine", ["pymunk", "box2d"])

@@ -58,9 +58,15 @@ def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine):
         pytest.importorskip("Box2D")
     config = tmp_path / "short.yaml"
     config.write_text("fitness: {seconds: 3.0}\n")
-    args = ("evolve", "--algorithm", "random", "--config", config, "--engine", engine,
-            "--segments", 2, "--population", 12, "--elites", 2, "--generations", 3,
-            "--seed", 9)
+    out = same_run_on_1_and_2_workers(tmp_path, (
+        "evolve", "--algorithm", "random", "--config", config, "--engine", engine,
+        "--segments", 2, "--population", 12, "--elites", 2, "--generations", 3, "--seed", 9))
+    assert "algorithm: random" in (out / "config.yaml").read_text()
+
+
+def same_run_on_1_and_2_workers(tmp_path, args):
+    """Run ``args`` on 1 and on 2 workers: the same history and best.yaml, which replays
+    to its stored fitness. Returns the first run's directory."""
     outs = []
     for workers in (1, 2):
         out = tmp_path / f"w{workers}"
@@ -69,17 +75,14 @@ def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine):
         outs.append(out)
     assert fitness_columns(outs[0]) == fitness_columns(outs[1])
     assert (outs[0] / "best.yaml").read_text() == (outs[1] / "best.yaml").read_text()
-    assert "algorithm: random" in (outs[0] / "config.yaml").read_text()
     proc = run_cli("replay", outs[0] / "best.yaml")
     assert proc.returncode == 0 and "DIFFERS" not in proc.stdout, proc.stdout
+    return outs[0]
 
 
-def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
-    config = tmp_path / "short.yaml"
-    config.write_text("fitness: {seconds: 3.0}\n")
-    args = ["evolve", "--algorithm", "random", "--config", config, "--segments", "2",
-            "--population", "16", "--elites", "4", "--generations", "8", "--seed", "3",
-            "--workers", "2"]
+def resume_equals_uninterrupted(tmp_path, args) -> None:
+    """Run ``evolve args`` whole, and again SIGKILLed after 3 checkpoints then resumed on 1
+    worker: the same history and best.yaml, byte for byte."""
     reference = tmp_path / "reference"
     done = main_cli(*args, "--out", reference)
     assert done.returncode == 0, done.stderr
@@ -91,6 +94,15 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
     assert proc.wait(timeout=300) == 0, proc.stderr.read()
     assert fitness_columns(out) == fitness_columns(reference)
     assert (out / "best.yaml").read_bytes() == (reference / "best.yaml").read_bytes()
+
+
+def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 3.0}\n")
+    resume_equals_uninterrupted(tmp_path, [
+        "evolve", "--algorithm", "random", "--config", config, "--segments", "2",
+        "--population", "16", "--elites", "4", "--generations", "8", "--seed", "3",
+        "--workers", "2"])
 
 
 def test_a_signal_stops_it_cleanly(tmp_path):

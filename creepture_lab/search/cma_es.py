@@ -27,8 +27,14 @@ from cmaes import CMAwM
 from ..errors import ConfigError, RunError
 from ..model.config import LabConfig
 from ..model.genome import Genome
-from ..model.simulation import Evaluation
-from .ga import Best, Lineage, random_states, random_weights
+from .ga import (
+    Best,
+    Lineage,
+    population_arrays,
+    population_extras,
+    random_states,
+    random_weights,
+)
 
 CONTINUOUS_GRID = 1e-6  # the states' grid when ga.state_grid is 0
 WORST = 1e12  # what CMA-ES minimises for an invalid evaluation (it needs a finite value)
@@ -137,22 +143,15 @@ class CMAES:
         return {}
 
     def state_arrays(self) -> dict[str, np.ndarray]:
-        """The distribution (``cma_state``) and the last population, for the checkpoint."""
-        extras = [e if e is not None else Evaluation(-np.inf, np.nan, np.nan, False)
-                  for e in self.extras]
+        """The distribution (``cma_*``) and the last population, for the checkpoint."""
         return dict(**distribution_arrays(self._cma),
-                    weights=self.weights, states=self.states, fitness=self.fitness,
-                    distance=np.array([e.distance for e in extras]),
-                    energy=np.array([e.energy for e in extras]),
-                    valid=np.array([e.valid for e in extras]))
+                    **population_arrays(self.weights, self.states, self.fitness, self.extras))
 
     def load_state(self, arrays: dict[str, np.ndarray]) -> None:
         load_distribution(self._cma, arrays)
         self.weights, self.states = arrays["weights"], arrays["states"]
         self.fitness = arrays["fitness"]
-        self.extras = [Evaluation(f, d, e, bool(v)) for f, d, e, v in zip(
-            self.fitness.tolist(), arrays["distance"].tolist(), arrays["energy"].tolist(),
-            arrays["valid"].tolist())]
+        self.extras = population_extras(arrays)
         self.lineage = Lineage.fresh(len(self.fitness))
 
 

@@ -180,6 +180,24 @@ def partner_mask(rows: int, genes: int, ga: GAConfig, rng: np.random.Generator
     return np.asarray(crossover_mask(rows, genes, ga, rng) & crossed[:, None])
 
 
+def population_arrays(weights: np.ndarray, states: np.ndarray, fitness: np.ndarray,
+                      extras: list[Any]) -> dict[str, np.ndarray]:
+    """A population and each member's evaluation as plain arrays (for a checkpoint)."""
+    records = [e if e is not None else Evaluation(-np.inf, np.nan, np.nan, False)
+               for e in extras]
+    return dict(weights=weights, states=states, fitness=fitness,
+                distance=np.array([e.distance for e in records]),
+                energy=np.array([e.energy for e in records]),
+                valid=np.array([e.valid for e in records]))
+
+
+def population_extras(arrays: dict[str, np.ndarray]) -> list[Any]:
+    """The members' evaluations back from ``population_arrays``."""
+    return [Evaluation(f, d, e, bool(v)) for f, d, e, v in zip(
+        arrays["fitness"].tolist(), arrays["distance"].tolist(), arrays["energy"].tolist(),
+        arrays["valid"].tolist())]
+
+
 class GeneticAlgorithm:
     """Elitist GA over CPG genomes; see the module docstring."""
 
@@ -235,20 +253,14 @@ class GeneticAlgorithm:
 
     def state_arrays(self) -> dict[str, np.ndarray]:
         """The population (sorted) and each member's record, for the checkpoint."""
-        extras = [e if e is not None else Evaluation(-np.inf, np.nan, np.nan, False)
-                  for e in self.extras]
-        return dict(weights=self.weights, states=self.states, fitness=self.fitness,
-                    cached=self.cached, distance=np.array([e.distance for e in extras]),
-                    energy=np.array([e.energy for e in extras]),
-                    valid=np.array([e.valid for e in extras]),
+        return dict(**population_arrays(self.weights, self.states, self.fitness, self.extras),
+                    cached=self.cached,
                     **{f"lineage_{k}": v for k, v in self.lineage.arrays().items()})
 
     def load_state(self, arrays: dict[str, np.ndarray]) -> None:
         self.weights, self.states = arrays["weights"], arrays["states"]
         self.fitness, self.cached = arrays["fitness"], arrays["cached"]
-        self.extras = [Evaluation(f, d, e, bool(v)) for f, d, e, v in zip(
-            self.fitness.tolist(), arrays["distance"].tolist(), arrays["energy"].tolist(),
-            arrays["valid"].tolist())]
+        self.extras = population_extras(arrays)
         self.lineage = Lineage(**{f.name: arrays[f"lineage_{f.name}"]
                                   for f in fields(Lineage)})
 

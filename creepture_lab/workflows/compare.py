@@ -7,7 +7,6 @@ A group is a directory of run directories (``runs/cma-es``: its ``seed-*``), or 
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -16,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ConfigError
-from ..model.yamlio import write_atomic
 from ..runs.run import read_history
+from .experiment import save_figure
 
 
 @dataclass(frozen=True)
@@ -118,10 +117,4 @@ def plot_groups(groups: Sequence[Group], path: Path, title: str = "") -> None:
     ax.set_ylabel("best fitness (median, interquartile range)")
     if title:
         ax.set_title(title, fontsize=10)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    plt.close(fig)
-    write_atomic(path, buf.getvalue())
+    save_figure(fig, ax, path)

@@ -214,6 +214,13 @@ def _plot(summary: dict[int, list[tuple[float, float]]], path: Path) -> None:
     ax.set_xlabel("simulated time (s)")
     ax.set_ylabel("distance travelled")
     ax.set_xticks(TIMES)
+    save_figure(fig, ax, path)
+
+
+def save_figure(fig: Any, ax: Any, path: Path) -> None:
+    """Grid, legend and layout as every figure of the lab has them; the PNG written whole."""
+    import matplotlib.pyplot as plt
+
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

@@ -57,6 +57,7 @@ def main() -> None:
                              **{f"best_at_{m}": float(c.at(np.array([m]))[0]) for m in MARKS},
                              "evaluations": int(c.evaluations[-1]),
                              "best": float(c.best[-1]), "distance_60": distance_60(c.path)})
+        lines += against_random(groups)
         if segments in PAPER_60S:
             lines.append(f"\nTable 3 at {segments} segments, 60 s: {PAPER_60S[segments]:g}.")
         lines.append("")
@@ -69,6 +70,32 @@ def main() -> None:
         writer.writeheader()
         writer.writerows(rows)
     print((HERE / "summary.md").read_text())
+
+
+def against_random(groups: list) -> list[str]:
+    """The issue's honesty check: each search against random sampling on the same seed."""
+    by_name = {g.name: {c.path.name: c for c in g.curves} for g in groups}
+    base = by_name.get("random")
+    if not base:
+        return []
+    lines = ["", "Against random sampling on the same seed (seeds won, median gain):", "",
+             "| search | at 1,000 evals | at 10,530 evals |", "|---|---|---|"]
+    for name, runs in by_name.items():
+        if name == "random":
+            continue
+        cells = []
+        for mark in (1000, 10530):
+            pairs = [(float(c.at(np.array([mark]))[0]), float(base[seed].at(np.array([mark]))[0]))
+                     for seed, c in runs.items() if seed in base]
+            pairs = [(a, b) for a, b in pairs if not (np.isnan(a) or np.isnan(b))]
+            if not pairs:
+                cells.append("–")
+                continue
+            won = sum(a > b for a, b in pairs)
+            gain = statistics.median((a - b) / abs(b) for a, b in pairs)
+            cells.append(f"{won} of {len(pairs)}, {100 * gain:+.0f} %")
+        lines.append(f"| {name} | {cells[0]} | {cells[1]} |")
+    return lines
 
 
 def transfer() -> list[str]:

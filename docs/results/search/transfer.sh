@@ -1,22 +1,23 @@
 #!/usr/bin/env bash
 # Issue 34, "it transfers": each 2-segment run's best (a 2-segment genome is a wave genome)
-# replayed on 4, 6 and 8 segments with no further evaluation, then fine-tuned directly on 8
-# segments for 1,008 evaluations (CMA-ES from it, step 0.1: 48 generations of 21).
-# Resumable: a finished fine-tuning run is skipped.
+# and each 4-segment wave run's best, replayed on 4, 6 and 8 segments with no further
+# evaluation, then fine-tuned directly on 8 segments for 1,008 evaluations (CMA-ES from it,
+# step 0.1: 48 generations of 21). Resumable: a finished fine-tuning run is skipped.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 RUNS=docs/results/search/runs
 OUT=docs/results/search/transfer
 mkdir -p $OUT
-for search in ${SEARCHES:-ga cma-es}; do
+for source in segments-2/ga segments-2/cma-es segments-4/ga-wave segments-4/cma-es-wave; do
 for seed in ${SEEDS:-1 2 3}; do
-  best=$RUNS/segments-2/$search/seed-$seed/best.yaml
+  best=$RUNS/$source/seed-$seed/best.yaml
   [[ -f $best ]] || continue
+  name=${source/\//-}-seed-$seed
   for segments in 4 6 8; do
     creepture-lab replay $best --segments $segments --seconds 20 60 --json \
-        > $OUT/$search-seed-$seed-on-$segments.json
+        > $OUT/$name-on-$segments.json
   done
-  out=$OUT/finetune-8/$search-seed-$seed
+  out=$OUT/finetune-8/$name
   if [[ -f $out/best.yaml && $(($(wc -l < $out/history.csv) - 1)) -ge 48 ]]; then continue; fi
   if [[ -f $out/checkpoint.npz ]]; then
     creepture-lab evolve --resume $out --workers 2

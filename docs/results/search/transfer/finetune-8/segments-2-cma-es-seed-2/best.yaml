@@ -1,0 +1,54 @@
+format: creepture-genome/2
+segments: 8
+weights:
+- [-1, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [1, -1, 0, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, -1, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, -1, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, -1, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, -1, 0, 1, 0, 0, -1, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, -1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 1, 0, 0, -1, 0, 0]
+- [0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 1, 0, 0, -1]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0, 0]
+- [0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 0, -1, 0, 1, 0]
+initial_state:
+- [0.593, 0.563, -0.369, -0.08]
+- [0.577, -0.704, 0.845, -0.146]
+- [0.447, -0.063, -0.101, 0.076]
+- [0.535, -0.425, 0.837, -0.51]
+- [0.176, 0.152, 0.389, -0.08]
+- [0.431, -0.513, 0.55, -0.46]
+- [-0.148, 0.028, -0.128, 0.612]
+- [-0.4, -0.178, 0.515, -0.103]
+- [0.212, -0.2, 0.31, 0.286]
+- [0.017, -0.351, 0.602, 0.314]
+- [-0.503, -0.015, -0.017, 0.718]
+- [-0.312, 0.148, 0.283, 0.232]
+- [-0.409, -0.092, 0.459, 0.703]
+- [-0.025, 0.215, -0.287, 0.891]
+- [-0.659, -0.252, 0.086, 0.611]
+- [-0.105, 0.654, 0.101, 0.967]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 48, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 2}
+  body: {engine: box2d, segments: 8, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: speed, servo_gain: 10.0, servo_span: 150.0, damage: ''}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed, numerics: portable}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0}
+  search: {algorithm: cma-es, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 4, initial: 100, qd_offset: -100.0, sigma: 0.1, cma_population: 0}
+  genome: {encoding: direct}
+result: {fitness: 10.951382896512197, distance: 13.076652526855469, energy: 3400.4314085492365, generation: 43, seed: 2, stretch: 1}
+machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

@@ -1,0 +1,54 @@
+format: creepture-genome/2
+segments: 8
+weights:
+- [0, 0, -1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [-1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [-1, 0, -1, -1, -1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 1, -1, -1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, -1, 0, 0, -1, -1, 1, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, -1, 1, -1, -1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, -1, 0, -1, -1, -1, 1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, -1, 0, -1, 0, 1, 0, 0, 0, 0, 0, 1, 0]
+- [0, 0, -1, 0, 0, 0, -1, 0, -1, -1, -1, 1, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, -1, 1, -1, -1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, -1, 0, -1, 0, -1, 1, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, -1, 1, -1, -1, 1, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, -1, 0, -1, 0, -1, -1, -1, 1]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 1, -1, -1, 1, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, -1, -1]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 1, -1, 0]
+initial_state:
+- [-0.526, 0.901, 0.512, -0.719]
+- [-0.559, -0.601, 0.758, -0.199]
+- [-0.52, 0.332, 0.302, -0.576]
+- [-0.821, -0.254, 0.883, -0.161]
+- [-0.56, 0.826, 0.288, -0.539]
+- [-0.744, -0.648, 0.751, -0.189]
+- [-0.921, 0.338, 0.713, -0.468]
+- [-0.523, -0.787, 0.711, -0.566]
+- [-0.117, -0.393, 0.51, 0.096]
+- [-0.729, -0.591, 0.578, -0.138]
+- [0.163, 0.227, 0.287, -0.298]
+- [-0.835, -0.337, 0.967, -0.303]
+- [0.358, -0.26, 0.545, 0.146]
+- [-0.674, -0.384, 0.449, -0.161]
+- [-0.14, -0.136, 0.656, 0.548]
+- [-0.654, -0.177, 0.784, -0.416]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 48, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 2}
+  body: {engine: box2d, segments: 8, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: speed, servo_gain: 10.0, servo_span: 150.0, damage: ''}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed, numerics: portable}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0}
+  search: {algorithm: cma-es, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 4, initial: 100, qd_offset: -100.0, sigma: 0.1, cma_population: 0}
+  genome: {encoding: direct}
+result: {fitness: 9.218373612115403, distance: 11.54736328125, energy: 3726.383470615356, generation: 41, seed: 2, stretch: 1}
+machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

@@ -1,0 +1,54 @@
+format: creepture-genome/2
+segments: 8
+weights:
+- [1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0]
+- [0, -1, 0, -1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0]
+- [0, 0, 0, -1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, -1, 0, -1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 1, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, -1, 0, 0, 1, -1, 0, 0, 1, 1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 1, -1, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 1, -1, 0, -1, 1, 1, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 1, -1, 0, -1, 1, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, -1, 0, -1, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, -1, 0, -1]
+- [-1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, -1]
+initial_state:
+- [-0.34, 0.087, 0.598, -0.272]
+- [-0.869, -0.811, 0.289, 0.824]
+- [-0.193, 0.667, 0.363, -0.076]
+- [-0.695, -0.154, 0.219, 0.519]
+- [-0.384, -0.059, 0.97, 0.061]
+- [-0.447, -0.669, 0.264, 0.312]
+- [-0.502, 0.296, 0.393, -0.793]
+- [0.05, -0.106, 0.614, 0.28]
+- [-0.974, -0.005, 0.045, -0.835]
+- [-0.418, 0.25, 0.08, -0.231]
+- [-0.983, -0.331, 0.471, -0.299]
+- [-0.3, 0.062, -0.175, -0.211]
+- [-0.61, -0.187, 0.382, 0.01]
+- [-0.221, 0.319, -0.167, -0.062]
+- [-0.596, -0.196, 0.279, -0.778]
+- [-0.16, 0.574, -0.297, 0.282]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 48, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 3}
+  body: {engine: box2d, segments: 8, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: speed, servo_gain: 10.0, servo_span: 150.0, damage: ''}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed, numerics: portable}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0}
+  search: {algorithm: cma-es, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 4, initial: 100, qd_offset: -100.0, sigma: 0.1, cma_population: 0}
+  genome: {encoding: direct}
+result: {fitness: 2.363622263593617, distance: 4.639122009277344, energy: 3640.799593093963, generation: 36, seed: 3, stretch: 1}
+machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

@@ -1,0 +1,54 @@
+format: creepture-genome/2
+segments: 8
+weights:
+- [0, -1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0]
+- [0, 0, 1, -1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 1, -1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 1, -1, 1, 1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0]
+- [1, 0, 0, 1, 0, 0, 0, 0, 1, -1, 1, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, -1, -1, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, -1, 1, 1, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, -1, -1, -1, 0, 1, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, -1, 1, 1]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, -1, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, -1]
+- [1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, -1, 0]
+initial_state:
+- [-0.273, -0.271, 0.237, -0.717]
+- [0.738, 0.606, 0.659, 0.117]
+- [-0.05, -0.593, 0.383, -0.299]
+- [0.462, 0.812, 0.13, 0.038]
+- [-0.235, -0.341, 0.028, -0.913]
+- [0.317, 0.846, -0.097, 0.019]
+- [-0.305, -0.483, 0.22, -0.177]
+- [0.358, 0.833, -0.195, -0.019]
+- [0.617, 0.182, 0.024, 0.056]
+- [0.158, 0.075, -0.115, -0.088]
+- [0.287, -0.148, 0.095, 0.537]
+- [-0.644, 0.829, 0.249, 0.084]
+- [0.434, 0.015, -0.28, 0.164]
+- [-0.61, 0.662, 0.233, -0.914]
+- [0.756, 0.415, 0.002, 0.778]
+- [-0.632, 0.251, -0.224, -0.562]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 48, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 3}
+  body: {engine: box2d, segments: 8, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: speed, servo_gain: 10.0, servo_span: 150.0, damage: ''}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed, numerics: portable}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0}
+  search: {algorithm: cma-es, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 4, initial: 100, qd_offset: -100.0, sigma: 0.1, cma_population: 0}
+  genome: {encoding: direct}
+result: {fitness: 17.921042514084306, distance: 20.09081268310547, energy: 3471.632270433861, generation: 33, seed: 3, stretch: 1}
+machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

@@ -79,7 +79,7 @@ from .search.ga import GeneticAlgorithm, Lineage, diversity
 from .search.repertoire import Repertoire
 from .workflows.adapt import ADAPT_DEFAULTS, Adaptation, AdaptDefaults, Attempt, Recovery, recover
 from .workflows.bench import run_bench
-from .workflows.compare import Curve, Group, plot_groups, read_groups, table_of_groups
+from .workflows.compare import Curve, Group, plot_groups, read_groups, table_of_groups, values_at
 from .workflows.experiment import PAPER_TABLE3, replay_distances, run_experiment
 from .workflows.render import render, render_gif
 from .workflows.spread import Spread, jitter_spread
@@ -183,6 +183,7 @@ __all__ = [
     "stretch_file",
     "table_of_groups",
     "trace",
+    "values_at",
     "wait_for_stop",
     "worker_pool",
 ]

@@ -32,7 +32,7 @@ GROUPS = [
     ("Your own fitness", ["register_fitness", "fitness_measures", "resolve_measure", "Trial"]),
     ("The search", ["GeneticAlgorithm", "CMAES", "Lineage", "diversity"]),
     ("Comparing searches", ["read_groups", "table_of_groups", "plot_groups", "Group",
-                            "Curve"]),
+                            "Curve", "values_at"]),
     ("A map of gaits: MAP-Elites", ["Repertoire", "DESCRIPTORS", "Descriptor"]),
     ("Recovery from damage", ["recover", "Recovery", "Adaptation", "Attempt", "ADAPT_DEFAULTS",
                                "AdaptDefaults"]),

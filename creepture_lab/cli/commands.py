@@ -132,8 +132,7 @@ def _start(path: str | None, config: LabConfig) -> Genome | None:
         return None
     from .. import grow
 
-    saved = load_genome(Path(path) / "best.yaml" if Path(path).is_dir() else Path(path))
-    genome = saved.genome
+    genome = _genome_file(Path(path)).genome
     if genome.segments != config.body.segments:
         genome = grow(genome, config.body.segments)
     return genome
@@ -216,6 +215,11 @@ def _genome_to_replay(path: Path, args: argparse.Namespace) -> SavedGenome:
         return Repertoire.load(path).saved(args.cell)
     if args.stretch is not None:
         return _stretch_best(path, args.stretch)
+    return _genome_file(path)
+
+
+def _genome_file(path: Path) -> SavedGenome:
+    """A genome file, or a run directory's best.yaml."""
     return load_genome(path / "best.yaml" if path.is_dir() else path)
 
 
@@ -341,7 +345,7 @@ def render(args: argparse.Namespace) -> int:
     from .. import render
 
     path = Path(args.genome)
-    saved = load_genome(path / "best.yaml" if path.is_dir() else path)
+    saved = _genome_file(path)
     if saved.legacy:
         print(f"note: {args.genome} was written by creepture-lab 0.1 for its earlier body "
               "model; rendering it under the paper preset", file=sys.stderr)

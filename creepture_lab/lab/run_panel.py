@@ -163,13 +163,9 @@ class RunPanel:
         return tuple(column(history, c) for c in (self._x(), "weight_diversity",
                                                   "state_spread"))
 
-    def _set_axis(self, plot: Any, data: np.ndarray) -> None:
-        """The x axis's label and range for what the charts are plotted against."""
+    def _label_x(self, plot: Any) -> None:
+        """The x axis's label: what the charts are plotted against."""
         against = self._x()
-        old = plot.scales or {}
-        x = x_scale(data, against)
-        if x != old.get("x"):
-            plot.scales = {**old, "x": x}
         axes = (axis(against, size=40), *tuple(plot.axes or ())[1:])
         if tuple(plot.axes or ())[:1] != axes[:1]:
             plot.axes = axes
@@ -192,10 +188,14 @@ class RunPanel:
                   "d": scale(data[4])}
         if scales != self.fitness_plot.scales:
             self.fitness_plot.scales = scales
-        self._set_axis(self.fitness_plot, data[0])
+        self._label_x(self.fitness_plot)
         self.fitness_plot.data = (*data, *(y for _, y in marks))
         div = self._diversity_data(history)
-        self._set_axis(self.diversity_plot, div[0])
+        old = self.diversity_plot.scales or {}
+        x = x_scale(div[0], self._x())
+        if x != old.get("x"):
+            self.diversity_plot.scales = {**old, "x": x}
+        self._label_x(self.diversity_plot)
         self.diversity_plot.data = div
 
     # --- status ------------------------------------------------------------------------

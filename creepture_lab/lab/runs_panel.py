@@ -32,6 +32,7 @@ from .. import (
     read_changes,
     read_history,
     stretch_file,
+    values_at,
 )
 from .common import AGAINST, PADDING, Notify, axis, colour, scale, x_scale
 from .playback_panel import PlaybackPanel
@@ -88,10 +89,7 @@ def overlay_y(history: Any, name: str, x: np.ndarray, against: str) -> np.ndarra
         ok = (gens >= 1) & (gens <= len(x))
         y[gens[ok] - 1] = values[ok]
         return y
-    counts = np.array([r.evaluations for r in history], dtype=float)
-    index = np.searchsorted(counts, x, side="right") - 1
-    reached = (index >= 0) & (x <= counts[-1])
-    return np.where(reached, values[np.maximum(index, 0)], np.nan)
+    return values_at(np.array([r.evaluations for r in history], dtype=float), values, x)
 
 
 def find_runs(root: Path) -> list[Path]:

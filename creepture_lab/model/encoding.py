@@ -25,10 +25,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import GenomeError
-from .config import ENCODINGS
 from .genome import Genome
 
-__all__ = ["ENCODINGS", "expand", "expand_genome", "gene_segments", "genes", "grow"]
 WAVE_SEGMENTS = 2  # a wave genome's genes are a genome of this many segments
 
 

@@ -223,11 +223,10 @@ class Evolution:
                     from None
             self._lock_directory()
             for name in ("history.csv", "generations.bin", "steering.jsonl", "checkpoint.npz",
-                         "best.yaml", ARCHIVE_FILE, CHANGES_FILE):
+                         "best.yaml", ARCHIVE_FILE, CHANGES_FILE, START_FILE):
                 (self.out / name).unlink(missing_ok=True)  # a fresh run in an old directory
             for old in self.out.glob(f"{BESTS_DIR}/stretch-*.yaml"):
                 old.unlink(missing_ok=True)
-            (self.out / START_FILE).unlink(missing_ok=True)
             started = [] if start is None else [(self.out / START_FILE,
                                                  start.to_yaml(config).encode())]
             write_group([(self.out / "config.yaml", config.to_yaml().encode()),

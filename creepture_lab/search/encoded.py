@@ -40,11 +40,15 @@ class EncodedSearch:
         self.config = config
         self.inner = make(gene_config(config), None if start is None else encoding.genes(start))
         self._best: tuple[Best | None, Best | None] = (None, None)  # (inner's, expanded)
+        self._population: tuple[Any, ...] = (None, None, None, None)  # inner's, then expanded
 
-    def _expand(self, weights: np.ndarray, states: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray]:
-        return encoding.expand(self.config.genome.encoding, weights, states,
-                               self.config.body.segments)
+    def _expanded(self) -> tuple[np.ndarray, np.ndarray]:
+        """The population as whole genomes, expanded once per population."""
+        weights, states = self.inner.weights, self.inner.states
+        if weights is not self._population[0] or states is not self._population[1]:
+            self._population = (weights, states, *encoding.expand(
+                self.config.genome.encoding, weights, states, self.config.body.segments))
+        return self._population[2], self._population[3]
 
     def _genome(self, genes: Genome) -> Genome:
         return encoding.expand_genome(self.config.genome.encoding, genes,
@@ -86,11 +90,11 @@ class EncodedSearch:
 
     @property
     def weights(self) -> np.ndarray:
-        return self._expand(self.inner.weights, self.inner.states)[0]
+        return self._expanded()[0]
 
     @property
     def states(self) -> np.ndarray:
-        return self._expand(self.inner.weights, self.inner.states)[1]
+        return self._expanded()[1]
 
     @property
     def fitness(self) -> np.ndarray:

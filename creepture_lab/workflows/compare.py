@@ -19,6 +19,15 @@ from ..runs.run import read_history
 from .experiment import save_figure
 
 
+def values_at(counts: np.ndarray, values: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """A run's per-generation ``values`` at evaluation counts ``at``: the value of the last
+    generation whose cumulative ``counts`` is within each (nan before the first generation
+    ended and beyond the last: the run did not get there)."""
+    index = np.searchsorted(counts, at, side="right") - 1
+    reached = (index >= 0) & (at <= counts[-1])
+    return np.where(reached, values[np.maximum(index, 0)], np.nan)
+
+
 @dataclass(frozen=True)
 class Curve:
     """One run: the best fitness found so far after each generation's evaluations."""
@@ -36,11 +45,8 @@ class Curve:
         return cls(path, np.array([r.evaluations for r in rows]), best)
 
     def at(self, evaluations: np.ndarray) -> np.ndarray:
-        """The best within each count of evaluations (nan before its first generation's
-        end and beyond its last: it did not get there)."""
-        index = np.searchsorted(self.evaluations, evaluations, side="right") - 1
-        reached = (index >= 0) & (evaluations <= self.evaluations[-1])
-        return np.where(reached, self.best[np.maximum(index, 0)], np.nan)
+        """The best within each count of evaluations (``values_at``)."""
+        return values_at(self.evaluations, self.best, evaluations)
 
 
 @dataclass(frozen=True)

@@ -123,13 +123,20 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
   batch: 100            # children of elites evaluated per generation, after the first
   emitter: crossover    # how a child is made: crossover (two elites crossed as
                         # ga.crossover says, then mutated as ga.mutation says) or mutation
-                        # (a mutant of one elite); a search section listing the keys above
-                        # and below but not this one was written before it existed: mutation
+                        # (a mutant of one elite) or cma-mae (CMA-ES instances that rank
+                        # their genomes by how far each beats its cell's threshold; Fontaine
+                        # and Nikolaidis 2023); a search section listing the keys above and
+                        # below but not this one was written before it existed: mutation
   tournament: 4         # each parent is the fittest of this many elites drawn uniformly
                         # (1: uniform choice; with the emitter, 1 when missing as above)
   initial: 100          # random genomes evaluated in the first generation
   qd_offset: -100.0     # QD score = sum over filled cells of (fitness - qd_offset)
-  sigma: 0.3            # cma-es: the initial step size (every gene lies in [-1, 1])
+                        # (and cma-mae's first threshold of every cell)
+  emitters: 5           # cma-mae: CMA-ES instances sharing each generation's batch
+  learning_rate: 0.01   # cma-mae: alpha, how far a cell's threshold moves towards a genome
+                        # that beats it (1: every threshold is its elite, as CMA-ME ranks)
+  sigma: 0.3            # cma-es and cma-mae: the initial step size (every gene lies
+                        # in [-1, 1])
   cma_population: 0     # cma-es: genomes a generation; 0: its default, 4 + 3 ln(genes)
                         # (17 at 4 segments; give at least 2 x workers on a cluster)
 

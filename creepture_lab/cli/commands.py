@@ -47,7 +47,8 @@ def config_from(name_or_path: str | None, overrides: dict[str, Any] | None = Non
 
 
 # evolve's map-elites settings
-_QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament")
+_QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament", "emitters",
+             "learning_rate")
 
 
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
@@ -55,7 +56,9 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
                            "genome.encoding": args.encoding, "search.sigma": args.sigma,
                            "search.initial": args.initial, "search.emitter": args.emitter,
-                           "search.tournament": args.tournament}
+                           "search.tournament": args.tournament,
+                           "search.emitters": args.emitters,
+                           "search.learning_rate": args.learning_rate}
     if args.descriptors is not None:
         names = args.descriptors.split(",")
         if len(names) != 2:
@@ -141,10 +144,13 @@ def _start(path: str | None, config: LabConfig) -> Genome | None:
 def _describe_search(config: LabConfig) -> str:
     s = config.search
     if s.algorithm == "map-elites":
+        emitter = f"{s.emitter}, tournament {s.tournament}"
+        if s.emitter == "cma-mae":
+            emitter = f"cma-mae: {s.emitters} CMA-ES, alpha {s.learning_rate:g}, " \
+                f"sigma {s.sigma:g}"
         return (f"{config.body.segments} segments by map-elites over {s.descriptor_x} x "
                 f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
-                f"genomes then {s.batch} a generation ({s.emitter}, tournament "
-                f"{s.tournament})")
+                f"genomes then {s.batch} a generation ({emitter})")
     genes = "" if config.genome.encoding == "direct" else f", {config.genome.encoding} genes"
     if s.algorithm == "cma-es":
         return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}){genes}"

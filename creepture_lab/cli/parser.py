@@ -129,9 +129,13 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--batch", type=int, help="map-elites: genomes a generation after the first")
     e.add_argument("--initial", type=int, help="map-elites: random genomes in the first "
                    "generation")
-    e.add_argument("--emitter", metavar="KIND", help="map-elites: how a child is made, "
-                   "mutation (a mutant of one elite) or crossover (two elites crossed, then "
-                   "mutated)")
+    e.add_argument("--emitter", metavar="KIND", help="map-elites: how children are made, "
+                   "mutation (a mutant of one elite), crossover (two elites crossed, then "
+                   "mutated) or cma-mae (CMA-ES instances ranking by improvement)")
+    e.add_argument("--emitters", type=int, metavar="N", help="map-elites cma-mae: CMA-ES "
+                   "instances sharing each generation's batch")
+    e.add_argument("--learning-rate", type=float, metavar="ALPHA", help="map-elites cma-mae: "
+                   "how far a cell's threshold moves towards a genome that beats it (1: CMA-ME)")
     e.add_argument("--tournament", type=int, metavar="K", help="map-elites: each parent is "
                    "the fittest of K elites drawn uniformly (1: uniform choice)")
     e.add_argument("--out", help="run directory to write")

@@ -31,7 +31,7 @@ DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # see
 MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
 ALGORITHMS = ("ga", "map-elites", "random", "cma-es")  # search/interface.py
 ENCODINGS = ("direct", "wave")  # model/encoding.py
-EMITTERS = ("mutation", "crossover")  # how map-elites makes a child (mapelites.py)
+EMITTERS = ("mutation", "crossover", "cma-mae")  # how map-elites makes children (mapelites.py)
 # A config file's search section written before the emitter keys existed (every run
 # directory's config.yaml, checkpoint, archive.npz and genome file list each key of the
 # section) holds all of these and none of LEGACY_EMITTER's keys: it meant these values.
@@ -253,9 +253,10 @@ class SearchConfig:
     # the defaults: the emitter the pilots chose (docs/notebook.md, issue 25); a config
     # written before these keys existed means LEGACY_EMITTER (from_dict)
     emitter: str = _choice("crossover", EMITTERS,
-                           "map-elites: how a child is made: mutation (a mutant of one "
-                           "elite) or crossover (two elites crossed by the GA's ga.crossover, "
-                           "then mutated)")
+                           "map-elites: how children are made: mutation (a mutant of one "
+                           "elite), crossover (two elites crossed by the GA's ga.crossover, "
+                           "then mutated) or cma-mae (CMA-ES instances ranking by improvement "
+                           "of the cells' thresholds; Fontaine and Nikolaidis 2023)")
     tournament: int = _num(4, 1, MAX_CELLS, "map-elites: each parent is the fittest of this "
                            "many elites drawn uniformly (1: uniform choice)")
     initial: int = _num(100, 1, MAX_POPULATION, "map-elites: random genomes evaluated in "
@@ -263,8 +264,13 @@ class SearchConfig:
     qd_offset: float = _num(-100.0, -1e6, 1e6, "map-elites: the QD score is the sum over "
                             "filled cells of fitness - qd_offset (set it below any fitness, "
                             "so every new cell adds to it)", reset=True)
-    sigma: float = _num(0.3, 0.0, 2.0, "cma-es: the initial step size (genes lie in [-1, 1])",
-                        lo_open=True, reset=True)
+    emitters: int = _num(5, 1, 1000, "map-elites cma-mae: CMA-ES instances sharing each "
+                         "generation's batch")
+    learning_rate: float = _num(0.01, 0.0, 1.0, "map-elites cma-mae: alpha, how far a cell's "
+                                "threshold moves towards a genome that beats it (1: CMA-ME)",
+                                lo_open=True)
+    sigma: float = _num(0.3, 0.0, 2.0, "cma-es, cma-mae: the initial step size (genes lie in "
+                        "[-1, 1])", lo_open=True, reset=True)
     cma_population: int = _num(0, 0, MAX_POPULATION, "cma-es: genomes a generation (0: "
                                "its default, 4 + 3 ln(genes), at least 2 x workers)",
                                reset=True)
@@ -390,6 +396,10 @@ class LabConfig:
         if search.descriptor_x == search.descriptor_y:
             raise ConfigError(f"search.descriptor_x and search.descriptor_y must differ; both "
                               f"are {search.descriptor_x}")
+        if search.emitter == "cma-mae" and search.batch < 2 * search.emitters:
+            raise ConfigError(f"search.batch must be at least 2 x search.emitters for cma-mae "
+                              f"(each CMA-ES instance needs 2 genomes a generation); got "
+                              f"{search.batch} for {search.emitters}")
         if search.cells_x * search.cells_y > MAX_CELLS:
             raise ConfigError(f"search.cells_x * search.cells_y must be at most {MAX_CELLS}; "
                               f"got {search.cells_x} x {search.cells_y}")

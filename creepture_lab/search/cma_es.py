@@ -45,6 +45,24 @@ def default_population(genes: int) -> int:
     return 4 + int(3 * math.log(genes))
 
 
+def on_grid(genes: np.ndarray, nw: int, state_grid: float) -> tuple[np.ndarray, np.ndarray]:
+    """Rows of genes (``nw`` weights, then states) as a genome's: the weights rounded to
+    {-1, 0, 1} (int8), the states put on ``state_grid`` (CONTINUOUS_GRID when it is 0)."""
+    weights = np.clip(np.rint(genes[:, :nw]), -1, 1).astype(np.int8)
+    steps = max(1, round(1.0 / (state_grid or CONTINUOUS_GRID)))
+    # k / steps, as the GA's grid (ga.random_states)
+    return weights, np.clip(np.rint(genes[:, nw:] * steps) / steps, -1.0, 1.0)
+
+
+def margin_cma(mean: np.ndarray, nw: int, sigma: float, population: int,
+               seed: int) -> CMAwM:
+    """CMA-ES with margin over genes in [-1, 1], the first ``nw`` of them steps of 1."""
+    genes = len(mean)
+    return CMAwM(mean=mean, sigma=sigma, bounds=np.tile([-1.0, 1.0], (genes, 1)),
+                 steps=np.r_[np.ones(nw), np.zeros(genes - nw)],
+                 population_size=population, seed=seed)
+
+
 class CMAES:
     """``search.algorithm: cma-es``; see the module docstring."""
 
@@ -62,11 +80,8 @@ class CMAES:
         if start is not None:  # fine-tuning: the first mean is the given genome
             mean = np.concatenate([start.weights.ravel().astype(float),
                                    start.initial_state.ravel()])
-        steps = np.r_[np.ones(self._nw), np.zeros(4 * num)]
-        self._cma = CMAwM(mean=mean, sigma=config.search.sigma,
-                          bounds=np.tile([-1.0, 1.0], (genes, 1)), steps=steps,
-                          population_size=self.population_size,
-                          seed=int(self.rng.integers(0, 2**31)))
+        self._cma = margin_cma(mean, self._nw, config.search.sigma, self.population_size,
+                               int(self.rng.integers(0, 2**31)))
         self.weights = np.zeros((0, num, num), dtype=np.int8)
         self.states = np.zeros((0, num, 4))
         self.fitness = np.zeros(0)
@@ -108,10 +123,7 @@ class CMAES:
 
     def _genomes(self, genes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         num, n = self.config.num, len(genes)
-        weights = np.clip(np.rint(genes[:, :self._nw]), -1, 1).astype(np.int8)
-        steps = max(1, round(1.0 / (self.config.ga.state_grid or CONTINUOUS_GRID)))
-        # k / steps, as the GA's grid (ga.random_states)
-        states = np.clip(np.rint(genes[:, self._nw:] * steps) / steps, -1.0, 1.0)
+        weights, states = on_grid(genes, self._nw, self.config.ga.state_grid)
         return weights.reshape(n, num, num), states.reshape(n, num, 4)
 
     def tell(self, fitness: Sequence[float], extras: Sequence[Any] | None = None) -> None:
@@ -159,7 +171,7 @@ class CMAES:
 # a checkpoint never holds). Its attributes as they are: the library's own pickling stores
 # only C's upper triangle (C is not exactly symmetric after an update) and leaves out the
 # generator, so a run resumed from it would not be the uninterrupted one.
-def distribution_arrays(cma: Any) -> dict[str, np.ndarray]:
+def distribution_arrays(cma: Any, prefix: str = "cma_") -> dict[str, np.ndarray]:
     arrays: dict[str, np.ndarray] = {}
     numbers: dict[str, dict[str, Any]] = {}
     outer = {k: v for k, v in vars(cma).items() if k != "_cma"}
@@ -168,31 +180,31 @@ def distribution_arrays(cma: Any) -> dict[str, np.ndarray]:
         numbers[part] = {}
         for key, value in state.items():
             if isinstance(value, np.ndarray):
-                arrays[f"cma_{part}{key}"] = value
+                arrays[f"{prefix}{part}{key}"] = value
             else:
                 numbers[part][key] = value.item() if isinstance(value, np.generic) else value
     name, keys, pos, has_gauss, gauss = cma._cma._rng.get_state()
-    arrays["cma_rng_keys"] = keys
+    arrays[f"{prefix}rng_keys"] = keys
     numbers["rng"] = {"name": name, "pos": pos, "has_gauss": has_gauss, "gauss": gauss}
-    arrays["cma_numbers"] = np.array(json.dumps(numbers))
+    arrays[f"{prefix}numbers"] = np.array(json.dumps(numbers))
     return arrays
 
 
-def load_distribution(cma: Any, arrays: dict[str, np.ndarray]) -> None:
+def load_distribution(cma: Any, arrays: dict[str, np.ndarray], prefix: str = "cma_") -> None:
     try:
-        numbers = json.loads(str(arrays["cma_numbers"]))
+        numbers = json.loads(str(arrays[f"{prefix}numbers"]))
         states = {part: dict(numbers[part]) for part in ("outer", "inner")}
         for name, value in arrays.items():
             for part in states:
-                if name.startswith(f"cma_{part}"):
-                    states[part][name[len(f"cma_{part}"):]] = value
+                if name.startswith(f"{prefix}{part}"):
+                    states[part][name[len(f"{prefix}{part}"):]] = value
         inner = cma._cma
         if set(states["inner"]) != set(vars(inner)) - {"_rng"}:
             raise KeyError("the cmaes version differs")
         vars(inner).update(states["inner"])
         vars(cma).update(states["outer"])
         rng = numbers["rng"]
-        inner._rng.set_state((rng["name"], arrays["cma_rng_keys"], rng["pos"],
+        inner._rng.set_state((rng["name"], arrays[f"{prefix}rng_keys"], rng["pos"],
                               rng["has_gauss"], rng["gauss"]))
     except (KeyError, ValueError, TypeError) as exc:
         raise RunError(f"the checkpoint holds no CMA-ES state this version reads ({exc}); "

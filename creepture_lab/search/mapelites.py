@@ -42,6 +42,7 @@ from ..model.config import LabConfig
 from ..model.descriptors import NAMES
 from ..model.genome import Genome
 from ..model.simulation import Evaluation
+from .cma_mae import ThresholdEmitters
 from .ga import Best, Lineage, mutate_genes, partner_mask, random_states, random_weights
 from .repertoire import ARCHIVE_FILE, Elites, archive_bytes, qd_score
 
@@ -106,8 +107,15 @@ class MapElites:
         self.evaluation_config = config  # nothing is drawn per generation (LabConfig checks)
         self.archive = self._new_archive(config)
         self.emitter = GenomeEmitter(self.archive, config, self.rng)
+        self.mae = self._new_mae(config)
         self._asked: np.ndarray | None = None
         self._show(self._elites())
+
+    def _new_mae(self, config: LabConfig) -> ThresholdEmitters | None:
+        """CMA-MAE's instances and thresholds under ``search.emitter: cma-mae``."""
+        if config.search.emitter != "cma-mae":
+            return None
+        return ThresholdEmitters(config, self.rng, config.search.cells_x * config.search.cells_y)
 
     @staticmethod
     def _new_archive(config: LabConfig) -> GridArchive:
@@ -122,8 +130,10 @@ class MapElites:
 
     # --- settings --------------------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:
-        """New settings from the next ``ask``: the mutation, the batch, the generations.
-        What the elites were scored or placed by cannot change in a run."""
+        """New settings from the next ``ask``: the mutation, the batch, the generations, the
+        emitter (CMA-MAE's instances start afresh when their batch, number or step size
+        changes; its thresholds stay). What the elites were scored or placed by cannot
+        change in a run."""
         old = self.config
         if config.body.segments != old.body.segments or config.ga.seed != old.ga.seed:
             raise ConfigError("body.segments and ga.seed take effect on a new run")
@@ -132,7 +142,16 @@ class MapElites:
                 any(getattr(config.search, k) != getattr(old.search, k) for k in grid):
             raise ConfigError("a map-elites run keeps its evaluation settings and its grid "
                               "(its elites were scored by them): start a new run")
+        if config.search.emitter != "cma-mae":
+            self.mae = None
+        elif self.mae is None:
+            self.mae = self._new_mae(config)
+        elif any(getattr(config.search, k) != getattr(old.search, k)
+                 for k in ("batch", "emitters", "sigma")):
+            self.mae.instances = []
         self.config = self.evaluation_config = self.emitter.config = config
+        if self.mae is not None:
+            self.mae.config = config
 
     def favour(self, ranks: Iterable[int]) -> None:
         if list(ranks):
@@ -142,7 +161,10 @@ class MapElites:
     def ask(self) -> list[Genome]:
         """The genomes to evaluate next; asking twice without telling returns the same."""
         if self._asked is None:
-            self._asked = self.emitter.ask()
+            if self.mae is not None and not self.archive.empty:
+                self._asked = self.mae.ask(self._solutions())
+            else:
+                self._asked = self.emitter.ask()
         nw, num = self.config.num ** 2, self.config.num
         return [Genome(row[:nw].reshape(num, num).astype(np.int8), row[nw:].reshape(num, 4))
                 for row in self._asked]
@@ -167,6 +189,11 @@ class MapElites:
                              distance=np.array([e.distance for e in extras])[ok],
                              energy=np.array([e.energy for e in extras])[ok],
                              found=np.full(int(ok.sum()), self.generation + 1, np.int32))
+        if self.mae is not None and self.mae.instances:
+            cells = np.full(len(values), -1, dtype=np.int64)
+            if ok.any():
+                cells[ok] = self.archive.index_of(described[ok][:, axes])
+            self.mae.tell(cells, values, self._solutions())
         self._asked = None
         self.generation += 1
         self._show(self._elites())
@@ -188,14 +215,19 @@ class MapElites:
         return {ARCHIVE_FILE: archive_bytes(self._elites(), self.config, self.generation)}
 
     def state_arrays(self) -> dict[str, np.ndarray]:
-        """The archive, for the checkpoint (the random stream goes in its metadata)."""
-        return self._elites().arrays(_STATE_PREFIX)
+        """The archive and CMA-MAE's state, for the checkpoint (the random stream goes in
+        its metadata)."""
+        arrays = self._elites().arrays(_STATE_PREFIX)
+        return arrays | self.mae.state_arrays() if self.mae is not None else arrays
 
     def load_state(self, arrays: dict[str, np.ndarray]) -> None:
         """Rebuild the archive from ``state_arrays``; the same elites in the same cells."""
         elites = Elites.from_arrays(arrays, _STATE_PREFIX)
         self.archive = self._new_archive(self.config)
         self.emitter = GenomeEmitter(self.archive, self.config, self.rng)
+        self.mae = self._new_mae(self.config)
+        if self.mae is not None:
+            self.mae.load_state(arrays)
         if len(elites):
             num = self.config.num
             solution = np.concatenate([elites.weights.reshape(len(elites), num * num),
@@ -209,6 +241,11 @@ class MapElites:
         self._show(elites)
 
     # --- helpers ---------------------------------------------------------------------------
+    def _solutions(self) -> np.ndarray:
+        """The elites' genes as rows, in cell-index order."""
+        order = np.argsort(self.archive.data("index"))
+        return np.asarray(self.archive.data("solution")[order])
+
     def _elites(self) -> Elites:
         """The archive's elites in cell-index order."""
         num = self.config.num

@@ -1,0 +1,102 @@
+"""Issue 34: map-elites' emitters side by side, from their run directories.
+
+    python3 docs/results/qd/cma-mae/tables.py pilot   # pilot/<variant>/seed-S -> pilot.md
+    python3 docs/results/qd/cma-mae/tables.py full    # full/<variant>/seed-S -> full.md, .csv
+
+Per run: the best elite, the coverage and the QD score after 1,000 evaluations (the
+generation whose count first reaches it) and at the end, the number of CMA-ES restarts is
+not recorded. The full table adds the anchors: the paper GA's champion on the same seed
+(docs/results/search/runs/segments-4/ga) and the QD score ratio against the crossover
+emitter on that seed."""
+
+from __future__ import annotations
+
+import csv
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from creepture_lab.runs.run import read_history
+
+HERE = Path(__file__).parent
+GA = HERE.parents[1] / "search" / "runs" / "segments-4" / "ga"
+MARKS = (1000, 3530, 10530)
+
+
+def row_at(history: list, evaluations: int) -> object | None:
+    """The first generation whose evaluation count reaches ``evaluations``."""
+    return next((r for r in history if r.evaluations >= evaluations), None)
+
+
+def runs(part: str) -> list[dict[str, object]]:
+    out = []
+    for run in sorted((HERE / part).glob("*/seed-*")):
+        history = read_history(run / "history.csv")
+        if not history:
+            continue
+        row: dict[str, object] = {"variant": run.parent.name,
+                                  "seed": int(run.name.split("-")[1]),
+                                  "evaluations": history[-1].evaluations}
+        for mark in MARKS:
+            at = row_at(history, mark)
+            best = max(r.best_fitness for r in history if r.evaluations <= at.evaluations) \
+                if at else float("nan")
+            row |= {f"best@{mark}": best,
+                    f"coverage@{mark}": at.coverage if at else float("nan"),
+                    f"qd@{mark}": at.qd_score if at else float("nan")}
+        ga = GA / run.name / "history.csv"
+        if part == "full" and ga.exists():
+            row["ga_best"] = max(r.best_fitness for r in read_history(ga))
+        out.append(row)
+    return out
+
+
+def median(rows: list[dict[str, object]], key: str) -> float:
+    values = [float(r[key]) for r in rows if key in r]  # type: ignore[arg-type]
+    return float(np.median(values)) if values else float("nan")
+
+
+def table(rows: list[dict[str, object]], mark: int) -> str:
+    lines = [f"| emitter | seed | best elite @{mark:,} | coverage | QD score |",
+             "|---|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['variant']} | {r['seed']} | {r[f'best@{mark}']:.1f} | "
+                     f"{float(r[f'coverage@{mark}']):.0%} | {r[f'qd@{mark}']:.0f} |")
+    variants = sorted({str(r["variant"]) for r in rows})
+    lines += ["", f"| emitter | median best @{mark:,} | median coverage | median QD score |",
+              "|---|---:|---:|---:|"]
+    for v in variants:
+        mine = [r for r in rows if r["variant"] == v]
+        lines.append(f"| {v} | {median(mine, f'best@{mark}'):.1f} | "
+                     f"{median(mine, f'coverage@{mark}'):.0%} | "
+                     f"{median(mine, f'qd@{mark}'):.0f} |")
+    return "\n".join(lines)
+
+
+def main(part: str) -> None:
+    rows = runs(part)
+    mark = 3530 if part == "pilot" else 10530
+    text = [f"# Map-elites emitters: {part} runs", "",
+            "Made by `python3 docs/results/qd/cma-mae/tables.py " + part + "`.", "",
+            table(rows, 1000), "", table(rows, mark), ""]
+    if part == "full":
+        text += ["| seed | GA champion | crossover best | cma-mae best | QD ratio cma-mae / "
+                 "crossover |", "|---:|---:|---:|---:|---:|"]
+        for seed in sorted({int(r["seed"]) for r in rows}):  # type: ignore[call-overload]
+            by = {r["variant"]: r for r in rows if r["seed"] == seed}
+            if {"crossover", "cma-mae"} <= set(by):
+                c, m = by["crossover"], by["cma-mae"]
+                text.append(f"| {seed} | {float(m.get('ga_best', float('nan'))):.1f} | "
+                            f"{c[f'best@{mark}']:.1f} | {m[f'best@{mark}']:.1f} | "
+                            f"{float(m[f'qd@{mark}']) / float(c[f'qd@{mark}']):.2f} |")
+        with open(HERE / "full.csv", "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+    (HERE / f"{part}.md").write_text("\n".join(text) + "\n")
+    print("\n".join(text))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "pilot")

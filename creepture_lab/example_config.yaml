@@ -133,8 +133,9 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
   qd_offset: -100.0     # QD score = sum over filled cells of (fitness - qd_offset)
                         # (and cma-mae's first threshold of every cell)
   emitters: 5           # cma-mae: CMA-ES instances sharing each generation's batch
-  learning_rate: 0.01   # cma-mae: alpha, how far a cell's threshold moves towards a genome
-                        # that beats it (1: every threshold is its elite, as CMA-ME ranks)
+  learning_rate: 0.1    # cma-mae: alpha, how far a cell's threshold moves towards a genome
+                        # that beats it (1: every threshold is its elite, as CMA-ME ranks;
+                        # 0.1: the pilot's choice, docs/notebook.md)
   sigma: 0.3            # cma-es and cma-mae: the initial step size (every gene lies
                         # in [-1, 1])
   cma_population: 0     # cma-es: genomes a generation; 0: its default, 4 + 3 ln(genes)

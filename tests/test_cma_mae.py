@@ -37,18 +37,18 @@ def test_a_cell_beaten_k_times_moves_by_the_batch_rule():
 
 
 def test_instances_rank_by_improvement_and_restart_when_nothing_improves():
-    config = mae(**{"body.segments": 1, "search.batch": 6})
+    config = mae(**{"body.segments": 1, "search.batch": 8})
     emitters = ThresholdEmitters(config, np.random.default_rng(0), 4)
     elites = np.zeros((3, 4 + 4))
     rows = emitters.ask(elites)
-    assert rows.shape == (6, 8) and set(np.unique(rows[:, :4])) <= {-1.0, 0.0, 1.0}
+    assert rows.shape == (8, 8) and set(np.unique(rows[:, :4])) <= {-1.0, 0.0, 1.0}
     first = emitters.instances[1]
     # the first instance's genomes beat their cells, the second's all fall below them
     emitters.thresholds[:] = [0.0, 0.0, 50.0, 50.0]
-    emitters.tell(np.array([0, 1, 0, 2, 3, 2]), np.array([3.0, 1.0, 2.0, 9.0, 8.0, 7.0]),
-                  elites)
+    emitters.tell(np.array([0, 1, 0, -1, 2, 3, 2, 3]),
+                  np.array([3.0, 1.0, 2.0, 99.0, 9.0, 8.0, 7.0, 6.0]), elites)
     assert emitters.restarts == 1 and emitters.instances[1] is not first
-    assert emitters.thresholds[0] == pytest.approx(0.99 ** 2 * 0 + (1 - 0.99 ** 2) * 2.5)
+    assert emitters.thresholds[0] == pytest.approx((1 - 0.9 ** 2) * 2.5)  # alpha 0.1
     assert emitters.thresholds[2:].tolist() == [50.0, 50.0]
 
 
@@ -110,11 +110,11 @@ def test_a_run_switches_to_cma_mae_and_back_mid_run(tmp_path):
 @pytest.mark.parametrize("args, fragment", [
     (["--emitters", "0"], "search.emitters must be in [1, 1000]"),
     (["--learning-rate", "0"], "search.learning_rate must be in (0, 1]"),
-    (["--emitters", "40"], "search.batch must be at least 2 x search.emitters"),
+    (["--emitters", "40"], "search.batch must be at least 4 x search.emitters"),
 ])
 def test_bad_settings_get_one_line(capsys, tmp_path, args, fragment):
     line = one_line_error(capsys, "evolve", "--algorithm", "map-elites", "--emitter",
                           "cma-mae", "--batch", "70", *args, "--out", tmp_path / "x")
     assert fragment in line and not (tmp_path / "x").exists()
-    with pytest.raises(ConfigError, match="at least 2 x"):
-        mae(**{"search.batch": 3})
+    with pytest.raises(ConfigError, match="at least 4 x"):
+        mae(**{"search.batch": 7})

@@ -266,7 +266,8 @@ class SearchConfig:
                             "so every new cell adds to it)", reset=True)
     emitters: int = _num(5, 1, 1000, "map-elites cma-mae: CMA-ES instances sharing each "
                          "generation's batch")
-    learning_rate: float = _num(0.01, 0.0, 1.0, "map-elites cma-mae: alpha, how far a cell's "
+    # 0.1: the pilot's choice at the GA's budget (docs/notebook.md, issue 34)
+    learning_rate: float = _num(0.1, 0.0, 1.0, "map-elites cma-mae: alpha, how far a cell's "
                                 "threshold moves towards a genome that beats it (1: CMA-ME)",
                                 lo_open=True)
     sigma: float = _num(0.3, 0.0, 2.0, "cma-es, cma-mae: the initial step size (genes lie in "
@@ -396,9 +397,10 @@ class LabConfig:
         if search.descriptor_x == search.descriptor_y:
             raise ConfigError(f"search.descriptor_x and search.descriptor_y must differ; both "
                               f"are {search.descriptor_x}")
-        if search.emitter == "cma-mae" and search.batch < 2 * search.emitters:
-            raise ConfigError(f"search.batch must be at least 2 x search.emitters for cma-mae "
-                              f"(each CMA-ES instance needs 2 genomes a generation); got "
+        # fewer than 4 leave CMA-ES one parent and no rank-mu update (cmaes divides by 0)
+        if search.emitter == "cma-mae" and search.batch < 4 * search.emitters:
+            raise ConfigError(f"search.batch must be at least 4 x search.emitters for cma-mae "
+                              f"(each CMA-ES instance needs 4 genomes a generation); got "
                               f"{search.batch} for {search.emitters}")
         if search.cells_x * search.cells_y > MAX_CELLS:
             raise ConfigError(f"search.cells_x * search.cells_y must be at most {MAX_CELLS}; "

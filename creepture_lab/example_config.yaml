@@ -133,6 +133,8 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
   qd_offset: -100.0     # QD score = sum over filled cells of (fitness - qd_offset)
                         # (and cma-mae's first threshold of every cell)
   emitters: 5           # cma-mae: CMA-ES instances sharing each generation's batch
+  patience: 1           # cma-mae: an instance improving no cell for this many generations
+                        # in a row starts again at another elite
   learning_rate: 0.1    # cma-mae: alpha, how far a cell's threshold moves towards a genome
                         # that beats it (1: every threshold is its elite, as CMA-ME ranks;
                         # 0.1: the pilot's choice, docs/notebook.md)

@@ -52,6 +52,18 @@ def test_instances_rank_by_improvement_and_restart_when_nothing_improves():
     assert emitters.thresholds[2:].tolist() == [50.0, 50.0]
 
 
+def test_with_patience_an_instance_restarts_after_that_many_idle_generations():
+    config = mae(**{"body.segments": 1, "search.batch": 8, "search.patience": 2})
+    emitters = ThresholdEmitters(config, np.random.default_rng(0), 4)
+    elites = np.zeros((3, 8))
+    emitters.thresholds[:] = 50.0  # nothing beats them
+    for generation, restarts in ((1, 0), (2, 2), (3, 2), (4, 4)):
+        emitters.ask(elites)
+        emitters.tell(np.zeros(8, dtype=np.int64), np.zeros(8), elites)
+        assert emitters.restarts == restarts, generation
+    assert emitters.idle == [0, 0]
+
+
 @pytest.mark.parametrize("engine", ("pymunk", "box2d"))
 def test_the_map_is_the_same_on_1_and_2_workers(tmp_path, engine):
     if engine == "box2d":
@@ -73,7 +85,7 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine):
     config.write_text("fitness: {seconds: 3.0}\n")
     resume_equals_uninterrupted(tmp_path, [
         "evolve", "--algorithm", "map-elites", "--emitter", "cma-mae", "--emitters", "2",
-        "--learning-rate", "0.2", "--config", config, "--engine", engine, "--segments", "2",
+        "--learning-rate", "0.2", "--patience", "2", "--config", config, "--engine", engine, "--segments", "2",
         "--cells", "6,5", "--initial", "16", "--batch", "8", "--generations", "8",
         "--seed", "5", "--workers", "2"])
 
@@ -110,6 +122,7 @@ def test_a_run_switches_to_cma_mae_and_back_mid_run(tmp_path):
 @pytest.mark.parametrize("args, fragment", [
     (["--emitters", "0"], "search.emitters must be in [1, 1000]"),
     (["--learning-rate", "0"], "search.learning_rate must be in (0, 1]"),
+    (["--patience", "0"], "search.patience must be in [1, 100000]"),
     (["--emitters", "40"], "search.batch must be at least 4 x search.emitters"),
 ])
 def test_bad_settings_get_one_line(capsys, tmp_path, args, fragment):

@@ -48,7 +48,7 @@ def config_from(name_or_path: str | None, overrides: dict[str, Any] | None = Non
 
 # evolve's map-elites settings
 _QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament", "emitters",
-             "learning_rate")
+             "learning_rate", "patience")
 
 
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
@@ -58,7 +58,8 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament,
                            "search.emitters": args.emitters,
-                           "search.learning_rate": args.learning_rate}
+                           "search.learning_rate": args.learning_rate,
+                           "search.patience": args.patience}
     if args.descriptors is not None:
         names = args.descriptors.split(",")
         if len(names) != 2:
@@ -147,7 +148,7 @@ def _describe_search(config: LabConfig) -> str:
         emitter = f"{s.emitter}, tournament {s.tournament}"
         if s.emitter == "cma-mae":
             emitter = f"cma-mae: {s.emitters} CMA-ES, alpha {s.learning_rate:g}, " \
-                f"sigma {s.sigma:g}"
+                f"patience {s.patience}, sigma {s.sigma:g}"
         return (f"{config.body.segments} segments by map-elites over {s.descriptor_x} x "
                 f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
                 f"genomes then {s.batch} a generation ({emitter})")

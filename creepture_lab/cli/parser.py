@@ -134,6 +134,8 @@ def _add_evolve(sub: Any) -> None:
                    "mutated) or cma-mae (CMA-ES instances ranking by improvement)")
     e.add_argument("--emitters", type=int, metavar="N", help="map-elites cma-mae: CMA-ES "
                    "instances sharing each generation's batch")
+    e.add_argument("--patience", type=int, metavar="N", help="map-elites cma-mae: restart an "
+                   "instance after N generations in a row improving no cell")
     e.add_argument("--learning-rate", type=float, metavar="ALPHA", help="map-elites cma-mae: "
                    "how far a cell's threshold moves towards a genome that beats it (1: CMA-ME)")
     e.add_argument("--tournament", type=int, metavar="K", help="map-elites: each parent is "

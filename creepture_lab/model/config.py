@@ -266,6 +266,9 @@ class SearchConfig:
                             "so every new cell adds to it)", reset=True)
     emitters: int = _num(5, 1, 1000, "map-elites cma-mae: CMA-ES instances sharing each "
                          "generation's batch")
+    patience: int = _num(1, 1, 100_000, "map-elites cma-mae: a CMA-ES instance whose genomes "
+                         "beat no cell's threshold for this many generations in a row starts "
+                         "again at another elite (1: pyribs' no_improvement rule)")
     # 0.1: the pilot's choice at the GA's budget (docs/notebook.md, issue 34)
     learning_rate: float = _num(0.1, 0.0, 1.0, "map-elites cma-mae: alpha, how far a cell's "
                                 "threshold moves towards a genome that beats it (1: CMA-ME)",

@@ -13,7 +13,8 @@ k genomes of the batch beat (f > t_e) moves to
 
 alpha = ``search.learning_rate`` (the paper's batch rule). alpha = 1 makes t_e the cell's
 elite, as CMA-ME ranks (Fontaine et al. 2020); a small alpha lets a cell that keeps
-improving keep drawing the search. An instance that improved no cell, or whose
+improving keep drawing the search. An instance that improved no cell for
+``search.patience`` generations running (1: pyribs' ``no_improvement`` rule), or whose
 distribution has converged (``should_stop``), restarts at another elite.
 
 The map itself, what the run shows and saves, is the elitist archive of ``mapelites.py``:
@@ -65,6 +66,7 @@ class ThresholdEmitters:
         self.rng = rng
         self.thresholds = np.full(cells, config.search.qd_offset, dtype=np.float64)
         self.instances: list[CMAwM] = []
+        self.idle: list[int] = []  # each instance's generations in a row improving nothing
         self.restarts = 0
         self._raw: list[np.ndarray] = []
 
@@ -84,6 +86,7 @@ class ThresholdEmitters:
         """The batch's genes on their grid (``cma_es.on_grid``), instance by instance."""
         while len(self.instances) < self.config.search.emitters:
             self.instances.append(self._start(elites))
+            self.idle.append(0)
         self._raw, rows = [], []
         for cma in self.instances:
             pairs = [cma.ask() for _ in range(cma.population_size)]
@@ -106,8 +109,10 @@ class ThresholdEmitters:
             start += len(raw)
             loss = np.where(np.isfinite(mine), -mine, WORST)  # CMA-ES minimises
             cma.tell(list(zip(raw, loss.tolist())))
-            if not (mine > 0).any() or cma.should_stop():
+            self.idle[i] = 0 if (mine > 0).any() else self.idle[i] + 1
+            if self.idle[i] >= self.config.search.patience or cma.should_stop():
                 self.instances[i] = self._restart(i, elites)
+                self.idle[i] = 0
         self.thresholds = batch_thresholds(self.thresholds, np.where(ok, cells, -1),
                                            np.where(ok, fitness, -np.inf),
                                            self.config.search.learning_rate)
@@ -123,7 +128,8 @@ class ThresholdEmitters:
     # --- the checkpoint -------------------------------------------------------------------
     def state_arrays(self) -> dict[str, np.ndarray]:
         arrays = {f"{_PREFIX}thresholds": self.thresholds,
-                  f"{_PREFIX}restarts": np.array(self.restarts)}
+                  f"{_PREFIX}restarts": np.array(self.restarts),
+                  f"{_PREFIX}idle": np.array(self.idle, dtype=np.int64)}
         for i, cma in enumerate(self.instances):
             arrays |= distribution_arrays(cma, f"{_PREFIX}{i}_")
         return arrays
@@ -132,6 +138,8 @@ class ThresholdEmitters:
         try:
             self.thresholds = np.array(arrays[f"{_PREFIX}thresholds"], dtype=np.float64)
             self.restarts = int(arrays[f"{_PREFIX}restarts"])
+            # before search.patience, an idle instance restarted at once: none was idle
+            idle = [int(n) for n in arrays.get(f"{_PREFIX}idle", ())]
         except KeyError:
             raise RunError("the checkpoint holds no CMA-MAE state; start a new run") from None
         count = sum(1 for k in arrays if k.startswith(_PREFIX) and k.endswith("_numbers"))
@@ -141,3 +149,4 @@ class ThresholdEmitters:
             cma = margin_cma(np.zeros(genes), self._nw, self.config.search.sigma, 2, 0)
             load_distribution(cma, arrays, f"{_PREFIX}{i}_")
             self.instances.append(cma)
+        self.idle = idle or [0] * count

@@ -148,7 +148,7 @@ class MapElites:
             self.mae = self._new_mae(config)
         elif any(getattr(config.search, k) != getattr(old.search, k)
                  for k in ("batch", "emitters", "sigma")):
-            self.mae.instances = []
+            self.mae.instances, self.mae.idle = [], []
         self.config = self.evaluation_config = self.emitter.config = config
         if self.mae is not None:
             self.mae.config = config

@@ -74,6 +74,23 @@ def table(rows: list[dict[str, object]], mark: int) -> str:
     return "\n".join(lines)
 
 
+def ceiling() -> tuple[int, float, int]:
+    """Every 4-segment map on this grid the project holds (section 6's, the 4 x budget maps,
+    the pilots, these runs): the cells any of them filled, the QD score of a map holding the
+    fittest elite each of those cells ever had (offset -100), and the maps read."""
+    best: dict[int, float] = {}
+    maps = 0
+    for path in sorted(HERE.parent.rglob("archive.npz")):
+        with np.load(path) as archive:
+            meta = str(archive["meta"])
+            if '"dims": [10, 10]' not in meta or "segments: 4" not in meta:
+                continue
+            maps += 1
+            for index, fitness in zip(archive["index"].tolist(), archive["fitness"].tolist()):
+                best[index] = max(best.get(index, -np.inf), fitness)
+    return len(best), sum(f + 100.0 for f in best.values()), maps
+
+
 def main(part: str) -> None:
     rows = runs(part)
     mark = 3530 if part == "pilot" else 10530
@@ -90,6 +107,10 @@ def main(part: str) -> None:
                 text.append(f"| {seed} | {float(m.get('ga_best', float('nan'))):.1f} | "
                             f"{c[f'best@{mark}']:.1f} | {m[f'best@{mark}']:.1f} | "
                             f"{float(m[f'qd@{mark}']) / float(c[f'qd@{mark}']):.2f} |")
+        cells, score, maps = ceiling()
+        text += ["", f"The ceiling: the {maps} 4-segment maps on this grid filled {cells} cells "
+                 f"between them; a map holding each cell's fittest elite ever found would "
+                 f"score {score:.0f}.", ""]
         with open(HERE / "full.csv", "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=list(rows[0]))
             writer.writeheader()

@@ -74,18 +74,18 @@ class ThresholdEmitters:
     def _nw(self) -> int:
         return self.config.num ** 2
 
-    def _start(self, elites: np.ndarray) -> CMAwM:
-        """A fresh instance at an elite drawn uniformly (rows in cell-index order)."""
+    def _at_elite(self, elites: np.ndarray, size: int) -> CMAwM:
+        """A fresh instance of ``size`` genomes a generation at an elite drawn uniformly
+        (``elites``: rows in cell-index order)."""
         mean = elites[int(self.rng.integers(0, len(elites)))].astype(np.float64)
-        size = shares(self.config.search.batch, self.config.search.emitters)[
-            len(self.instances) % self.config.search.emitters]
         return margin_cma(mean, self._nw, self.config.search.sigma, size,
                           int(self.rng.integers(0, 2**31)))
 
     def ask(self, elites: np.ndarray) -> np.ndarray:
         """The batch's genes on their grid (``cma_es.on_grid``), instance by instance."""
-        while len(self.instances) < self.config.search.emitters:
-            self.instances.append(self._start(elites))
+        sizes = shares(self.config.search.batch, self.config.search.emitters)
+        while len(self.instances) < len(sizes):
+            self.instances.append(self._at_elite(elites, sizes[len(self.instances)]))
             self.idle.append(0)
         self._raw, rows = [], []
         for cma in self.instances:
@@ -111,19 +111,13 @@ class ThresholdEmitters:
             cma.tell(list(zip(raw, loss.tolist())))
             self.idle[i] = 0 if (mine > 0).any() else self.idle[i] + 1
             if self.idle[i] >= self.config.search.patience or cma.should_stop():
-                self.instances[i] = self._restart(i, elites)
+                self.restarts += 1
+                self.instances[i] = self._at_elite(elites, cma.population_size)
                 self.idle[i] = 0
         self.thresholds = batch_thresholds(self.thresholds, np.where(ok, cells, -1),
                                            np.where(ok, fitness, -np.inf),
                                            self.config.search.learning_rate)
         self._raw = []
-
-    def _restart(self, index: int, elites: np.ndarray) -> CMAwM:
-        self.restarts += 1
-        mean = elites[int(self.rng.integers(0, len(elites)))].astype(np.float64)
-        size = self.instances[index].population_size
-        return margin_cma(mean, self._nw, self.config.search.sigma, size,
-                          int(self.rng.integers(0, 2**31)))
 
     # --- the checkpoint -------------------------------------------------------------------
     def state_arrays(self) -> dict[str, np.ndarray]:

@@ -140,7 +140,8 @@ class ThresholdEmitters:
         genes = self._nw + 4 * self.config.num
         self.instances = []
         for i in range(count):
-            cma = margin_cma(np.zeros(genes), self._nw, self.config.search.sigma, 2, 0)
+            # a placeholder (its state is replaced); 4 genomes: no warning from cmaes
+            cma = margin_cma(np.zeros(genes), self._nw, self.config.search.sigma, 4, 0)
             load_distribution(cma, arrays, f"{_PREFIX}{i}_")
             self.instances.append(cma)
         self.idle = idle or [0] * count

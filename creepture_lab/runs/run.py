@@ -13,6 +13,7 @@ import csv
 import io
 import json
 import math
+import os
 import time
 import warnings
 from collections import deque
@@ -114,11 +115,12 @@ def header_columns(path: Path) -> tuple[str, ...] | None:
     return names if first.endswith("\n") and set(names) <= set(_ALL_COLUMNS) else None
 
 
-def read_history(path: Path, limit: int | None = None) -> list[GenerationStats]:
+def read_history(path: str | os.PathLike[str], limit: int | None = None
+                 ) -> list[GenerationStats]:
     """The rows of a history.csv (up to byte ``limit``); rows of older runs without the
     newer columns get NaN there, and a torn last line is ignored."""
     try:
-        data = path.read_bytes()[:limit]
+        data = Path(path).read_bytes()[:limit]
     except FileNotFoundError:
         return []
     text = data.decode("utf-8", "replace")

@@ -1,27 +1,27 @@
 format: creepture-genome/2
 segments: 4
 weights:
-- [1, 0, -1, 0, -1, 0, 0, 1]
-- [-1, 0, 0, 0, 0, -1, -1, -1]
-- [-1, 1, 1, 0, 1, 1, -1, 0]
-- [-1, -1, 1, 0, 1, 0, -1, 0]
-- [-1, 1, -1, -1, -1, 1, 1, -1]
-- [0, -1, 0, -1, 0, 0, 0, 0]
-- [0, -1, 0, -1, -1, 0, 0, -1]
-- [0, 0, 0, 0, 0, -1, 1, 0]
+- [1, -1, -1, -1, 0, -1, 0, 1]
+- [0, 1, -1, 0, 1, 0, -1, -1]
+- [-1, 1, 1, 1, 0, 0, -1, 0]
+- [-1, -1, 1, 0, 1, 1, -1, 0]
+- [-1, 0, 0, 0, -1, 1, 0, 0]
+- [-1, -1, 0, -1, 0, 1, 0, 1]
+- [0, -1, 0, -1, -1, 0, 1, -1]
+- [0, 0, -1, 0, 0, 0, 1, -1]
 initial_state:
-- [0.38, 0.029, -0.137, 0.502]
-- [0.258, 0.28, -0.013, 0.352]
-- [0.277, 0.551, 0.278, -0.76]
-- [-0.373, 0.322, 0.306, -0.418]
-- [0.311, 0.076, 0.286, -0.367]
-- [-0.604, -0.844, -0.568, 0.748]
-- [-0.258, -0.545, -0.02, -0.042]
-- [-0.542, -0.003, 0.617, 0.142]
+- [0.354, -0.356, 0.063, 0.755]
+- [0.407, 0.79, -0.492, 0.369]
+- [-0.203, 0.446, 0.748, -0.586]
+- [-0.874, 0.642, 0.411, 0.296]
+- [0.371, -0.083, 0.063, -0.698]
+- [-0.576, -0.626, -0.222, 0.533]
+- [-0.439, -0.293, 0.144, -0.007]
+- [-0.428, -0.14, 0.739, -0.104]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
-  ga: {population: 100, generations: 50, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+  ga: {population: 100, generations: 150, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
     points: 2, mutation: original, state_grid: 0.001, seed: 9001}
   body: {engine: box2d, segments: 4, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
     circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
@@ -32,8 +32,9 @@ config:
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0}
   search: {algorithm: map-elites, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 70,
-    emitter: cma-mae, tournament: 4, initial: 100, qd_offset: -100.0, emitters: 5, learning_rate: 0.1, sigma: 0.3, cma_population: 0}
+    emitter: cma-mae, tournament: 4, initial: 100, qd_offset: -100.0, emitters: 5, patience: 1, learning_rate: 0.1, sigma: 0.3,
+    cma_population: 0}
   genome: {encoding: direct}
-result: {fitness: 28.014453072621322, distance: 30.335285186767578, energy: 1856.665691317005, generation: 42, seed: 9001,
+result: {fitness: 34.944578125533305, distance: 37.251216888427734, energy: 1845.311010315542, generation: 62, seed: 9001,
   stretch: 1}
 machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

@@ -32,7 +32,8 @@ config:
   fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
     measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0}
   search: {algorithm: map-elites, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 70,
-    emitter: cma-mae, tournament: 4, initial: 100, qd_offset: -100.0, emitters: 5, learning_rate: 0.1, sigma: 0.3, cma_population: 0}
+    emitter: cma-mae, tournament: 4, initial: 100, qd_offset: -100.0, emitters: 5, patience: 1, learning_rate: 0.1, sigma: 0.3,
+    cma_population: 0}
   genome: {encoding: direct}
 result: {fitness: 35.74787741573897, distance: 37.9733772277832, energy: 1780.3998496353872, generation: 38, seed: 9002, stretch: 1}
 machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

@@ -10,6 +10,7 @@ import math
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -234,25 +235,43 @@ def test_bad_robust_fitness_settings_are_one_line(tmp_path):
                            fragment)
 
 
-PORTABLE_BESTS = sorted(p for p in (ROOT / "docs" / "results").rglob("best.yaml")
-                        if SavedGenome.from_yaml(p.read_text()).config.world.numerics
-                        == "portable")
+def portable_bests() -> list[Path]:
+    """The committed bests made with portable numerics, one per evaluation config (the
+    first in path order): each kind of run the results hold, under every switch. All of
+    them, under every switch: docs/measure/bests_under_switches.py (its record says 0
+    moved); all of them where they were made: test_committed_bests, -m slow."""
+    seen: dict[object, Path] = {}
+    for path in sorted((ROOT / "docs" / "results").rglob("best.yaml")):
+        config = SavedGenome.from_yaml(path.read_text()).config
+        if config.world.numerics == "portable":
+            seen.setdefault(config.evaluation_key(), path)
+    return list(seen.values())
+
+
+PORTABLE_BESTS = portable_bests()
+# The bests evaluated under one config are simulated as one batch: a result does not depend
+# on its batch (test_engine).
 REPLAY = """
 import json, sys
 from creepture_lab import load_genome, simulate
-out = {}
+groups = {}
 for path in json.loads(sys.stdin.read()):
     saved = load_genome(path)
-    out[path] = simulate([saved.genome], saved.config)[0].fitness.hex()
+    groups.setdefault(saved.config.evaluation_key(), []).append((path, saved))
+out = {}
+for members in groups.values():
+    results = simulate([saved.genome for _, saved in members], members[0][1].config)
+    out |= {path: r.fitness.hex() for (path, _), r in zip(members, results)}
 print(json.dumps(out))
 """
 
 
-@pytest.mark.skipif(not PORTABLE_BESTS, reason="no committed best made with portable numerics")
-def test_every_committed_portable_best_replays_to_its_stored_bits_under_every_switch():
-    paths = [str(p.relative_to(ROOT)) for p in PORTABLE_BESTS]
+def replay_under_switches(paths: list[str]) -> dict[str, list[str]]:
+    """Each switch's name: the paths (relative to the repository) whose replay in a
+    subprocess under it is not the stored fitness, bit for bit."""
     stored = {p: float(SavedGenome.from_yaml((ROOT / p).read_text()).result["fitness"]).hex()
               for p in paths}
+    moved = {}
     for name, switch in SWITCHES.items():
         base = {k: v for k, v in os.environ.items() if k not in
                 ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES", "GLIBC_TUNABLES", MARK)}
@@ -260,5 +279,11 @@ def test_every_committed_portable_best_replays_to_its_stored_bits_under_every_sw
                               env=pinned_environ({**base, **switch}), capture_output=True,
                               text=True, cwd=ROOT, timeout=1200)
         assert proc.returncode == 0, proc.stderr
-        moved = [p for p, h in json.loads(proc.stdout).items() if h != stored[p]]
-        assert not moved, (name, moved)
+        moved[name] = [p for p, h in json.loads(proc.stdout).items() if h != stored[p]]
+    return moved
+
+
+@pytest.mark.skipif(not PORTABLE_BESTS, reason="no committed best made with portable numerics")
+def test_a_committed_portable_best_of_every_config_replays_to_its_stored_bits_under_every_switch():
+    moved = replay_under_switches([str(p.relative_to(ROOT)) for p in PORTABLE_BESTS])
+    assert not any(moved.values()), moved

@@ -95,10 +95,15 @@ def pytest_collection_modifyitems(config, items):
     """Under pytest-xdist (``--dist loadgroup``), a module's tests stay in one process (they
     share module fixtures), and the browser modules share one: each runs a lab and a
     software-rendered Chromium, and two of them at once on two cores starve each other.
+    A test's shards (a ``shard`` parameter) are groups of their own.
     The browser group, the longest, goes first (pyproject's addopts turn off xdist's
     reordering by test count), then the longest modules, then the rest as collected."""
     def group(item):
-        return "browser" if item.get_closest_marker("browser") else item.module.__name__
+        if item.get_closest_marker("browser"):
+            return "browser"
+        shard = getattr(item, "callspec", None) and item.callspec.params.get("shard")
+        # a test split into shards (test_committed_bests) runs on every worker at once
+        return item.module.__name__ + ("" if shard is None else f"[{shard}]")
 
     for item in items:
         item.add_marker(pytest.mark.xdist_group(group(item)))

@@ -89,8 +89,14 @@ def test_one_best_per_experiment_folder_replays_to_its_stored_fitness():
     assert sum(r == s for _, s, r in rows) >= len(rows) - 2
 
 
+SHARDS = 2  # halves of the set, so that the suite's two workers replay it side by side
+
+
 @pytest.mark.slow
-def test_every_committed_best_replays_to_its_stored_fitness():
-    rows = _replay(BESTS)
-    assert len(rows) == len(BESTS) >= 230
+@pytest.mark.parametrize("shard", range(SHARDS))
+def test_every_committed_best_replays_to_its_stored_fitness(shard):
+    assert len(BESTS) >= 230
+    mine = BESTS[shard::SHARDS]
+    rows = _replay(mine)
+    assert len(rows) == len(mine)
     assert not _wrong(rows), _wrong(rows)[:5]

@@ -9,7 +9,7 @@ import signal
 import numpy as np
 import pytest
 from conftest import wait_until
-from test_qd import evolve, one_line_error, small
+from test_qd import one_line_error, same_map_on_1_and_2_workers, small
 from test_random_search import resume_equals_uninterrupted
 from test_stops import SMALL, rows, stop_and_check
 from test_stops import start as start_in_session
@@ -66,15 +66,7 @@ def test_with_patience_an_instance_restarts_after_that_many_idle_generations():
 
 @pytest.mark.parametrize("engine", ("pymunk", "box2d"))
 def test_the_map_is_the_same_on_1_and_2_workers(tmp_path, engine):
-    if engine == "box2d":
-        pytest.importorskip("Box2D")
-    config = mae(**{"body.engine": engine, "ga.generations": 4})
-    one = evolve(config, tmp_path / "one")
-    with cl.ProcessEvaluator(2) as pool:
-        two = evolve(config, tmp_path / "two", pool)
-    for name in ("archive.npz", "best.yaml", "generations.bin"):
-        assert (one / name).read_bytes() == (two / name).read_bytes(), name
-    assert len(cl.Repertoire.load(one)) > 0
+    same_map_on_1_and_2_workers(mae(**{"body.engine": engine, "ga.generations": 4}), tmp_path)
 
 
 @pytest.mark.parametrize("engine", ("pymunk", "box2d"))

@@ -132,11 +132,10 @@ def test_descriptors_do_not_depend_on_the_batch():
 
 # --- the run --------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("engine", ("pymunk", "box2d"))
-def test_the_archive_is_the_same_on_1_and_2_workers(tmp_path, engine):
-    if engine == "box2d":
+def same_map_on_1_and_2_workers(config: cl.LabConfig, tmp_path: Path) -> None:
+    """The run in this process and on 2 worker processes: the same files, byte for byte."""
+    if config.body.engine == "box2d":
         pytest.importorskip("Box2D")
-    config = small(**{"body.engine": engine, "ga.generations": 3})
     one = evolve(config, tmp_path / "one")
     with cl.ProcessEvaluator(2) as pool:
         two = evolve(config, tmp_path / "two", pool)
@@ -144,6 +143,12 @@ def test_the_archive_is_the_same_on_1_and_2_workers(tmp_path, engine):
         assert (one / name).read_bytes() == (two / name).read_bytes(), name
     assert fitness_columns(one) == fitness_columns(two)
     assert len(cl.Repertoire.load(one)) > 0
+
+
+@pytest.mark.parametrize("engine", ("pymunk", "box2d"))
+def test_the_archive_is_the_same_on_1_and_2_workers(tmp_path, engine):
+    same_map_on_1_and_2_workers(small(**{"body.engine": engine, "ga.generations": 3}),
+                                tmp_path)
 
 
 def test_the_archive_is_the_same_on_a_dask_cluster(tmp_path, run_dir):

@@ -1,15 +1,15 @@
 format: creepture-genome/2
 segments: 2
 weights:
-- [0, 1, -1, 1]
-- [0, 1, -1, 1]
+- [1, 1, -1, 1]
+- [0, -1, -1, 1]
 - [-1, -1, 0, -1]
-- [0, 1, -1, 1]
+- [0, 1, -1, -1]
 initial_state:
 - [-0.912, -0.488, 0.6, 0.182]
 - [-0.797, 0.792, -0.952, 0.373]
 - [0.981, 0.41, -0.052, -0.607]
-- [0.74, 0.675, 0.718, 0.449]
+- [0.74, 0.675, 0.7251799999999999, 0.44451]
 config:
   cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
     feedback_tau: 0.1}
@@ -26,5 +26,5 @@ config:
   search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
     tournament: 4, initial: 100, qd_offset: -100.0, emitters: 5, patience: 1, learning_rate: 0.1, sigma: 0.3, cma_population: 0}
   genome: {encoding: direct}
-result: {fitness: 56.81771433400735, distance: 59.218586921691895, energy: 960.3490350738191, generation: 22, seed: 4, stretch: 1}
+result: {fitness: 57.15069200177676, distance: 59.55212116241455, energy: 960.5716642551147, generation: 49, seed: 4, stretch: 1}
 machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

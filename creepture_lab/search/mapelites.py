@@ -34,7 +34,7 @@ from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
-from ribs.archives import GridArchive
+from ribs.archives import ArchiveBase, GridArchive
 from ribs.emitters import EmitterBase
 
 from ..errors import ConfigError
@@ -47,6 +47,12 @@ from .ga import Best, Lineage, mutate_genes, partner_mask, random_states, random
 from .repertoire import ARCHIVE_FILE, Elites, archive_bytes, qd_score
 
 _STATE_PREFIX = "archive_"  # checkpoint keys of the archive's arrays
+
+
+def in_cell_order(archive: ArchiveBase, field: str) -> np.ndarray:
+    """One field of the archive's elites, in cell-index order (not pyribs' storage order,
+    which a rebuilt archive does not keep)."""
+    return np.asarray(archive.data(field)[np.argsort(archive.data("index"))])
 
 
 class GenomeEmitter(EmitterBase):
@@ -66,9 +72,8 @@ class GenomeEmitter(EmitterBase):
     def ask(self) -> np.ndarray:
         if self.archive.empty:
             return self._random(self.config.search.initial)
-        order = np.argsort(self.archive.data("index"))
-        parents = self.archive.data("solution")[order]
-        fitness = self.archive.data("objective")[order]
+        parents = in_cell_order(self.archive, "solution")
+        fitness = in_cell_order(self.archive, "objective")
         search, batch = self.config.search, self.config.search.batch
         picked = parents[self._choose(fitness, batch)]
         if search.emitter == "crossover":
@@ -162,7 +167,7 @@ class MapElites:
         """The genomes to evaluate next; asking twice without telling returns the same."""
         if self._asked is None:
             if self.mae is not None and not self.archive.empty:
-                self._asked = self.mae.ask(self._solutions())
+                self._asked = self.mae.ask(in_cell_order(self.archive, "solution"))
             else:
                 self._asked = self.emitter.ask()
         nw, num = self.config.num ** 2, self.config.num
@@ -193,7 +198,7 @@ class MapElites:
             cells = np.full(len(values), -1, dtype=np.int64)
             if ok.any():
                 cells[ok] = self.archive.index_of(described[ok][:, axes])
-            self.mae.tell(cells, values, self._solutions())
+            self.mae.tell(cells, values, in_cell_order(self.archive, "solution"))
         self._asked = None
         self.generation += 1
         self._show(self._elites())
@@ -241,11 +246,6 @@ class MapElites:
         self._show(elites)
 
     # --- helpers ---------------------------------------------------------------------------
-    def _solutions(self) -> np.ndarray:
-        """The elites' genes as rows, in cell-index order."""
-        order = np.argsort(self.archive.data("index"))
-        return np.asarray(self.archive.data("solution")[order])
-
     def _elites(self) -> Elites:
         """The archive's elites in cell-index order."""
         num = self.config.num

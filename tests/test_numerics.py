@@ -10,6 +10,7 @@ import math
 import os
 import subprocess
 import sys
+from decimal import Decimal, localcontext
 from pathlib import Path
 
 import numpy as np
@@ -38,6 +39,14 @@ def test_portable_functions_agree_with_libm_to_a_few_ulp():
     assert out[1] == 1.0 and 0 < out[0] < 1e-300 and np.isfinite(out[2]) and np.isnan(out[3])
     assert nm.PORTABLE.scalar_exp(-1 / 60 / 0.2) == pytest.approx(math.exp(-1 / 60 / 0.2),
                                                                    rel=1e-15)
+
+
+def test_the_exp_table_is_two_to_each_power_taken_one_by_one():
+    # the table is a running product (fast at import); each entry, rounded, is 2^(j/2048)
+    with localcontext() as ctx:
+        ctx.prec = 60
+        want = [float(Decimal(2) ** (Decimal(j) / nm.EXP_TABLE)) for j in range(nm.EXP_TABLE)]
+    assert np.array_equal(nm._EXP_BITS, np.array(want).view(np.int64))
 
 
 def test_the_sums_are_added_in_the_documented_order():

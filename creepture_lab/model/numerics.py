@@ -55,6 +55,19 @@ def _pi(ctx_digits: int) -> Decimal:
     return 16 * atan_inverse(5) - 4 * atan_inverse(239)
 
 
+def _powers(root: Decimal, count: int) -> list[float]:
+    """root^j for j < count, as a running product 20 digits finer than the context (a
+    power per entry cost 0.4 s at every import); the tests check the table against
+    2^(j/2048) taken one by one."""
+    with localcontext() as ctx:
+        ctx.prec += 20
+        values, value = [], Decimal(1)
+        for _ in range(count):
+            values.append(float(value))
+            value *= root
+    return values
+
+
 def _decimal_sincos(x: Decimal) -> tuple[Decimal, Decimal]:
     s, c, term, n = Decimal(0), Decimal(0), Decimal(1), 0
     while n < 60:
@@ -72,8 +85,8 @@ with localcontext() as _ctx:
     _ctx.prec = 60
     _LN2 = Decimal(2).ln()
     _PI = _pi(60)
-    _EXP_BITS = np.array([float(Decimal(2) ** (Decimal(j) / EXP_TABLE))
-                          for j in range(EXP_TABLE)]).view(np.int64)
+    _EXP_BITS = np.array(_powers(Decimal(2) ** (Decimal(1) / EXP_TABLE),
+                                 EXP_TABLE)).view(np.int64)
     _EXP_INV = float(EXP_TABLE / _LN2)
     _EXP_HEAD = _head(float(_LN2 / EXP_TABLE))
     _EXP_TAIL = float(_LN2 / EXP_TABLE - Decimal(_EXP_HEAD))

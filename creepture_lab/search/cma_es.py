@@ -19,10 +19,9 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Iterable, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from cmaes import CMAwM
 
 from ..errors import ConfigError, RunError
 from ..model.config import LabConfig
@@ -35,6 +34,9 @@ from .ga import (
     random_states,
     random_weights,
 )
+
+if TYPE_CHECKING:  # cmaes imports scipy.stats: 1.5 s at every CLI start and worker spawn
+    from cmaes import CMAwM
 
 CONTINUOUS_GRID = 1e-6  # the states' grid when ga.state_grid is 0
 WORST = 1e12  # what CMA-ES minimises for an invalid evaluation (it needs a finite value)
@@ -57,6 +59,7 @@ def on_grid(genes: np.ndarray, nw: int, state_grid: float) -> tuple[np.ndarray, 
 def margin_cma(mean: np.ndarray, nw: int, sigma: float, population: int,
                seed: int) -> CMAwM:
     """CMA-ES with margin over genes in [-1, 1], the first ``nw`` of them steps of 1."""
+    from cmaes import CMAwM
     genes = len(mean)
     return CMAwM(mean=mean, sigma=sigma, bounds=np.tile([-1.0, 1.0], (genes, 1)),
                  steps=np.r_[np.ones(nw), np.zeros(genes - nw)],

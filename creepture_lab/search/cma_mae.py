@@ -26,12 +26,16 @@ distribution as arrays, and a resumed run is the uninterrupted one (pyribs' own
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from cmaes import CMAwM
 
 from ..errors import RunError
 from ..model.config import LabConfig
 from .cma_es import WORST, distribution_arrays, load_distribution, margin_cma, on_grid
+
+if TYPE_CHECKING:
+    from cmaes import CMAwM
 
 _PREFIX = "mae_"  # checkpoint keys
 

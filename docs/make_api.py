@@ -18,7 +18,7 @@ PAGE = Path(__file__).with_name("api.md")
 GROUPS = [
     ("Configuration and presets", ["LabConfig", "CPGConfig", "GAConfig", "BodyConfig",
                                    "WorldConfig", "FitnessConfig", "SearchConfig",
-                                   "GenomeConfig", "ALGORITHMS", "ENCODINGS", "PRESETS",
+                                   "GenomeConfig", "ALGORITHMS", "ENCODINGS", "RESTARTS", "PRESETS",
                                    "load_config",
                                    "preset_text", "field_info", "MAX_SEGMENTS",
                                    "MAX_POPULATION"]),

@@ -18,7 +18,11 @@ from creepture_lab.model.config import LabConfig
 from creepture_lab.search.cma_es import CMAES, default_population
 from creepture_lab.search.interface import make_search
 
-SEARCHES = [("cma-es", "direct"), ("cma-es", "wave"), ("ga", "wave"), ("random", "wave")]
+# CMA-ES on both engines; the wave genes' wrapping of the GA and of random sampling does not
+# touch the engine, so one engine each
+SEARCHES = [(algorithm, encoding, engine) for algorithm, encoding in
+            (("cma-es", "direct"), ("cma-es", "wave")) for engine in ("pymunk", "box2d")] + \
+    [("ga", "wave", "pymunk"), ("random", "wave", "box2d")]
 
 
 def _config(**overrides) -> LabConfig:
@@ -58,7 +62,8 @@ def test_an_invalid_fitness_is_the_worst_and_the_population_grows_with_cma_popul
 
 def test_settings_that_shape_the_distribution_wait_for_a_new_run():
     search = make_search(_config())
-    for key, value in (("search.sigma", 0.5), ("search.cma_population", 30), ("ga.seed", 5)):
+    for key, value in (("search.sigma", 0.5), ("search.cma_population", 30), ("ga.seed", 5),
+                       ("search.restart", "best")):
         with pytest.raises(ConfigError, match=f"{key} takes effect on a new run"):
             search.set_config(_config().with_value(key, value))
     search.set_config(_config().with_value("ga.generations", 7))  # a longer run is fine
@@ -66,7 +71,33 @@ def test_settings_that_shape_the_distribution_wait_for_a_new_run():
         search.favour([0])
 
 
+def _stalled(restart: str, generations: int) -> CMAES:
+    """A 1-segment CMA-ES (12 genes, 40 a generation: it stalls after 19 generations with no
+    better genome) told the same fitness every generation."""
+    search = make_search(_config(**{"body.segments": 1, "search.cma_population": 40,
+                                    "search.restart": restart}))
+    assert isinstance(search, CMAES) and search._stall_limit == 10 + 9
+    for _ in range(generations):
+        search.tell(np.zeros(len(search.ask())))
+    return search
+
+
+def test_a_stalled_distribution_starts_again_at_a_random_genome_or_the_best():
+    first = _stalled("none", 1)._cma.mean
+    assert np.array_equal(_stalled("random", 19)._cma.mean, _stalled("none", 19)._cma.mean)
+    for restart in ("random", "best"):
+        search = _stalled(restart, 20)  # one generation past the limit: a new distribution
+        assert search.restarts == 1 and search._stall == 0
+        assert not np.allclose(search._cma.mean, first)
+    best = _stalled("best", 20)
+    genome = best.best.genome  # the generation-1 best: the first fitness 0 was never beaten
+    assert np.array_equal(best._cma.mean, np.r_[genome.weights.ravel(), genome.initial_state.ravel()])
+    kept = _stalled("none", 40)  # none goes on with the one distribution
+    assert kept.restarts == 0 and kept._cma._cma._g == 40
+
+
 @pytest.mark.parametrize("key, value, message", [
+    ("search.restart", "ipop", "search.restart must be one of none, random, best"),
     ("search.sigma", 0, r"search.sigma must be in \(0, 2\]"),
     ("search.cma_population", -1, r"search.cma_population must be in \[0, 10000\]"),
     ("search.algorithm", "cmaes", "search.algorithm must be one of ga, map-elites, random, "
@@ -83,9 +114,8 @@ def test_bad_flags_get_one_line_from_the_command(tmp_path):
     assert "search.sigma must be in (0, 2]" in proc.stderr
 
 
-@pytest.mark.parametrize("engine", ["pymunk", "box2d"])
-@pytest.mark.parametrize("algorithm, encoding", SEARCHES)
-def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine, algorithm, encoding):
+@pytest.mark.parametrize("algorithm, encoding, engine", SEARCHES)
+def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, algorithm, encoding, engine):
     if engine == "box2d":
         pytest.importorskip("Box2D")
     config = tmp_path / "short.yaml"
@@ -109,6 +139,18 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, enco
         "evolve", "--algorithm", "cma-es", "--encoding", encoding, "--config", config,
         "--engine", engine, "--segments", "3", "--generations", "8", "--seed", "3",
         "--workers", "2"])
+
+
+def test_resume_after_sigkill_equals_an_uninterrupted_run_with_restarts(tmp_path):
+    # 1 segment, 40 genomes a generation: the distribution stalls and starts again at a
+    # random genome drawn from the run's generator, which the checkpoint must carry
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 1.0}\nsearch: {cma_population: 40}\n")
+    resume_equals_uninterrupted(tmp_path, [
+        "evolve", "--algorithm", "cma-es", "--restart", "random", "--config", config,
+        "--segments", "1", "--generations", "60", "--seed", "3", "--workers", "2"])
+    restarts = np.load(tmp_path / "killed" / "checkpoint.npz")["restart_state"][0]
+    assert restarts >= 1
 
 
 @pytest.mark.parametrize("engine", ["pymunk", "box2d"])

@@ -55,6 +55,7 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
                            "genome.encoding": args.encoding, "search.sigma": args.sigma,
+                           "search.restart": args.restart,
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament,
                            "search.emitters": args.emitters,
@@ -85,7 +86,7 @@ def evolve(args: argparse.Namespace) -> int:
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
-                args.encoding or args.sigma is not None or args.start:
+                args.encoding or args.sigma is not None or args.start or args.restart:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -154,7 +155,8 @@ def _describe_search(config: LabConfig) -> str:
                 f"genomes then {s.batch} a generation ({emitter})")
     genes = "" if config.genome.encoding == "direct" else f", {config.genome.encoding} genes"
     if s.algorithm == "cma-es":
-        return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}){genes}"
+        restart = "" if s.restart == "none" else f", restart at {s.restart}"
+        return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}{restart}){genes}"
     return f"{config.body.segments} segments by {s.algorithm}, population " \
         f"{config.ga.population}{genes}"
 

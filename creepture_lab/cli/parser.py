@@ -18,6 +18,7 @@ from .. import (
     MAX_POPULATION,
     MAX_SEGMENTS,
     PRESETS,
+    RESTARTS,
     TERRAINS,
     __version__,
 )
@@ -119,6 +120,9 @@ def _add_evolve(sub: Any) -> None:
                    "direct, every weight and state; or wave, a 2-segment genome copied along "
                    "the body")
     e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
+    e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
+                   "stalls, none (go on), random (start again at a random genome) or best "
+                   "(at the run's best)")
     e.add_argument("--from", dest="start", metavar="GENOME", help="start from this genome "
                    "(a genome file or a run directory's best; a wave or 2-segment genome is "
                    "grown to --segments): the GA's first generation holds it, CMA-ES' first "

@@ -99,6 +99,7 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("search.sigma", "CMA-ES step size", "slider", 0.01, 2.0, 0.01),
         Control("search.cma_population", "CMA-ES population (0: default)", "number", 0,
                 2000, 1),
+        Control("search.restart", "CMA-ES restart when stalled", "dropdown"),
         Control("genome.encoding", "genes", "dropdown"),
     )),
     ("Body", (

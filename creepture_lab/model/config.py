@@ -32,6 +32,7 @@ MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
 ALGORITHMS = ("ga", "map-elites", "random", "cma-es")  # search/interface.py
 ENCODINGS = ("direct", "wave")  # model/encoding.py
 EMITTERS = ("mutation", "crossover", "cma-mae")  # how map-elites makes children (mapelites.py)
+RESTARTS = ("none", "random", "best")  # what cma-es does when it stalls (search/cma_es.py)
 # A config file's search section written before the emitter keys existed (every run
 # directory's config.yaml, checkpoint, archive.npz and genome file list each key of the
 # section) holds all of these and none of LEGACY_EMITTER's keys: it meant these values.
@@ -278,6 +279,11 @@ class SearchConfig:
     cma_population: int = _num(0, 0, MAX_POPULATION, "cma-es: genomes a generation (0: "
                                "its default, 4 + 3 ln(genes), at least 2 x workers)",
                                reset=True)
+    restart: str = _choice("none", RESTARTS,
+                           "cma-es: when the distribution stalls (no better genome for 10 + "
+                           "30 genes / population generations, or cmaes' own stop): none "
+                           "goes on with it; random starts a new one at a random genome, "
+                           "best at the run's best, each with step sigma", reset=True)
 
 
 @dataclass(frozen=True)
@@ -468,7 +474,13 @@ class LabConfig:
 
     def to_yaml(self) -> str:
         """The config as YAML, floats at full precision."""
-        return dump_yaml(self.to_dict())
+        # every checkpoint holds it: a CMA-ES generation dumped it 3 times, 6 ms each. Kept
+        # on the instance (frozen, so it never changes), not by value: 0.0 == -0.0
+        text = self.__dict__.get("_yaml")
+        if text is None:
+            text = dump_yaml(self.to_dict())
+            object.__setattr__(self, "_yaml", text)
+        return text
 
     def value(self, key: str) -> Any:
         """The value of one dotted key (``"cpg.tau"``); a ConfigError if there is none."""
@@ -528,3 +540,4 @@ def field_info(key: str) -> dict[str, Any]:
         if f.name == name:
             return dict(f.metadata) | {"default": f.default, "type": _kind(f)}
     raise ConfigError(f"unknown key {key}")
+

@@ -10,6 +10,13 @@ the last bits between machines, the grid keeps those bits out of the genome. The
 mean is a random genome drawn as the GA draws one, from ``ga.seed``, or the genome the run
 starts from (``evolve --from``).
 
+Restarts (``search.restart``): a distribution stalls when it has found no better genome
+for 10 + 30 n / lambda generations (the length of CMA-ES' own tolfun history; with margin
+that test never fires, as the sampled weights keep the values apart), or when cmaes says
+stop. ``random`` then starts a new distribution at a random genome, ``best`` at the run's
+best; both with step ``search.sigma`` and the same population (so a generation keeps its
+size and the budget its generations). ``none`` (the default) goes on with it.
+
 The pilot that chose this library over pycma's integer handling: docs/notebook.md,
 issue 34. A population is the last generation asked, best first; it has no elites and no
 favourites."""
@@ -85,6 +92,10 @@ class CMAES:
                                    start.initial_state.ravel()])
         self._cma = margin_cma(mean, self._nw, config.search.sigma, self.population_size,
                                int(self.rng.integers(0, 2**31)))
+        self.restarts = 0
+        self._stall = 0  # generations since the distribution's own best improved
+        self._distribution_best = -np.inf
+        self._stall_limit = 10 + math.ceil(30 * genes / self.population_size)
         self.weights = np.zeros((0, num, num), dtype=np.int8)
         self.states = np.zeros((0, num, 4))
         self.fitness = np.zeros(0)
@@ -96,8 +107,9 @@ class CMAES:
     # --- settings and steering ------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:
         """New settings from the next ``ask``; what shapes the distribution (segments,
-        seed, sigma, population) needs a new run, new evaluation settings drop the best."""
-        for key in ("body.segments", "ga.seed", "search.sigma", "search.cma_population"):
+        seed, sigma, population, restart) needs a new run, new evaluation settings drop the best."""
+        for key in ("body.segments", "ga.seed", "search.sigma", "search.cma_population",
+                    "search.restart"):
             if config.value(key) != self.config.value(key):
                 raise ConfigError(f"{key} takes effect on a new run (Reset)")
         if config.evaluation_key() != self.config.evaluation_key():
@@ -149,6 +161,28 @@ class CMAES:
         if self.best is None or self.fitness[0] > self.best.fitness:
             self.best = Best(Genome(self.weights[0].copy(), self.states[0].copy()),
                              float(self.fitness[0]), self.extras[0], self.generation)
+        if self.config.search.restart != "none":
+            self._restart_if_stalled(float(self.fitness[0]))
+
+    def _restart_if_stalled(self, best: float) -> None:
+        if best > self._distribution_best:
+            self._distribution_best, self._stall = best, 0
+        else:
+            self._stall += 1
+        if self._stall < self._stall_limit and not self._cma.should_stop():
+            return
+        if self.config.search.restart == "best" and self.best is not None:
+            genome = self.best.genome
+            mean = np.concatenate([genome.weights.ravel().astype(float),
+                                   genome.initial_state.ravel()])
+        else:  # random, or no best measured under today's settings
+            mean = np.concatenate([
+                random_weights(self.rng, self.config, 1).ravel().astype(float),
+                random_states(self.rng, self.config.ga, (4 * self.config.num,))])
+        self._cma = margin_cma(mean, self._nw, self.config.search.sigma, self.population_size,
+                               int(self.rng.integers(0, 2**31)))
+        self.restarts += 1
+        self._stall, self._distribution_best = 0, -np.inf
 
     # --- what a run records --------------------------------------------------------------
     def columns(self) -> dict[str, float]:
@@ -160,7 +194,9 @@ class CMAES:
     def state_arrays(self) -> dict[str, np.ndarray]:
         """The distribution (``cma_*``) and the last population, for the checkpoint."""
         return dict(**distribution_arrays(self._cma),
-                    **population_arrays(self.weights, self.states, self.fitness, self.extras))
+                    **population_arrays(self.weights, self.states, self.fitness, self.extras),
+                    restart_state=np.array([self.restarts, self._stall,  # restarts so far
+                                            self._distribution_best]))
 
     def load_state(self, arrays: dict[str, np.ndarray]) -> None:
         load_distribution(self._cma, arrays)
@@ -168,6 +204,9 @@ class CMAES:
         self.fitness = arrays["fitness"]
         self.extras = population_extras(arrays)
         self.lineage = Lineage.fresh(len(self.fitness))
+        if "restart_state" in arrays:  # checkpoints from before restarts have none
+            restarts, stall, best = arrays["restart_state"].tolist()
+            self.restarts, self._stall, self._distribution_best = int(restarts), int(stall), best
 
 
 # The distribution in a checkpoint: plain arrays and a JSON of its numbers (no pickle, which

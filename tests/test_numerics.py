@@ -49,6 +49,16 @@ def test_the_exp_table_is_two_to_each_power_taken_one_by_one():
     assert np.array_equal(nm._EXP_BITS, np.array(want).view(np.int64))
 
 
+def test_the_descriptors_hann_window_takes_the_portable_cosine():
+    from creepture_lab.model.descriptors import hann
+    for ticks in (2, 601, 1201):
+        window = hann(ticks, nm.PORTABLE)
+        assert np.allclose(window, np.hanning(ticks), rtol=0, atol=2.3e-16)
+        n = np.arange(1 - ticks, ticks, 2)
+        assert np.array_equal(window, 0.5 + 0.5 * nm.portable_sincos(np.pi * n / (ticks - 1))[1])
+    assert np.array_equal(hann(1201), np.hanning(1201))  # native: numpy's, as before
+
+
 def test_the_sums_are_added_in_the_documented_order():
     # tree order: (a0 + a2) + (a1 + a3); in sequence the 1s would be lost against 1e16
     terms = np.array([1e16, 1.0, -1e16, 1.0])

@@ -33,6 +33,7 @@ import numpy as np
 
 from .config import DESCRIPTORS as CONFIG_NAMES
 from .config import BodyConfig
+from .numerics import NATIVE, Numerics
 
 FREQUENCY_MAX = 1.0  # Hz: the top of the frequency axis (the gaits of Table 1's CPGs: 0.05-0.6)
 
@@ -82,12 +83,22 @@ def detrended(rows: np.ndarray) -> np.ndarray:
     return np.asarray(centred - ((centred * t).sum(axis=-1, keepdims=True) / denominator) * t)
 
 
-def dominant_frequency(series: np.ndarray, dt: float) -> float:
+def hann(ticks: int, numerics: Numerics = NATIVE) -> np.ndarray:
+    """The Hann window, 0.5 + 0.5 cos(pi n / (M - 1)) for n = 1 - M, 3 - M, ..., M - 1 (as
+    np.hanning), its cosine the numerics' own: numpy's cos is its SIMD code, by CPU."""
+    if numerics is NATIVE or ticks < 2:
+        return np.hanning(ticks)
+    n = np.arange(1 - ticks, ticks, 2)
+    return 0.5 + 0.5 * numerics.sincos(np.pi * n / (ticks - 1))[1]
+
+
+def dominant_frequency(series: np.ndarray, dt: float, numerics: Numerics = NATIVE) -> float:
     """The peak above 0 Hz of the summed power spectra of ``series`` (ticks, signals),
-    sampled every ``dt`` s, each signal detrended and Hann-windowed; 0 if nothing moves."""
+    sampled every ``dt`` s, each signal detrended and Hann-windowed; 0 if nothing moves.
+    (numpy's FFT, pocketfft, has no CPU dispatch.)"""
     rows = detrended(_rows(series))
     ticks = rows.shape[-1]
-    power = (np.abs(np.fft.rfft(rows * np.hanning(ticks), axis=-1)) ** 2).sum(axis=0)[1:]
+    power = (np.abs(np.fft.rfft(rows * hann(ticks, numerics), axis=-1)) ** 2).sum(axis=0)[1:]
     if power.size == 0 or not power.max() > 0:
         return 0.0
     return float(np.fft.rfftfreq(ticks, dt)[1 + int(np.argmax(power))])
@@ -105,12 +116,12 @@ def swing(angles: np.ndarray, limit_degrees: float) -> float:
 
 
 def describe(contacts: np.ndarray, angles: np.ndarray, heights: np.ndarray, dt: float,
-             body: BodyConfig) -> np.ndarray:
+             body: BodyConfig, numerics: Numerics = NATIVE) -> np.ndarray:
     """Every descriptor (``NAMES`` order) of one creature, normalised to [0, 1]:
     ``contacts`` and ``angles`` are (ticks, joints), ``heights`` the beams' (ticks, beams)."""
     half = contacts.shape[-1] // 2
     values = np.array([duty_factor(contacts[:, half:]), duty_factor(contacts[:, :half]),
-                       dominant_frequency(angles, dt) / FREQUENCY_MAX,
+                       dominant_frequency(angles, dt, numerics) / FREQUENCY_MAX,
                        mean_height(heights) / (2 * body.radius),
                        swing(angles, body.joint_limit)])
     return np.asarray(np.clip(values, 0.0, 1.0))
@@ -131,11 +142,12 @@ class Recorder:
         self.angles[tick] = angles
         self.heights[tick] = heights
 
-    def descriptors(self, dt: float, body: BodyConfig, valid: np.ndarray) -> np.ndarray:
+    def descriptors(self, dt: float, body: BodyConfig, valid: np.ndarray,
+                    numerics: Numerics = NATIVE) -> np.ndarray:
         """(creatures, descriptors); NaN for a creature whose physics broke in the window
         (what it recorded after that is not a gait)."""
         out = np.full((len(valid), len(NAMES)), np.nan)
         for b in np.flatnonzero(valid).tolist():
             out[b] = describe(self.contacts[:, b], self.angles[:, b], self.heights[:, b], dt,
-                              body)
+                              body, numerics)
         return out

@@ -288,8 +288,8 @@ def _simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[floa
         if record or custom is not None else None
     tally, recorder = _run(genomes, config, world, ticks, recording, lap, check or _no_check)
     described = None if recorder is None else \
-        recorder.descriptors(config.world.step, config.body,
-                             tally.broken_at > ticks.fit).tolist()
+        recorder.descriptors(config.world.step, config.body, tally.broken_at > ticks.fit,
+                             numerics_of(config.world.numerics)).tolist()
     results = [_result(b, config, world.layout, ticks, tally, recording, custom, record)
                for b in range(len(genomes))]
     if described is not None:

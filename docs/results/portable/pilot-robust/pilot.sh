@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Issue 35, the robust fitness, round 2 pilot (results.md section 7 missed the goal with the
+# worst of 3 copies over the 20 s window): does scoring the 60 s horizon, or jittering by
+# more, bring the 60 s spread down? 2 segments, Box2D, 60 generations of 100 (the plain
+# runs' budget), seed 3001 (2 runs, their seeds derived from it), left out of the full runs (seed 2014).
+# Resumable. Then: python docs/results/portable/pilot-robust/spreads.py
+set -euo pipefail
+cd "$(dirname "$0")"
+for variant in robust-60s plain-60s robust-20s-1e-6 plain; do  # the costliest, most telling first
+  config=$variant.yaml; [[ $variant == plain ]] && config=original
+  creepture-lab experiment --config $config --engine box2d --segments 2 --runs 2 \
+      --generations 60 --seed 3001 --workers 2 --out $variant
+done

@@ -115,9 +115,12 @@ def serve(config: LabConfig, host: str = "127.0.0.1", port: int = 8080,
         pass
     finally:
         running = lab.engine.status.state == "running"
+        say = on_stop or (lambda line: None)
+        # said before closing as well: a close slower than the stop's deadline (a loaded
+        # machine) is finished by force, with the line said last
+        say(continue_line(lab.engine.evolution, running, port))
         lab.close()
-        if on_stop is not None:
-            on_stop(continue_line(lab.engine.evolution, running, port))
+        say(continue_line(lab.engine.evolution, running, port))  # the last commit's generation
     check_stop()
     return 0
 

@@ -3,6 +3,7 @@ leave out (9001-9003). At 2 segments every full CMA-ES run had stopped improving
 2,100 evaluations (step 0.002 by the end): does starting again use the rest of the budget?
 
     .venv/bin/python docs/results/search/pilot_cma_restarts.py   # resumable
+    .venv/bin/python docs/results/search/pilot_cma_restarts.py --table   # the finished runs
 
 Box2D, ``original``, 2 segments, portable numerics, direct genes, 753 generations of 14
 (10,542 evaluations). Variants: ``search.restart`` none, random and best. Two runs at a time
@@ -16,6 +17,7 @@ import csv
 import json
 import statistics
 import subprocess
+import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -58,9 +60,10 @@ def row(variant: str, seed: int) -> dict[str, object]:
 
 def main() -> None:
     jobs = [(v, s) for s in SEEDS for v in VARIANTS]
-    with ThreadPoolExecutor(2) as pool:
-        list(pool.map(lambda job: run(OUT / job[0] / f"seed-{job[1]}", *job), jobs))
-    rows = [row(v, s) for v, s in jobs]
+    if "--table" not in sys.argv:  # --table: the table of the runs finished so far
+        with ThreadPoolExecutor(2) as pool:
+            list(pool.map(lambda job: run(OUT / job[0] / f"seed-{job[1]}", *job), jobs))
+    rows = [row(v, s) for v, s in jobs if (OUT / v / f"seed-{s}" / "replay.json").exists()]
     with open(OUT.with_suffix(".csv"), "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
         writer.writeheader()
@@ -73,6 +76,8 @@ def main() -> None:
              "|---|" + "---:|" * (len(SEEDS) + 4)]
     for variant in VARIANTS:
         mine = [r for r in rows if r["variant"] == variant]
+        if not mine:
+            continue
         lines.append(
             f"| {variant} | " + " | ".join(f"{r['best@10530']:.1f}" for r in mine) +
             f" | {statistics.median(r['best@2100'] for r in mine):.1f}"

@@ -4,6 +4,7 @@
 # continues the one in progress. Seeds 9001-9003 were the library pilot's
 # (pilot_cma_libraries.py): left out here.
 #   SEGMENTS="4" SEEDS="1 2 3" SEARCHES="ga random cma-es ga-wave cma-es-wave" run-search.sh
+# (and cma-es-best: CMA-ES with search.restart best, the restarts pilot's choice)
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 OUT=docs/results/search/runs
@@ -13,6 +14,8 @@ for seed in ${SEEDS:-1 2 3}; do
 for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
   algorithm=${search%-wave}
   encoding=direct; [[ $search == *-wave ]] && encoding=wave
+  restart=()  # cma-es-best: CMA-ES restarting at the run's best when it stalls
+  if [[ $algorithm == cma-es-best ]]; then algorithm=cma-es; restart=(--restart best); fi
   genes=$(( segments * 2 ))
   [[ $encoding == wave ]] && genes=4
   case $algorithm in
@@ -28,7 +31,8 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
     creepture-lab evolve --resume $out --workers 2
   else
     creepture-lab evolve --config original --engine box2d --segments $segments \
-        --algorithm $algorithm --encoding $encoding --generations $generations --seed $seed \
+        --algorithm $algorithm "${restart[@]}" --encoding $encoding \
+        --generations $generations --seed $seed \
         --workers 2 --out $out
   fi
   creepture-lab replay $out --seconds 20 60 --json > $out/replay.json

@@ -18,7 +18,7 @@ from creepture_lab import plot_groups, read_groups, table_of_groups
 HERE = Path(__file__).parent
 RUNS = HERE / "runs"
 MARKS = (1000, 2100, 10530)
-ORDER = ("ga", "random", "cma-es", "ga-wave", "cma-es-wave")
+ORDER = ("ga", "random", "cma-es", "cma-es-best", "ga-wave", "cma-es-wave")
 PAPER_60S = {2: 185.0, 3: 138.0, 4: 119.0, 5: 61.0}  # Table 3, 60 s
 
 

@@ -89,7 +89,7 @@ def hann(ticks: int, numerics: Numerics = NATIVE) -> np.ndarray:
     if numerics is NATIVE or ticks < 2:
         return np.hanning(ticks)
     n = np.arange(1 - ticks, ticks, 2)
-    return 0.5 + 0.5 * numerics.sincos(np.pi * n / (ticks - 1))[1]
+    return np.asarray(0.5 + 0.5 * numerics.sincos(np.pi * n / (ticks - 1))[1])
 
 
 def dominant_frequency(series: np.ndarray, dt: float, numerics: Numerics = NATIVE) -> float:

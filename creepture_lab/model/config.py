@@ -540,4 +540,3 @@ def field_info(key: str) -> dict[str, Any]:
         if f.name == name:
             return dict(f.metadata) | {"default": f.default, "type": _kind(f)}
     raise ConfigError(f"unknown key {key}")
-

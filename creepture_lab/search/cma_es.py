@@ -73,6 +73,11 @@ def margin_cma(mean: np.ndarray, nw: int, sigma: float, population: int,
                  population_size=population, seed=seed)
 
 
+def _genes_of(genome: Genome) -> np.ndarray:
+    """A genome as CMA-ES' genes: its weights, then its initial states."""
+    return np.concatenate([genome.weights.ravel().astype(float), genome.initial_state.ravel()])
+
+
 class CMAES:
     """``search.algorithm: cma-es``; see the module docstring."""
 
@@ -85,11 +90,9 @@ class CMAES:
         self._nw = num * num
         genes = self._nw + 4 * num
         self.population_size = config.search.cma_population or default_population(genes)
-        mean = np.concatenate([random_weights(self.rng, config, 1).ravel().astype(float),
-                               random_states(self.rng, config.ga, (4 * num,))])
+        mean = self._random_mean()  # drawn even when fine-tuning: the seed's stream stays
         if start is not None:  # fine-tuning: the first mean is the given genome
-            mean = np.concatenate([start.weights.ravel().astype(float),
-                                   start.initial_state.ravel()])
+            mean = _genes_of(start)
         self._cma = margin_cma(mean, self._nw, config.search.sigma, self.population_size,
                                int(self.rng.integers(0, 2**31)))
         self.restarts = 0
@@ -172,17 +175,19 @@ class CMAES:
         if self._stall < self._stall_limit and not self._cma.should_stop():
             return
         if self.config.search.restart == "best" and self.best is not None:
-            genome = self.best.genome
-            mean = np.concatenate([genome.weights.ravel().astype(float),
-                                   genome.initial_state.ravel()])
+            mean = _genes_of(self.best.genome)
         else:  # random, or no best measured under today's settings
-            mean = np.concatenate([
-                random_weights(self.rng, self.config, 1).ravel().astype(float),
-                random_states(self.rng, self.config.ga, (4 * self.config.num,))])
+            mean = self._random_mean()
         self._cma = margin_cma(mean, self._nw, self.config.search.sigma, self.population_size,
                                int(self.rng.integers(0, 2**31)))
         self.restarts += 1
         self._stall, self._distribution_best = 0, -np.inf
+
+    def _random_mean(self) -> np.ndarray:
+        """A random genome's genes, drawn as the GA draws one."""
+        return np.concatenate([
+            random_weights(self.rng, self.config, 1).ravel().astype(float),
+            random_states(self.rng, self.config.ga, (4 * self.config.num,))])
 
     # --- what a run records --------------------------------------------------------------
     def columns(self) -> dict[str, float]:

@@ -1,0 +1,108 @@
+"""Pilot (issue 34, "faster to a good gait"): the paper's GA with a smaller population. At
+2,100 evaluations the paper's population of 100 has had 30 generations; a population of 20
+has had 150. Does the GA get further within the goal's horizon when it gets more generations?
+
+    .venv/bin/python docs/results/search/pilot_ga_population.py           # resumable
+    .venv/bin/python docs/results/search/pilot_ga_population.py --table   # finished runs only
+
+Box2D, ``original``, 4 segments, portable numerics, direct genes, the pilot seeds the full
+runs leave out (9001-9003). Elites stay 30 % of the population, as Table 2's 30 of 100.
+Generations are set so that each run spends just over 2,100 evaluations (elites are not
+evaluated again: population + (population - elites) x (generations - 1)). Two runs at a
+time on one worker each. Runs go to pilot-ga-population/pop-P/seed-S; the table to
+pilot-ga-population.md and .csv: the best fitness within 1,000 and 2,100 evaluations, and
+the best's 60 s distance."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import statistics
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+from creepture_lab.runs.run import read_history
+
+HERE = Path(__file__).parent
+OUT = HERE / "pilot-ga-population"
+SEEDS = (9001, 9002, 9003)
+POPULATIONS = (100, 40, 20, 10)
+BUDGET = 2100
+HORIZONS = (1000, 2100)
+ANCHOR = 59.1  # the paper GA's median 150-generation champion at 4 segments (results.md 7)
+
+
+def generations(population: int) -> int:
+    elites = round(0.3 * population)
+    return 1 + math.ceil((BUDGET - population) / (population - elites))
+
+
+def run(population: int, seed: int) -> None:
+    out = OUT / f"pop-{population}" / f"seed-{seed}"
+    if (out / "replay.json").exists():
+        return
+    if (out / "checkpoint.npz").exists():
+        args = ["--resume", str(out), "--workers", "1"]
+    else:
+        args = ["--config", "original", "--engine", "box2d", "--segments", "4",
+                "--population", str(population), "--elites", str(round(0.3 * population)),
+                "--generations", str(generations(population)), "--seed", str(seed),
+                "--workers", "1", "--out", str(out)]
+    subprocess.run(["creepture-lab", "evolve", *args], check=True, capture_output=True)
+    replay = subprocess.run(["creepture-lab", "replay", str(out), "--seconds", "60", "--json"],
+                            check=True, capture_output=True, text=True).stdout
+    (out / "replay.json").write_text(replay)
+
+
+def measured(population: int, seed: int) -> dict[str, object]:
+    out = OUT / f"pop-{population}" / f"seed-{seed}"
+    history = read_history(out / "history.csv")
+    within = {h: max(r.best_fitness for r in history if r.evaluations <= h) for h in HORIZONS}
+    distance = json.loads((out / "replay.json").read_text())["distance"]["60"]
+    return {"population": population, "seed": seed,
+            **{f"best@{h}": v for h, v in within.items()}, "distance_60s": distance}
+
+
+def table(rows: list[dict[str, object]]) -> list[str]:
+    lines = ["# The GA with a smaller population (issue 34)", "",
+             "Made by `python docs/results/search/pilot_ga_population.py`. 4 segments, Box2D, "
+             f"`original`, about {BUDGET:,} evaluations, elites 30 % of the population. "
+             f"The goal's anchor: {ANCHOR} within 2,100 evaluations.", "",
+             "| population | generations | " +
+             " | ".join(f"seed {s} @2,100" for s in SEEDS) +
+             " | median @1,000 | median @2,100 | median 60 s distance |",
+             "|---:|---:|" + "---:|" * (len(SEEDS) + 3)]
+    for population in POPULATIONS:
+        mine = [r for r in rows if r["population"] == population]
+        if len(mine) < len(SEEDS):
+            continue
+        median = {k: statistics.median(float(str(r[k])) for r in mine)
+                  for k in ("best@1000", "best@2100", "distance_60s")}
+        lines.append(f"| {population} | {generations(population)} | " +
+                     " | ".join(f"{float(str(r['best@2100'])):.1f}" for r in mine) +
+                     f" | {median['best@1000']:.1f} | {median['best@2100']:.1f}"
+                     f" | {median['distance_60s']:.1f} |")
+    return lines
+
+
+def main() -> None:
+    jobs = [(p, s) for s in SEEDS for p in POPULATIONS]
+    if "--table" not in sys.argv:
+        with ThreadPoolExecutor(2) as pool:
+            list(pool.map(lambda job: run(*job), jobs))
+    rows = [measured(p, s) for p, s in jobs
+            if (OUT / f"pop-{p}" / f"seed-{s}" / "replay.json").exists()]
+    with open(OUT.with_suffix(".csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    lines = table(rows)
+    OUT.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

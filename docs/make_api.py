@@ -18,7 +18,8 @@ PAGE = Path(__file__).with_name("api.md")
 GROUPS = [
     ("Configuration and presets", ["LabConfig", "CPGConfig", "GAConfig", "BodyConfig",
                                    "WorldConfig", "FitnessConfig", "SearchConfig",
-                                   "GenomeConfig", "ALGORITHMS", "ENCODINGS", "RESTARTS", "PRESETS",
+                                   "GenomeConfig", "ALGORITHMS", "ENCODINGS", "WAVE_STATES",
+                                   "RESTARTS", "PRESETS",
                                    "load_config",
                                    "preset_text", "field_info", "MAX_SEGMENTS",
                                    "MAX_POPULATION"]),

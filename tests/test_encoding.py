@@ -34,6 +34,35 @@ def test_a_hand_written_genome_expands_to_the_documented_three_segment_genome():
     assert np.array_equal(grown.initial_state, np.concatenate([A, (A + B) / 2, B]))
 
 
+def test_alternate_states_give_each_segment_the_first_or_the_second_segment_s_states():
+    grown = encoding.grow(GENES, 5, "alternate")
+    assert np.array_equal(grown.weights, encoding.grow(GENES, 5).weights)  # the same blocks
+    assert np.array_equal(grown.initial_state, np.concatenate([A, B, A, B, A]))
+    assert encoding.grow(GENES, 2, "alternate") == GENES
+    assert encoding.genes(grown, "alternate") == GENES
+    with pytest.raises(GenomeError, match="not a wave genome with linear states"):
+        encoding.genes(grown)  # its middle segment is not (A + B) / 2
+
+
+def test_an_alternate_wave_run_replays_grown_under_its_own_rule(tmp_path):
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 1.0}\ngenome: {encoding: wave, wave_states: "
+                      "alternate}\n")
+    out = tmp_path / "run"
+    done = main_cli("evolve", "--config", config, "--segments", "3", "--population", "6",
+                    "--elites", "2", "--generations", "1", "--workers", "1", "--out", out)
+    assert done.returncode == 0, done.stderr
+    saved = load_genome(out / "best.yaml")
+    genes = encoding.genes(saved.genome, "alternate")
+    proc = run_cli("replay", out, "--segments", "6", "--seconds", "1", "--json")
+    assert proc.returncode == 0, proc.stderr
+    from creepture_lab import simulate
+
+    expected = simulate([encoding.grow(genes, 6, "alternate")],
+                        saved.config.with_value("body.segments", 6), [1.0])[0]
+    assert json.loads(proc.stdout)["fitness"] == expected.fitness
+
+
 def test_at_two_segments_it_is_the_identity_and_the_genes_come_back_from_any_length():
     assert encoding.grow(GENES, 2) == GENES
     for segments in (1, 3, 5, 8):
@@ -53,6 +82,9 @@ def test_a_direct_genome_of_more_than_two_segments_does_not_grow():
 def test_bad_values_get_one_line():
     with pytest.raises(ConfigError, match="genome.encoding must be one of direct, wave"):
         LabConfig.from_dict({"genome": {"encoding": "indirect"}})
+    with pytest.raises(ConfigError, match="genome.wave_states must be one of linear, "
+                                          "alternate"):
+        LabConfig.from_dict({"genome": {"wave_states": "sine"}})
     with pytest.raises(ConfigError, match="unknown key genome.size"):
         LabConfig.from_dict({"genome": {"size": 3}})
     with pytest.raises(ConfigError, match="map-elites archive keeps whole genomes"):

@@ -54,7 +54,8 @@ _QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament"
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
-                           "genome.encoding": args.encoding, "search.sigma": args.sigma,
+                           "genome.encoding": args.encoding,
+                           "genome.wave_states": args.wave_states, "search.sigma": args.sigma,
                            "search.restart": args.restart,
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament,
@@ -86,7 +87,8 @@ def evolve(args: argparse.Namespace) -> int:
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
-                args.encoding or args.sigma is not None or args.start or args.restart:
+                args.encoding or args.wave_states or args.sigma is not None or args.start \
+                or args.restart:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -137,9 +139,10 @@ def _start(path: str | None, config: LabConfig) -> Genome | None:
         return None
     from .. import grow
 
-    genome = _genome_file(Path(path)).genome
+    saved = _genome_file(Path(path))
+    genome = saved.genome
     if genome.segments != config.body.segments:
-        genome = grow(genome, config.body.segments)
+        genome = grow(genome, config.body.segments, saved.config.genome.wave_states)
     return genome
 
 
@@ -237,7 +240,8 @@ def _grown(saved: SavedGenome, segments: int) -> SavedGenome:
     from .. import grow
 
     config = saved.config.with_overrides({"body.segments": segments, "body.damage": ""})
-    return SavedGenome(grow(saved.genome, segments), config, {}, saved.legacy, saved.machine)
+    grown = grow(saved.genome, segments, saved.config.genome.wave_states)
+    return SavedGenome(grown, config, {}, saved.legacy, saved.machine)
 
 
 def _replay_config(saved: SavedGenome, args: argparse.Namespace) -> LabConfig:

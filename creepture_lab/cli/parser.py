@@ -20,6 +20,7 @@ from .. import (
     PRESETS,
     RESTARTS,
     TERRAINS,
+    WAVE_STATES,
     __version__,
 )
 from . import commands
@@ -119,6 +120,9 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--encoding", choices=ENCODINGS, help="the genes (default: the config's): "
                    "direct, every weight and state; or wave, a 2-segment genome copied along "
                    "the body")
+    e.add_argument("--wave-states", choices=WAVE_STATES, help="wave: each segment's initial "
+                   "states, linear (from the tail's to the head's) or alternate (the two "
+                   "segments' states in turn)")
     e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
     e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
                    "stalls, none (go on), random (start again at a random genome) or best "

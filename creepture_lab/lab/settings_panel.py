@@ -101,6 +101,7 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
                 2000, 1),
         Control("search.restart", "CMA-ES restart when stalled", "dropdown"),
         Control("genome.encoding", "genes", "dropdown"),
+        Control("genome.wave_states", "wave genes' initial states", "dropdown"),
     )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),

@@ -31,6 +31,7 @@ DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # see
 MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
 ALGORITHMS = ("ga", "map-elites", "random", "cma-es")  # search/interface.py
 ENCODINGS = ("direct", "wave")  # model/encoding.py
+WAVE_STATES = ("linear", "alternate")  # a wave genome's initial-state rule (encoding.py)
 EMITTERS = ("mutation", "crossover", "cma-mae")  # how map-elites makes children (mapelites.py)
 RESTARTS = ("none", "random", "best")  # what cma-es does when it stalls (search/cma_es.py)
 # A config file's search section written before the emitter keys existed (every run
@@ -294,6 +295,10 @@ class GenomeConfig:
                             "direct: every weight and state (the paper; grows with the body); "
                             "wave: a 2-segment genome copied along the body (32 genes at any "
                             "length)", reset=True)
+    wave_states: str = _choice("linear", WAVE_STATES,
+                               "wave: each segment's initial states from the 2-segment "
+                               "genome's a and b; linear runs from a (the tail) to b (the "
+                               "head), alternate gives a, b, a, b, ...", reset=True)
 
 
 _SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,

@@ -12,11 +12,14 @@ the 2-segment genome, in 2 x 2 blocks:
   its own CPGs by W[0:2, 0:2]; every other segment by W[2:4, 2:4];
 - segment k takes input from segment k + 1 by W[0:2, 2:4], and from segment k - 1 by
   W[2:4, 0:2]; other segments are not coupled;
-- initial states: segment 0 takes the first segment's 2 x 4 states a, the last segment
-  the second's b, and segment k in between (1 - t) a + t b with t = k / (segments - 1).
+- initial states (``genome.wave_states``), from the first segment's 2 x 4 states a and the
+  second's b: ``linear``, segment 0 takes a, the last segment b, and segment k in between
+  (1 - t) a + t b with t = k / (segments - 1); ``alternate``, segment k takes a for even k
+  and b for odd k, so that every segment starts from a state one of the two had.
 
-So at 2 segments ``wave`` is the identity, a wave genome's file holds its genes (``genes``
-reads them back) and any 2-segment genome, the paper's champions too, grows to any length.
+So at 2 segments ``wave`` is the identity (under either state rule), a wave genome's file
+holds its genes (``genes`` reads them back) and any 2-segment genome, the paper's champions
+too, grows to any length.
 The choice and its pilot: docs/notebook.md, issue 34.
 """
 
@@ -35,8 +38,8 @@ def gene_segments(encoding: str, segments: int) -> int:
     return WAVE_SEGMENTS if encoding == "wave" else segments
 
 
-def expand(encoding: str, weights: np.ndarray, states: np.ndarray, segments: int
-           ) -> tuple[np.ndarray, np.ndarray]:
+def expand(encoding: str, weights: np.ndarray, states: np.ndarray, segments: int,
+           wave_states: str = "linear") -> tuple[np.ndarray, np.ndarray]:
     """Genes, stacked ((n, g, g) weights, (n, g, 4) states), as genomes of ``segments``."""
     if encoding == "direct":
         return weights, states
@@ -50,32 +53,44 @@ def expand(encoding: str, weights: np.ndarray, states: np.ndarray, segments: int
             full[:, rows, 2 * k + 2:2 * k + 4] = weights[:, 0:2, 2:4]
         if k > 0:
             full[:, rows, 2 * k - 2:2 * k] = weights[:, 2:4, 0:2]
-    first, last = states[:, 0:2], states[:, 2:4]
-    t = np.arange(segments, dtype=np.float64) / max(1, segments - 1)
+    return full, _wave_states(states, segments, wave_states).reshape(n, num, 4)
+
+
+def _wave_states(states: np.ndarray, segments: int, rule: str) -> np.ndarray:
+    """(n, segments, 2, 4): each segment's initial states under the rule."""
+    first, second = states[:, None, 0:2], states[:, None, 2:4]
+    k = np.arange(segments)[None, :, None, None]
+    if rule == "alternate":
+        return np.where(k % 2 == 0, first, second)
+    t = k / max(1, segments - 1)
     # (1 - t) a + t b: exactly a at t = 0 and b at t = 1 (a + t (b - a) is not)
-    t = t[None, :, None, None]
-    mixed = (1.0 - t) * first[:, None] + t * last[:, None]
-    return full, np.clip(mixed.reshape(n, num, 4), -1.0, 1.0)
+    return np.clip((1.0 - t) * first + t * second, -1.0, 1.0)
 
 
-def expand_genome(encoding: str, genes: Genome, segments: int) -> Genome:
-    weights, states = expand(encoding, genes.weights[None], genes.initial_state[None], segments)
+def expand_genome(encoding: str, genes: Genome, segments: int,
+                  wave_states: str = "linear") -> Genome:
+    weights, states = expand(encoding, genes.weights[None], genes.initial_state[None],
+                             segments, wave_states)
     return Genome(weights[0], states[0])
 
 
-def genes(genome: Genome) -> Genome:
-    """The 2-segment genes of a genome ``wave`` made (or of any 2-segment genome)."""
+def genes(genome: Genome, wave_states: str = "linear") -> Genome:
+    """The 2-segment genes of a genome ``wave`` made under the state rule (or of any
+    2-segment genome)."""
     w, s = genome.weights, genome.initial_state
+    second = s[2:4] if wave_states == "alternate" and genome.segments > 1 else s[-2:]
     g = Genome(np.block([[w[0:2, 0:2], w[0:2, 2:4]], [w[2:4, 0:2], w[-2:, -2:]]])
                if genome.segments > 1 else np.pad(w, ((0, 2), (0, 2))),
-               np.concatenate([s[0:2], s[-2:]]))
-    if expand_genome("wave", g, genome.segments) != genome:
-        raise GenomeError(f"this {genome.segments}-segment genome is not a wave genome (its "
-                          "segments are not copies of one another): only a wave genome or "
-                          "a 2-segment genome grows to another length")
+               np.concatenate([s[0:2], second]))
+    if expand_genome("wave", g, genome.segments, wave_states) != genome:
+        raise GenomeError(f"this {genome.segments}-segment genome is not a wave genome with "
+                          f"{wave_states} states (its segments are not copies of one "
+                          "another): only a wave genome or a 2-segment genome grows to "
+                          "another length")
     return g
 
 
-def grow(genome: Genome, segments: int) -> Genome:
-    """A wave genome (or a 2-segment genome) on a body of ``segments``."""
-    return expand_genome("wave", genes(genome), segments)
+def grow(genome: Genome, segments: int, wave_states: str = "linear") -> Genome:
+    """A wave genome (or a 2-segment genome) on a body of ``segments``, its initial states
+    under the rule it was made with (``genome.wave_states``)."""
+    return expand_genome("wave", genes(genome, wave_states), segments, wave_states)

@@ -38,7 +38,8 @@ class EncodedSearch:
     def __init__(self, config: LabConfig, make: Callable[[LabConfig, Genome | None], Search],
                  start: Genome | None = None) -> None:
         self.config = config
-        self.inner = make(gene_config(config), None if start is None else encoding.genes(start))
+        self.inner = make(gene_config(config), None if start is None else
+                          encoding.genes(start, config.genome.wave_states))
         self._best: tuple[Best | None, Best | None] = (None, None)  # (inner's, expanded)
         self._population: tuple[Any, ...] = (None, None, None, None)  # inner's, then expanded
 
@@ -46,13 +47,15 @@ class EncodedSearch:
         """The population as whole genomes, expanded once per population."""
         weights, states = self.inner.weights, self.inner.states
         if weights is not self._population[0] or states is not self._population[1]:
+            genome = self.config.genome
             self._population = (weights, states, *encoding.expand(
-                self.config.genome.encoding, weights, states, self.config.body.segments))
+                genome.encoding, weights, states, self.config.body.segments,
+                genome.wave_states))
         return self._population[2], self._population[3]
 
     def _genome(self, genes: Genome) -> Genome:
         return encoding.expand_genome(self.config.genome.encoding, genes,
-                                      self.config.body.segments)
+                                      self.config.body.segments, self.config.genome.wave_states)
 
     # --- what the run reads ---------------------------------------------------------------
     @property
@@ -78,8 +81,8 @@ class EncodedSearch:
     @best.setter
     def best(self, best: Best | None) -> None:
         inner = None if best is None else dataclasses.replace(
-            best, genome=encoding.genes(best.genome) if self.config.genome.encoding == "wave"
-            else best.genome)
+            best, genome=encoding.genes(best.genome, self.config.genome.wave_states)
+            if self.config.genome.encoding == "wave" else best.genome)
         self.inner.best = inner
         self._best = (inner, best)
 
@@ -121,7 +124,8 @@ class EncodedSearch:
 
     def set_config(self, config: LabConfig) -> None:
         if config.genome != self.config.genome:
-            raise ConfigError("genome.encoding changes the genes: start a new run (Reset)")
+            raise ConfigError("genome.encoding and genome.wave_states change the genes: start "
+                              "a new run (Reset)")
         self.inner.set_config(gene_config(config))
         self.config = config
 

@@ -16,15 +16,13 @@ the best's 60 s distance."""
 from __future__ import annotations
 
 import csv
-import json
 import math
 import statistics
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from creepture_lab.runs.run import read_history
+from pilot_runs import evolve_and_replay, measured
 
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-ga-population"
@@ -41,29 +39,15 @@ def generations(population: int) -> int:
 
 
 def run(population: int, seed: int) -> None:
-    out = OUT / f"pop-{population}" / f"seed-{seed}"
-    if (out / "replay.json").exists():
-        return
-    if (out / "checkpoint.npz").exists():
-        args = ["--resume", str(out), "--workers", "1"]
-    else:
-        args = ["--config", "original", "--engine", "box2d", "--segments", "4",
-                "--population", str(population), "--elites", str(round(0.3 * population)),
-                "--generations", str(generations(population)), "--seed", str(seed),
-                "--workers", "1", "--out", str(out)]
-    subprocess.run(["creepture-lab", "evolve", *args], check=True, capture_output=True)
-    replay = subprocess.run(["creepture-lab", "replay", str(out), "--seconds", "60", "--json"],
-                            check=True, capture_output=True, text=True).stdout
-    (out / "replay.json").write_text(replay)
+    evolve_and_replay(OUT / f"pop-{population}" / f"seed-{seed}", [
+        "--config", "original", "--engine", "box2d", "--segments", "4",
+        "--population", str(population), "--elites", str(round(0.3 * population)),
+        "--generations", str(generations(population)), "--seed", str(seed)])
 
 
-def measured(population: int, seed: int) -> dict[str, object]:
+def row(population: int, seed: int) -> dict[str, object]:
     out = OUT / f"pop-{population}" / f"seed-{seed}"
-    history = read_history(out / "history.csv")
-    within = {h: max(r.best_fitness for r in history if r.evaluations <= h) for h in HORIZONS}
-    distance = json.loads((out / "replay.json").read_text())["distance"]["60"]
-    return {"population": population, "seed": seed,
-            **{f"best@{h}": v for h, v in within.items()}, "distance_60s": distance}
+    return {"population": population, "seed": seed, **measured(out, HORIZONS)}
 
 
 def table(rows: list[dict[str, object]]) -> list[str]:
@@ -93,7 +77,7 @@ def main() -> None:
     if "--table" not in sys.argv:
         with ThreadPoolExecutor(2) as pool:
             list(pool.map(lambda job: run(*job), jobs))
-    rows = [measured(p, s) for p, s in jobs
+    rows = [row(p, s) for p, s in jobs
             if (OUT / f"pop-{p}" / f"seed-{s}" / "replay.json").exists()]
     with open(OUT.with_suffix(".csv"), "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))

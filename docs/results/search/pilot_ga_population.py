@@ -15,14 +15,10 @@ the best's 60 s distance."""
 
 from __future__ import annotations
 
-import csv
 import math
-import statistics
-import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from pilot_runs import evolve_and_replay, measured
+from pilot_runs import cells, evolve_and_replay, measured, run_pairs, write_tables
 
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-ga-population"
@@ -63,29 +59,16 @@ def table(rows: list[dict[str, object]]) -> list[str]:
         mine = [r for r in rows if r["population"] == population]
         if len(mine) < len(SEEDS):
             continue
-        median = {k: statistics.median(float(str(r[k])) for r in mine)
-                  for k in ("best@1000", "best@2100", "distance_60s")}
-        lines.append(f"| {population} | {generations(population)} | " +
-                     " | ".join(f"{float(str(r['best@2100'])):.1f}" for r in mine) +
-                     f" | {median['best@1000']:.1f} | {median['best@2100']:.1f}"
-                     f" | {median['distance_60s']:.1f} |")
+        lines.append(f"| {population} | {generations(population)} | {cells(mine)} |")
     return lines
 
 
 def main() -> None:
     jobs = [(p, s) for s in SEEDS for p in POPULATIONS]
-    if "--table" not in sys.argv:
-        with ThreadPoolExecutor(2) as pool:
-            list(pool.map(lambda job: run(*job), jobs))
+    run_pairs(run, jobs)
     rows = [row(p, s) for p, s in jobs
             if (OUT / f"pop-{p}" / f"seed-{s}" / "replay.json").exists()]
-    with open(OUT.with_suffix(".csv"), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    lines = table(rows)
-    OUT.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_tables(OUT, rows, table(rows))
 
 
 if __name__ == "__main__":

@@ -3,10 +3,15 @@ and what a finished run measured."""
 
 from __future__ import annotations
 
+import csv
 import json
+import statistics
 import subprocess
-from collections.abc import Sequence
+import sys
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+from typing import Any
 
 from creepture_lab.runs.run import read_history
 
@@ -32,3 +37,31 @@ def measured(out: Path, horizons: Sequence[int]) -> dict[str, float]:
               for h in horizons}
     distance = json.loads((out / "replay.json").read_text())["distance"]["60"]
     return {**within, "distance_60s": distance}
+
+
+def run_pairs(run: Callable[..., None], jobs: Sequence[tuple[Any, ...]]) -> None:
+    """Each job's run, two at a time (on one worker each: a seed gives one run on any)."""
+    if "--table" in sys.argv:  # --table: only the table of the runs finished so far
+        return
+    with ThreadPoolExecutor(2) as pool:
+        list(pool.map(lambda job: run(*job), jobs))
+
+
+def write_tables(out: Path, rows: list[dict[str, Any]], lines: list[str]) -> None:
+    """The rows to OUT.csv and the Markdown table to OUT.md, which is printed too."""
+    with open(out.with_suffix(".csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    out.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+def cells(runs: Sequence[dict[str, Any]]) -> str:
+    """A table row's numbers: each run's best within 2,100 evaluations, then the medians of
+    the best within 1,000 and 2,100 and of the 60 s distance."""
+    def median(key: str) -> str:
+        return f"{statistics.median(float(r[key]) for r in runs):.1f}"
+
+    return " | ".join([*(f"{float(r['best@2100']):.1f}" for r in runs), median("best@1000"),
+                       median("best@2100"), median("distance_60s")])

@@ -14,13 +14,9 @@ pilot-wave-states/segments-N/<rule>/seed-S; the table to pilot-wave-states.md an
 
 from __future__ import annotations
 
-import csv
-import statistics
-import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from pilot_runs import evolve_and_replay, measured
+from pilot_runs import cells, evolve_and_replay, measured, run_pairs, write_tables
 
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-wave-states"
@@ -57,30 +53,17 @@ def table(rows: list[dict[str, object]]) -> list[str]:
             mine = [r for r in rows if r["segments"] == segments and r["rule"] == rule]
             if len(mine) < len(SEEDS):
                 continue
-            median = {k: statistics.median(float(str(r[k])) for r in mine)
-                      for k in ("best@1000", "best@2100", "distance_60s")}
             genes = "direct" if rule == "direct" else f"wave, {rule}"
-            lines.append(f"| {segments} | {genes} | " +
-                         " | ".join(f"{float(str(r['best@2100'])):.1f}" for r in mine) +
-                         f" | {median['best@1000']:.1f} | {median['best@2100']:.1f}"
-                         f" | {median['distance_60s']:.1f} |")
+            lines.append(f"| {segments} | {genes} | {cells(mine)} |")
     return lines
 
 
 def main() -> None:
     jobs = [(g, r, s) for g in SEGMENTS for s in SEEDS for r in RULES]
-    if "--table" not in sys.argv:
-        with ThreadPoolExecutor(2) as pool:
-            list(pool.map(lambda job: run(*job), jobs))
+    run_pairs(run, jobs)
     rows = [{"segments": g, "rule": r, "seed": s, **measured(path(g, r, s), HORIZONS)}
             for g, r, s in jobs if (path(g, r, s) / "replay.json").exists()]
-    with open(OUT.with_suffix(".csv"), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    lines = table(rows)
-    OUT.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_tables(OUT, rows, table(rows))
 
 
 if __name__ == "__main__":

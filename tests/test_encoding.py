@@ -61,6 +61,14 @@ def test_an_alternate_wave_run_replays_grown_under_its_own_rule(tmp_path):
     expected = simulate([encoding.grow(genes, 6, "alternate")],
                         saved.config.with_value("body.segments", 6), [1.0])[0]
     assert json.loads(proc.stdout)["fitness"] == expected.fitness
+    linear = run_cli("replay", out, "--segments", "6", "--wave-states", "linear",
+                     "--seconds", "1", "--json")
+    assert linear.returncode == 0, linear.stderr
+    expected = simulate([encoding.grow(genes, 6, "linear")],
+                        saved.config.with_value("body.segments", 6), [1.0])[0]
+    assert json.loads(linear.stdout)["fitness"] == expected.fitness
+    alone = main_cli("replay", out, "--wave-states", "linear")
+    assert alone.returncode != 0 and "give --segments N with it" in alone.stderr
 
 
 def test_at_two_segments_it_is_the_identity_and_the_genes_come_back_from_any_length():

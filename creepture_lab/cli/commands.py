@@ -188,7 +188,9 @@ def replay(args: argparse.Namespace) -> int:
     path = Path(args.genome)
     saved = _genome_to_replay(path, args)
     if args.segments is not None:
-        saved = _grown(saved, args.segments)
+        saved = _grown(saved, args.segments, args.wave_states)
+    elif args.wave_states:
+        raise ConfigError("--wave-states grows a genome: give --segments N with it")
     config = _replay_config(saved, args)
     check_engine(config.body)
     times = sorted(set(args.seconds))
@@ -235,12 +237,18 @@ def _genome_file(path: Path) -> SavedGenome:
     return load_genome(path / "best.yaml" if path.is_dir() else path)
 
 
-def _grown(saved: SavedGenome, segments: int) -> SavedGenome:
-    """A wave genome (or a 2-segment one) on ``segments``, under its config for that body."""
+def _grown(saved: SavedGenome, segments: int, rule: str | None = None) -> SavedGenome:
+    """A wave genome (or a 2-segment one) on ``segments``, its states grown by ``rule`` (the
+    genome's own by default), under its config for that body."""
     from .. import grow
 
-    config = saved.config.with_overrides({"body.segments": segments, "body.damage": ""})
-    grown = grow(saved.genome, segments, saved.config.genome.wave_states)
+    own = saved.config.genome.wave_states
+    rule = rule or own
+    # the genes come back by the genome's own rule (a 2-segment genome is its genes), then
+    # grow by the one asked
+    grown = grow(grow(saved.genome, 2, own), segments, rule)
+    config = saved.config.with_overrides({"body.segments": segments, "body.damage": "",
+                                          "genome.wave_states": rule})
     return SavedGenome(grown, config, {}, saved.legacy, saved.machine)
 
 

@@ -189,6 +189,9 @@ def _add_replay(sub: Any) -> None:
     r.add_argument("--segments", type=_bounded("--segments", 1, MAX_SEGMENTS), metavar="N",
                    help="grow a wave genome (or any 2-segment genome) to N segments and "
                    "replay that (docs/config.md, genome.encoding)")
+    r.add_argument("--wave-states", choices=WAVE_STATES, help="with --segments: grow the "
+                   "initial states by this rule (default: the rule the genome was made "
+                   "with; any rule grows a 2-segment genome)")
     r.add_argument("--engine", choices=ENGINES, help="evaluate on this physics engine")
     r.add_argument("--terrain", choices=TERRAINS, help="evaluate on this terrain (its other "
                    "parameters from the config)")

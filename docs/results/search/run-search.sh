@@ -4,7 +4,8 @@
 # continues the one in progress. Seeds 9001-9003 were the library pilot's
 # (pilot_cma_libraries.py): left out here.
 #   SEGMENTS="4" SEEDS="1 2 3" SEARCHES="ga random cma-es ga-wave cma-es-wave" run-search.sh
-# (and cma-es-best: CMA-ES with search.restart best, the restarts pilot's choice)
+# (and cma-es-best: CMA-ES with search.restart best, the restarts pilot's choice; and
+# ga-wave-alternate: the GA on wave genes whose states alternate, the wave pilot's choice)
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 OUT=docs/results/search/runs
@@ -12,8 +13,10 @@ BUDGET=10530
 for segments in ${SEGMENTS:-4}; do
 for seed in ${SEEDS:-1 2 3}; do
 for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
-  algorithm=${search%-wave}
-  encoding=direct; [[ $search == *-wave ]] && encoding=wave
+  # ga-wave-alternate: wave genes with alternate initial states (pilot_wave_states.py)
+  states=(); [[ $search == *-alternate ]] && states=(--wave-states alternate)
+  algorithm=${search%-alternate}; algorithm=${algorithm%-wave}
+  encoding=direct; [[ $search == *-wave* ]] && encoding=wave
   restart=()  # cma-es-best: CMA-ES restarting at the run's best when it stalls
   if [[ $algorithm == cma-es-best ]]; then algorithm=cma-es; restart=(--restart best); fi
   genes=$(( segments * 2 ))
@@ -31,7 +34,7 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
     creepture-lab evolve --resume $out --workers 2
   else
     creepture-lab evolve --config original --engine box2d --segments $segments \
-        --algorithm $algorithm "${restart[@]}" --encoding $encoding \
+        --algorithm $algorithm "${restart[@]}" --encoding $encoding "${states[@]}" \
         --generations $generations --seed $seed \
         --workers 2 --out $out
   fi

@@ -18,7 +18,7 @@ from creepture_lab import plot_groups, read_groups, table_of_groups
 HERE = Path(__file__).parent
 RUNS = HERE / "runs"
 MARKS = (1000, 2100, 10530)
-ORDER = ("ga", "random", "cma-es", "cma-es-best", "ga-wave", "cma-es-wave")
+ORDER = ("ga", "random", "cma-es", "cma-es-best", "ga-wave", "cma-es-wave", "ga-wave-alternate")
 PAPER_60S = {2: 185.0, 3: 138.0, 4: 119.0, 5: 61.0}  # Table 3, 60 s
 # "faster to a good gait": the paper GA's median 150-generation champion at 4 segments
 # (Table 3 under portable numerics, results.md section 7), to reach within 2,100 evaluations
@@ -70,6 +70,7 @@ def main() -> None:
         plot_groups(groups, HERE / f"curves-segments-{segments}.png",
                     f"{segments} segments, Box2D, original (portable numerics)")
     lines += transfer()
+    lines += transfer_states()
     (HERE / "summary.md").write_text("\n".join(lines) + "\n")
     with open(HERE / "searches.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -154,6 +155,27 @@ def transfer() -> list[str]:
             r = json.loads((tuned / "replay.json").read_text())
             cell = f"{r['fitness']:.1f}, {r['distance']['60']:.1f}"
         lines.append(f"| {stem} | {d[0]:.1f} | {d[1]:.1f} | {d[2]:.1f} | {cell} |")
+    return [*lines, ""]
+
+
+def transfer_states() -> list[str]:
+    """transfer-states.sh: the 2-segment bests grown by each state rule (median 60 s)."""
+    out = HERE / "transfer" / "states"
+    if not out.exists():
+        return []
+    lines = ["## 2-segment bests grown by each state rule (transfer-states.sh)", "",
+             "60 s distance on 4, 6 and 8 segments with no further evaluation, median "
+             "[min, max] over seeds 1-10:", "",
+             "| 2-segment runs | rule | on 4 | on 6 | on 8 |", "|---|---|---|---|---|"]
+    for source in ("ga", "cma-es"):
+        for rule in ("linear", "alternate"):
+            cells = []
+            for segments in (4, 6, 8):
+                d = [json.loads(f.read_text())["distance"]["60"]
+                     for f in sorted(out.glob(f"{source}-seed-*-{rule}-on-{segments}.json"))]
+                cells.append(f"{statistics.median(d):.1f} [{min(d):.1f}, {max(d):.1f}]"
+                             if d else "–")
+            lines.append(f"| {source} | {rule} | " + " | ".join(cells) + " |")
     return [*lines, ""]
 
 

@@ -1,0 +1,55 @@
+format: creepture-genome/2
+segments: 8
+weights:
+- [1, 1, 1, 0, 0, 1, 0, 0, 1, -1, 0, 1, 0, -1, 1, 1]
+- [1, -1, -1, -1, 1, 1, 0, 0, 1, 0, -1, -1, 1, -1, 1, 1]
+- [-1, 0, 1, -1, 0, 1, 1, 1, 0, 1, 1, 0, -1, 0, -1, -1]
+- [-1, 0, -1, 1, 0, 0, 1, 0, -1, -1, 0, 0, 1, 1, 0, 0]
+- [1, -1, 0, -1, 0, 1, -1, 0, -1, 1, -1, 1, -1, -1, 0, 1]
+- [-1, -1, -1, -1, 1, 0, -1, -1, 1, 1, -1, -1, 0, -1, 1, 1]
+- [0, -1, 0, -1, 0, 0, 0, -1, 0, 0, 0, 1, 0, 0, 1, 1]
+- [0, 1, 0, 1, 0, 0, 1, 1, -1, -1, -1, -1, 1, -1, 1, -1]
+- [-1, 0, -1, 0, 0, 1, 0, 0, -1, -1, 0, 0, 1, 0, 1, 1]
+- [0, -1, 1, 1, -1, 1, -1, 1, -1, -1, 1, 0, 0, 0, 0, -1]
+- [-1, 1, 1, 0, 1, 1, 0, 1, -1, -1, 1, -1, -1, -1, -1, -1]
+- [1, -1, 1, -1, 0, -1, 0, -1, -1, 0, -1, 1, 1, 1, 1, -1]
+- [1, 1, -1, -1, -1, 1, -1, 1, -1, 0, 0, -1, 0, 1, 1, 0]
+- [0, -1, 0, 1, -1, -1, 0, -1, 1, -1, -1, -1, -1, -1, 1, -1]
+- [-1, 0, -1, 1, 1, -1, -1, 1, 1, 1, 1, 1, -1, 0, 0, 0]
+- [0, 0, -1, 1, -1, 0, -1, -1, 1, 1, 0, 0, 0, 0, -1, 1]
+initial_state:
+- [-0.228, -0.537, -0.281, -0.187]
+- [-0.866, 0.626, -0.553, 0.363]
+- [-0.101, 0.498, 0.319, -0.005]
+- [-0.058, 0.373, -0.984, -0.277]
+- [0.66, 0.192, 0.01, 0.43]
+- [-0.193, 0.364, -0.186, -0.444]
+- [-0.983, -0.22, -0.478, 0.445]
+- [0.255, -0.938, -0.418, -0.76]
+- [0.108, 0.853, 0.1, -0.94]
+- [-0.613, -0.568, 0.018, -0.996]
+- [-0.696, -0.482, 0.839, -0.49]
+- [0.481, -0.079, -0.598, 0.246]
+- [-0.608, 0.757, -0.864, 0.03232]
+- [0.289, 0.588, 0.13, 0.649]
+- [-0.349, -0.233, 0.93951, -0.589]
+- [-0.45, 0.074, -0.618, -0.016]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 30, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 9001}
+  body: {engine: box2d, segments: 8, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: speed, servo_gain: 10.0, servo_span: 150.0, damage: ''}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed, numerics: portable}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0}
+  search: {algorithm: ga, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 4, initial: 100, qd_offset: -100.0, emitters: 5, patience: 1, learning_rate: 0.1, sigma: 0.3, cma_population: 0,
+    restart: none}
+  genome: {encoding: direct, wave_states: linear}
+result: {fitness: 7.487793779252657, distance: 9.733871459960938, energy: 3593.724289133249, generation: 22, seed: 9001, stretch: 1}
+machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

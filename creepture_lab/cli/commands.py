@@ -54,7 +54,8 @@ _QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament"
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
-                           "genome.encoding": args.encoding, "search.sigma": args.sigma,
+                           "genome.encoding": args.encoding,
+                           "genome.wave_states": args.wave_states, "search.sigma": args.sigma,
                            "search.restart": args.restart,
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament,
@@ -86,7 +87,8 @@ def evolve(args: argparse.Namespace) -> int:
     if args.resume:
         if args.config or args.segments or args.population or args.elites or \
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
-                args.encoding or args.sigma is not None or args.start or args.restart:
+                args.encoding or args.wave_states or args.sigma is not None or args.start \
+                or args.restart:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -137,9 +139,10 @@ def _start(path: str | None, config: LabConfig) -> Genome | None:
         return None
     from .. import grow
 
-    genome = _genome_file(Path(path)).genome
+    saved = _genome_file(Path(path))
+    genome = saved.genome
     if genome.segments != config.body.segments:
-        genome = grow(genome, config.body.segments)
+        genome = grow(genome, config.body.segments, saved.config.genome.wave_states)
     return genome
 
 
@@ -185,7 +188,9 @@ def replay(args: argparse.Namespace) -> int:
     path = Path(args.genome)
     saved = _genome_to_replay(path, args)
     if args.segments is not None:
-        saved = _grown(saved, args.segments)
+        saved = _grown(saved, args.segments, args.wave_states)
+    elif args.wave_states:
+        raise ConfigError("--wave-states grows a genome: give --segments N with it")
     config = _replay_config(saved, args)
     check_engine(config.body)
     times = sorted(set(args.seconds))
@@ -232,12 +237,19 @@ def _genome_file(path: Path) -> SavedGenome:
     return load_genome(path / "best.yaml" if path.is_dir() else path)
 
 
-def _grown(saved: SavedGenome, segments: int) -> SavedGenome:
-    """A wave genome (or a 2-segment one) on ``segments``, under its config for that body."""
+def _grown(saved: SavedGenome, segments: int, rule: str | None = None) -> SavedGenome:
+    """A wave genome (or a 2-segment one) on ``segments``, its states grown by ``rule`` (the
+    genome's own by default), under its config for that body."""
     from .. import grow
 
-    config = saved.config.with_overrides({"body.segments": segments, "body.damage": ""})
-    return SavedGenome(grow(saved.genome, segments), config, {}, saved.legacy, saved.machine)
+    own = saved.config.genome.wave_states
+    rule = rule or own
+    # the genes come back by the genome's own rule (a 2-segment genome is its genes), then
+    # grow by the one asked
+    grown = grow(grow(saved.genome, 2, own), segments, rule)
+    config = saved.config.with_overrides({"body.segments": segments, "body.damage": "",
+                                          "genome.wave_states": rule})
+    return SavedGenome(grown, config, {}, saved.legacy, saved.machine)
 
 
 def _replay_config(saved: SavedGenome, args: argparse.Namespace) -> LabConfig:

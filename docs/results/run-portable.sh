@@ -19,7 +19,8 @@ for engine in box2d pymunk; do
       --out $OUT/robust-$engine
 done
 # This session ran: the 2-segment robust and plain runs first (SEGMENTS=2), then TABLE3="2 3 4"
-# and the 4-segment ones (SEGMENTS=4); Table 3's 5 segments were not run (see results.md).
+# and the 4-segment ones (SEGMENTS=4); Table 3's 5 segments came a session later (TABLE3=5,
+# the experiment command alone: about 35 minutes with other runs beside it).
 # The never-stall servo runs (run-never-stall-S.sh) under portable numerics: this session ran
 # one 2-segment run of the 18 (RUNS=1 SEGMENTS_NS=2); the rest is the same command.
 creepture-lab experiment --config docs/results/pilots/never-stall-S.yaml \

@@ -176,3 +176,24 @@ def test_a_run_starts_from_a_grown_two_segment_genome(tmp_path):
             assert (best.weights != start.weights).mean() < 0.5
     proc = main_cli("evolve", "--resume", tmp_path / "ga", "--from", path)
     assert proc.returncode != 0 and "--resume continues a run" in proc.stderr
+
+
+def test_a_start_genome_grows_by_the_rule_asked_or_else_by_its_own(tmp_path):
+    two = tmp_path / "two.yaml"
+    two.write_text(GENES.to_yaml(LabConfig().with_value("body.segments", 2)))
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 1.0}\n")
+    alternate = LabConfig().with_overrides({"body.segments": 3,
+                                            "genome.wave_states": "alternate"})
+    three = tmp_path / "three.yaml"  # a 3-segment wave genome made with alternate states
+    three.write_text(encoding.grow(GENES, 3, "alternate").to_yaml(alternate))
+    cases = [(two, ["--wave-states", "alternate"], encoding.grow(GENES, 5, "alternate")),
+             (three, [], encoding.grow(GENES, 5, "alternate")),
+             (three, ["--wave-states", "linear"], encoding.grow(GENES, 5))]
+    for i, (path, flags, expected) in enumerate(cases):
+        out = tmp_path / f"run-{i}"
+        done = main_cli("evolve", "--config", config, "--from", path, *flags, "--segments",
+                        "5", "--population", "4", "--elites", "1", "--generations", "1",
+                        "--workers", "1", "--out", out)
+        assert done.returncode == 0, done.stderr
+        assert load_genome(out / "start.yaml").genome == expected, (path.name, flags)

@@ -109,7 +109,8 @@ def evolve(args: argparse.Namespace) -> int:
                 run.set_config(run.config.with_value("ga.generations", args.generations), "cli")
         else:
             assert config is not None
-            run = Evolution(config, evaluator, args.out, start=_start(args.start, config))
+            run = Evolution(config, evaluator, args.out, start=_start(args.start, config,
+                                                                   args.wave_states))
         with run:
             bar = ProgressBar(run.config.ga.generations)
             print(f"evolving {_describe_search(run.config)}, {run.config.ga.generations} "
@@ -133,17 +134,24 @@ def evolve(args: argparse.Namespace) -> int:
     return 0
 
 
-def _start(path: str | None, config: LabConfig) -> Genome | None:
-    """evolve --from: the genome, grown to the run's body if it has another length."""
+def _start(path: str | None, config: LabConfig, rule: str | None) -> Genome | None:
+    """evolve --from: the genome, grown to the run's body if it has another length (its
+    states by ``rule``, --wave-states, or else by its own rule)."""
     if path is None:
         return None
+    saved = _genome_file(Path(path))
+    if saved.genome.segments == config.body.segments:
+        return saved.genome
+    return _regrow(saved, config.body.segments, rule)
+
+
+def _regrow(saved: SavedGenome, segments: int, rule: str | None) -> Genome:
+    """A wave genome (or a 2-segment one) on ``segments``: its genes come back by the rule
+    it was made with (a 2-segment genome is its genes), then grow by ``rule`` or that one."""
     from .. import grow
 
-    saved = _genome_file(Path(path))
-    genome = saved.genome
-    if genome.segments != config.body.segments:
-        genome = grow(genome, config.body.segments, saved.config.genome.wave_states)
-    return genome
+    own = saved.config.genome.wave_states
+    return grow(grow(saved.genome, 2, own), segments, rule or own)
 
 
 def _describe_search(config: LabConfig) -> str:
@@ -240,16 +248,10 @@ def _genome_file(path: Path) -> SavedGenome:
 def _grown(saved: SavedGenome, segments: int, rule: str | None = None) -> SavedGenome:
     """A wave genome (or a 2-segment one) on ``segments``, its states grown by ``rule`` (the
     genome's own by default), under its config for that body."""
-    from .. import grow
-
-    own = saved.config.genome.wave_states
-    rule = rule or own
-    # the genes come back by the genome's own rule (a 2-segment genome is its genes), then
-    # grow by the one asked
-    grown = grow(grow(saved.genome, 2, own), segments, rule)
     config = saved.config.with_overrides({"body.segments": segments, "body.damage": "",
-                                          "genome.wave_states": rule})
-    return SavedGenome(grown, config, {}, saved.legacy, saved.machine)
+                                          "genome.wave_states": rule or
+                                          saved.config.genome.wave_states})
+    return SavedGenome(_regrow(saved, segments, rule), config, {}, saved.legacy, saved.machine)
 
 
 def _replay_config(saved: SavedGenome, args: argparse.Namespace) -> LabConfig:

@@ -122,7 +122,8 @@ def _add_evolve(sub: Any) -> None:
                    "the body")
     e.add_argument("--wave-states", choices=WAVE_STATES, help="wave: each segment's initial "
                    "states, linear (from the tail's to the head's) or alternate (the two "
-                   "segments' states in turn)")
+                   "segments' states in turn); also how a --from genome of another length "
+                   "grows (default: its own rule)")
     e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
     e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
                    "stalls, none (go on), random (start again at a random genome) or best "

@@ -176,6 +176,21 @@ def transfer_states() -> list[str]:
                 cells.append(f"{statistics.median(d):.1f} [{min(d):.1f}, {max(d):.1f}]"
                              if d else "–")
             lines.append(f"| {source} | {rule} | " + " | ".join(cells) + " |")
+    lines += ["", "Fine-tuned directly on 8 segments for 1,008 evaluations from the grown "
+              "genome (fitness, 60 s distance):", "",
+              "| 2-segment run | grown linearly (transfer.sh) | grown alternately |",
+              "|---|---|---|"]
+    for source in ("ga", "cma-es"):
+        for seed in (1, 2, 3):
+            runs = (HERE / "transfer" / "finetune-8" / f"segments-2-{source}-seed-{seed}",
+                    out / "finetune-8" / f"{source}-seed-{seed}-alternate")
+            cells = []
+            for run in runs:
+                r = run / "replay.json"
+                done = json.loads(r.read_text()) if r.exists() else None
+                cells.append(f"{done['fitness']:.1f}, {done['distance']['60']:.1f}"
+                             if done else "–")
+            lines.append(f"| {source} seed {seed} | {cells[0]} | {cells[1]} |")
     return [*lines, ""]
 
 

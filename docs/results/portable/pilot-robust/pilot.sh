@@ -6,7 +6,8 @@
 # Resumable. Then: python docs/results/portable/pilot-robust/spreads.py
 set -euo pipefail
 cd "$(dirname "$0")"
-for variant in robust-60s plain-60s robust-20s-1e-6 plain; do  # the costliest, most telling first
+# Round 3 (a session later): robust-60s-k8, the worst of 8 over 60 s.
+for variant in robust-60s plain-60s robust-20s-1e-6 plain robust-60s-k8; do  # costliest first
   config=$variant.yaml; [[ $variant == plain ]] && config=original
   creepture-lab experiment --config $config --engine box2d --segments 2 --runs 2 \
       --generations 60 --seed 3001 --workers 2 --out $variant

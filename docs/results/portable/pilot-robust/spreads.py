@@ -22,6 +22,7 @@ VARIANTS = {  # name: what its fitness is
     "plain-60s": "plain, 60 s window",
     "robust-20s-1e-6": "worst of 5, jitter 1e-6, 20 s window",
     "robust-60s": "worst of 5, jitter 1e-9, 60 s window",
+    "robust-60s-k8": "worst of 8, jitter 1e-9, 60 s window (round 3)",
 }
 
 

@@ -23,7 +23,8 @@ PAPER_60S = {2: 185.0, 3: 138.0, 4: 119.0, 5: 61.0}  # Table 3, 60 s
 # "faster to a good gait": the paper GA's median 150-generation champion at 4 segments
 # (Table 3 under portable numerics, results.md section 7), to reach within 2,100 evaluations
 ANCHOR = {4: 59.1}
-TARGETS = (30.0, 40.0, 50.0)
+# the fitnesses whose first reaching is counted (the last: the extrapolation's target)
+TARGETS = {4: (30.0, 40.0, 50.0, ANCHOR[4]), 6: (10.0, 20.0, 30.0), 8: (10.0, 20.0, 25.0)}
 
 
 def distance_60(run: Path) -> float | None:
@@ -62,8 +63,8 @@ def main() -> None:
                              "evaluations": int(c.evaluations[-1]),
                              "best": float(c.best[-1]), "distance_60": distance_60(c.path)})
         lines += against_random(groups)
-        if segments in ANCHOR:
-            lines += to_reach(groups, (*TARGETS, ANCHOR[segments]))
+        if segments in TARGETS:
+            lines += to_reach(groups, TARGETS[segments], extrapolate=segments in ANCHOR)
         if segments in PAPER_60S:
             lines.append(f"\nTable 3 at {segments} segments, 60 s: {PAPER_60S[segments]:g}.")
         lines.append("")
@@ -111,17 +112,18 @@ def first_reach(curve, target: float) -> float:
     return float(curve.evaluations[hit[0]]) if hit.size else float("inf")
 
 
-def to_reach(groups: list, targets: tuple[float, ...]) -> list[str]:
+def to_reach(groups: list, targets: tuple[float, ...], extrapolate: bool) -> list[str]:
     """How far each search is from the "faster" goal: the median evaluations to reach each
-    fitness (a run that never does counts as beyond every other), and the rate the median
-    best gains per doubling of the evaluations from 2,100 to 10,530, extrapolated to the
-    anchor (the last target)."""
+    fitness (a run that never does counts as beyond every other); with ``extrapolate``, the
+    rate the median best gains per doubling of the evaluations from 2,100 to 10,530, and
+    where that rate reaches the anchor (the last target)."""
     head = " | ".join(f"fitness {t:g}" for t in targets)
-    lines = ["", "Evaluations to first reach a fitness, median over the runs (runs that "
-             "reach it); and the median best's gain per doubling from 2,100 to 10,530 "
-             f"evaluations, extrapolated to {targets[-1]:g}:", "",
-             f"| search | {head} | gain per doubling | extrapolated to {targets[-1]:g} |",
-             "|---|" + "---:|" * (len(targets) + 2)]
+    more = f" | gain per doubling | extrapolated to {targets[-1]:g}" if extrapolate else ""
+    lines = ["", "Evaluations to first reach a fitness, median over the runs (in brackets, the "
+             "runs that reach it)" + ("; and the median best's gain per doubling from 2,100 "
+             f"to 10,530 evaluations, extrapolated to {targets[-1]:g}" if extrapolate else "") +
+             ":", "", f"| search | {head}{more} |",
+             "|---|" + "---:|" * (len(targets) + 2 * extrapolate)]
     for g in groups:
         cells = []
         for t in targets:
@@ -130,11 +132,12 @@ def to_reach(groups: list, targets: tuple[float, ...]) -> list[str]:
             reached = sum(np.isfinite(hits))
             shown = "> 10,530" if np.isinf(median) else f"{median:,.0f}"
             cells.append(f"{shown} ({reached} of {len(hits)})")
-        low, high = g.quantiles(np.array([2100, 10530]))[1]
-        gain = (high - low) / np.log2(10530 / 2100)
-        beyond = 10530 * 2 ** ((targets[-1] - high) / gain) if gain > 0 else float("inf")
-        far = "> 1,000,000" if beyond > 1e6 else f"{beyond:,.0f}"
-        lines.append(f"| {g.name} | " + " | ".join(cells) + f" | {gain:.1f} | {far} |")
+        if extrapolate:
+            low, high = g.quantiles(np.array([2100, 10530]))[1]
+            gain = (high - low) / np.log2(10530 / 2100)
+            beyond = 10530 * 2 ** ((targets[-1] - high) / gain) if gain > 0 else float("inf")
+            cells += [f"{gain:.1f}", "> 1,000,000" if beyond > 1e6 else f"{beyond:,.0f}"]
+        lines.append(f"| {g.name} | " + " | ".join(cells) + " |")
     return lines
 
 

@@ -61,10 +61,12 @@ def _wave_states(states: np.ndarray, segments: int, rule: str) -> np.ndarray:
     first, second = states[:, None, 0:2], states[:, None, 2:4]
     k = np.arange(segments)[None, :, None, None]
     if rule == "alternate":
-        return np.where(k % 2 == 0, first, second)
-    t = k / max(1, segments - 1)
-    # (1 - t) a + t b: exactly a at t = 0 and b at t = 1 (a + t (b - a) is not)
-    return np.clip((1.0 - t) * first + t * second, -1.0, 1.0)
+        out: np.ndarray = np.where(k % 2 == 0, first, second)
+    else:
+        t = k / max(1, segments - 1)
+        # (1 - t) a + t b: exactly a at t = 0 and b at t = 1 (a + t (b - a) is not)
+        out = np.clip((1.0 - t) * first + t * second, -1.0, 1.0)
+    return out
 
 
 def expand_genome(encoding: str, genes: Genome, segments: int,

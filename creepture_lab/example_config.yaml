@@ -153,4 +153,3 @@ genome:                 # what the search evolves (docs/config.md)
   wave_states: linear   # wave: each segment's initial states from the 2-segment genome's a
                         # (its first segment's) and b: linear, from a at the tail to b at
                         # the head; alternate, a, b, a, b, ... (docs/notebook.md, issue 34)
-

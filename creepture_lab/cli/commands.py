@@ -248,9 +248,9 @@ def _genome_file(path: Path) -> SavedGenome:
 def _grown(saved: SavedGenome, segments: int, rule: str | None = None) -> SavedGenome:
     """A wave genome (or a 2-segment one) on ``segments``, its states grown by ``rule`` (the
     genome's own by default), under its config for that body."""
+    rule = rule or saved.config.genome.wave_states
     config = saved.config.with_overrides({"body.segments": segments, "body.damage": "",
-                                          "genome.wave_states": rule or
-                                          saved.config.genome.wave_states})
+                                          "genome.wave_states": rule})
     return SavedGenome(_regrow(saved, segments, rule), config, {}, saved.legacy, saved.machine)
 
 

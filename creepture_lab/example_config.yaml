@@ -150,6 +150,6 @@ genome:                 # what the search evolves (docs/config.md)
   encoding: direct      # direct: every weight and state (the paper; 32 genes at 2 segments,
                         # 96 at 4); wave: a 2-segment genome copied along the body (32
                         # genes at any length; grows with replay --segments N)
-  wave_states: linear   # wave: each segment's initial states from the 2-segment genome's a
-                        # (its first segment's) and b: linear, from a at the tail to b at
-                        # the head; alternate, a, b, a, b, ... (docs/notebook.md, issue 34)
+  wave_states: alternate  # wave: each segment's initial states from the 2-segment genome's
+                        # a (its first segment's) and b: alternate, a, b, a, b, ...; linear,
+                        # from a at the tail to b at the head (docs/notebook.md, issue 34)

@@ -29,7 +29,7 @@ def test_a_hand_written_genome_expands_to_the_documented_three_segment_genome():
     expected = np.block([[T, N, Z],
                          [P, Bk, N],
                          [Z, P, Bk]])
-    grown = encoding.grow(GENES, 3)
+    grown = encoding.grow(GENES, 3, "linear")
     assert np.array_equal(grown.weights, expected)
     assert np.array_equal(grown.initial_state, np.concatenate([A, (A + B) / 2, B]))
 
@@ -41,7 +41,7 @@ def test_alternate_states_give_each_segment_the_first_or_the_second_segment_s_st
     assert encoding.grow(GENES, 2, "alternate") == GENES
     assert encoding.genes(grown, "alternate") == GENES
     with pytest.raises(GenomeError, match="not a wave genome with linear states"):
-        encoding.genes(grown)  # its middle segment is not (A + B) / 2
+        encoding.genes(grown, "linear")  # its middle segment is not (A + B) / 2
 
 
 def test_an_alternate_wave_run_replays_grown_under_its_own_rule(tmp_path):
@@ -102,6 +102,17 @@ def test_bad_values_get_one_line():
 
 def test_a_config_without_the_section_is_direct():
     assert LabConfig.from_dict({"ga": {"seed": 1}}).genome.encoding == "direct"
+
+
+def test_states_alternate_by_default_but_a_file_written_before_the_key_grows_linearly():
+    assert LabConfig.from_dict({"genome": {"encoding": "wave"}}).genome.wave_states == \
+        "alternate"
+    assert encoding.grow(GENES, 3) == encoding.grow(GENES, 3, "alternate")
+    written = LabConfig().to_dict()  # what a run or genome file holds, every key
+    del written["genome"]["wave_states"]
+    assert LabConfig.from_dict(written).genome.wave_states == "linear"
+    del written["genome"]  # a file from before genome.encoding too
+    assert LabConfig.from_dict(written).genome.wave_states == "linear"
 
 
 def test_a_wave_run_records_its_encoding_and_replays_on_eight_segments(tmp_path):
@@ -189,7 +200,7 @@ def test_a_start_genome_grows_by_the_rule_asked_or_else_by_its_own(tmp_path):
     three.write_text(encoding.grow(GENES, 3, "alternate").to_yaml(alternate))
     cases = [(two, ["--wave-states", "alternate"], encoding.grow(GENES, 5, "alternate")),
              (three, [], encoding.grow(GENES, 5, "alternate")),
-             (three, ["--wave-states", "linear"], encoding.grow(GENES, 5))]
+             (three, ["--wave-states", "linear"], encoding.grow(GENES, 5, "linear"))]
     for i, (path, flags, expected) in enumerate(cases):
         out = tmp_path / f"run-{i}"
         done = main_cli("evolve", "--config", config, "--from", path, *flags, "--segments",

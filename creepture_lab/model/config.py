@@ -46,6 +46,9 @@ NUMERICS = ("portable", "native")  # model/numerics.py
 # (Its first six keys: later keys came and a file lists only those of its day.)
 WORLD_KEYS_BEFORE_NUMERICS = ("gravity", "step", "iterations", "position_iterations",
                               "ground_friction", "ground_half_length")
+# A config written in full (a world section listing those keys) with no genome.wave_states
+# was written while linear was the only rule, then the default: its genomes grow by it.
+LEGACY_WAVE_STATES = "linear"
 
 
 def _num(default: float, lo: float, hi: float, doc: str, *, lo_open: bool = False,
@@ -295,10 +298,16 @@ class GenomeConfig:
                             "direct: every weight and state (the paper; grows with the body); "
                             "wave: a 2-segment genome copied along the body (32 genes at any "
                             "length)", reset=True)
-    wave_states: str = _choice("linear", WAVE_STATES,
+    wave_states: str = _choice("alternate", WAVE_STATES,
                                "wave: each segment's initial states from the 2-segment "
-                               "genome's a and b; linear runs from a (the tail) to b (the "
-                               "head), alternate gives a, b, a, b, ...", reset=True)
+                               "genome's a and b; alternate gives a, b, a, b, ...; linear "
+                               "runs from a (the tail) to b (the head)", reset=True)
+
+
+def _written_in_full(data: dict[str, Any]) -> bool:
+    """A config a run or genome file wrote (every key of its day), not one a user wrote."""
+    world = data.get("world")
+    return isinstance(world, dict) and all(k in world for k in WORLD_KEYS_BEFORE_NUMERICS)
 
 
 _SECTIONS: dict[str, type] = {"cpg": CPGConfig, "ga": GAConfig, "body": BodyConfig,
@@ -451,8 +460,9 @@ class LabConfig:
         """Validate and build from nested mappings; missing keys keep their defaults (but a
         search section written in full before ``search.emitter`` existed keeps the emitter
         it ran with, ``LEGACY_EMITTER``, and a world section written in full before
-        ``world.numerics`` keeps ``native``), and anything wrong raises a one-line ConfigError
-        naming the key and its range."""
+        ``world.numerics`` keeps ``native``, and one written in full before
+        ``genome.wave_states`` keeps ``linear``), and anything wrong raises a one-line
+        ConfigError naming the key and its range."""
         if data is None:
             data = {}
         if not isinstance(data, dict):
@@ -461,10 +471,12 @@ class LabConfig:
         for name in data:
             if name not in _SECTIONS:
                 raise ConfigError(f"unknown section {name!r} (known: {', '.join(_SECTIONS)})")
-        world = data.get("world")
-        if isinstance(world, dict) and all(k in world for k in WORLD_KEYS_BEFORE_NUMERICS) \
-                and "numerics" not in world:
-            data = {**data, "world": {**world, "numerics": "native"}}  # an old file's config
+        if _written_in_full(data):  # an old file's config: what it ran with
+            world, genome = data["world"], data.get("genome") or {}
+            if "numerics" not in world:
+                data = {**data, "world": {**world, "numerics": "native"}}
+            if isinstance(genome, dict) and "wave_states" not in genome:
+                data = {**data, "genome": {**genome, "wave_states": LEGACY_WAVE_STATES}}
         search = data.get("search")
         if isinstance(search, dict) and all(k in search for k in SEARCH_KEYS_BEFORE_EMITTER) \
                 and not any(k in search for k in LEGACY_EMITTER):

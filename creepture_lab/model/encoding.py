@@ -13,9 +13,10 @@ the 2-segment genome, in 2 x 2 blocks:
 - segment k takes input from segment k + 1 by W[0:2, 2:4], and from segment k - 1 by
   W[2:4, 0:2]; other segments are not coupled;
 - initial states (``genome.wave_states``), from the first segment's 2 x 4 states a and the
-  second's b: ``linear``, segment 0 takes a, the last segment b, and segment k in between
-  (1 - t) a + t b with t = k / (segments - 1); ``alternate``, segment k takes a for even k
-  and b for odd k, so that every segment starts from a state one of the two had.
+  second's b: ``alternate`` (the default), segment k takes a for even k and b for odd k, so
+  that every segment starts from a state one of the two had; ``linear`` (the rule before
+  it, and what files made before the key grow by), segment 0 takes a, the last segment b,
+  and segment k in between (1 - t) a + t b with t = k / (segments - 1).
 
 So at 2 segments ``wave`` is the identity (under either state rule), a wave genome's file
 holds its genes (``genes`` reads them back) and any 2-segment genome, the paper's champions
@@ -39,7 +40,7 @@ def gene_segments(encoding: str, segments: int) -> int:
 
 
 def expand(encoding: str, weights: np.ndarray, states: np.ndarray, segments: int,
-           wave_states: str = "linear") -> tuple[np.ndarray, np.ndarray]:
+           wave_states: str = "alternate") -> tuple[np.ndarray, np.ndarray]:
     """Genes, stacked ((n, g, g) weights, (n, g, 4) states), as genomes of ``segments``."""
     if encoding == "direct":
         return weights, states
@@ -70,13 +71,13 @@ def _wave_states(states: np.ndarray, segments: int, rule: str) -> np.ndarray:
 
 
 def expand_genome(encoding: str, genes: Genome, segments: int,
-                  wave_states: str = "linear") -> Genome:
+                  wave_states: str = "alternate") -> Genome:
     weights, states = expand(encoding, genes.weights[None], genes.initial_state[None],
                              segments, wave_states)
     return Genome(weights[0], states[0])
 
 
-def genes(genome: Genome, wave_states: str = "linear") -> Genome:
+def genes(genome: Genome, wave_states: str = "alternate") -> Genome:
     """The 2-segment genes of a genome ``wave`` made under the state rule (or of any
     2-segment genome)."""
     w, s = genome.weights, genome.initial_state
@@ -92,7 +93,7 @@ def genes(genome: Genome, wave_states: str = "linear") -> Genome:
     return g
 
 
-def grow(genome: Genome, segments: int, wave_states: str = "linear") -> Genome:
+def grow(genome: Genome, segments: int, wave_states: str = "alternate") -> Genome:
     """A wave genome (or a 2-segment genome) on a body of ``segments``, its initial states
     under the rule it was made with (``genome.wave_states``)."""
     return expand_genome("wave", genes(genome, wave_states), segments, wave_states)

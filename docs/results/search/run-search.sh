@@ -13,8 +13,9 @@ BUDGET=10530
 for segments in ${SEGMENTS:-4}; do
 for seed in ${SEEDS:-1 2 3}; do
 for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
-  # ga-wave-alternate: wave genes with alternate initial states (pilot_wave_states.py)
-  states=(); [[ $search == *-alternate ]] && states=(--wave-states alternate)
+  # ga-wave: the wave genes' first rule, linear; ga-wave-alternate: alternating initial
+  # states (pilot_wave_states.py), the default since
+  states=(--wave-states linear); [[ $search == *-alternate ]] && states=(--wave-states alternate)
   algorithm=${search%-alternate}; algorithm=${algorithm%-wave}
   encoding=direct; [[ $search == *-wave* ]] && encoding=wave
   restart=()  # cma-es-best: CMA-ES restarting at the run's best when it stalls

@@ -2,7 +2,8 @@
 # Issue 34, "it transfers": each 2-segment run's best (a 2-segment genome is a wave genome)
 # and each 4-segment wave run's best, replayed on 4, 6 and 8 segments with no further
 # evaluation, then fine-tuned directly on 8 segments for 1,008 evaluations (CMA-ES from it,
-# step 0.1: 48 generations of 21). Resumable: a finished fine-tuning run is skipped.
+# step 0.1: 48 generations of 21). States grow linearly, the rule these runs were made
+# with (transfer-states.sh: by either rule). Resumable: a finished fine-tuning run is skipped.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 RUNS=docs/results/search/runs
@@ -14,7 +15,7 @@ for seed in ${SEEDS:-1 2 3}; do
   [[ -f $best ]] || continue
   name=${source/\//-}-seed-$seed
   for segments in 4 6 8; do
-    creepture-lab replay $best --segments $segments --seconds 20 60 --json \
+    creepture-lab replay $best --segments $segments --wave-states linear --seconds 20 60 --json \
         > $OUT/$name-on-$segments.json
   done
   out=$OUT/finetune-8/$name
@@ -23,7 +24,7 @@ for seed in ${SEEDS:-1 2 3}; do
     creepture-lab evolve --resume $out --workers 2
   else
     creepture-lab evolve --config original --engine box2d --segments 8 --algorithm cma-es \
-        --sigma 0.1 --from $best --generations 48 --seed $seed --workers 2 --out $out
+        --sigma 0.1 --from $best --wave-states linear --generations 48 --seed $seed --workers 2 --out $out
   fi
   creepture-lab replay $out --seconds 20 60 --json > $out/replay.json
 done

@@ -153,3 +153,5 @@ genome:                 # what the search evolves (docs/config.md)
   wave_states: alternate  # wave: each segment's initial states from the 2-segment genome's
                         # a (its first segment's) and b: alternate, a, b, a, b, ...; linear,
                         # from a at the tail to b at the head (docs/notebook.md, issue 34)
+  switch_after: 0       # wave, with the ga: after this many generations the GA goes on
+                        # with direct genes, its population expanded (HybrID); 0: never

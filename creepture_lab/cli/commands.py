@@ -55,7 +55,8 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
     """``search.*`` overrides from evolve's --algorithm and map-elites flags."""
     out: dict[str, Any] = {"search.algorithm": args.algorithm, "search.batch": args.batch,
                            "genome.encoding": args.encoding,
-                           "genome.wave_states": args.wave_states, "search.sigma": args.sigma,
+                           "genome.wave_states": args.wave_states,
+                           "genome.switch_after": args.switch_after, "search.sigma": args.sigma,
                            "search.restart": args.restart,
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament,
@@ -88,7 +89,7 @@ def evolve(args: argparse.Namespace) -> int:
         if args.config or args.segments or args.population or args.elites or \
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
                 args.encoding or args.wave_states or args.sigma is not None or args.start \
-                or args.restart:
+                or args.restart or args.switch_after is not None:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -165,6 +166,8 @@ def _describe_search(config: LabConfig) -> str:
                 f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
                 f"genomes then {s.batch} a generation ({emitter})")
     genes = "" if config.genome.encoding == "direct" else f", {config.genome.encoding} genes"
+    if config.genome.switch_after:
+        genes += f", direct after generation {config.genome.switch_after}"
     if s.algorithm == "cma-es":
         restart = "" if s.restart == "none" else f", restart at {s.restart}"
         return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}{restart}){genes}"

@@ -124,6 +124,9 @@ def _add_evolve(sub: Any) -> None:
                    "states, linear (from the tail's to the head's) or alternate (the two "
                    "segments' states in turn); also how a --from genome of another length "
                    "grows (default: its own rule)")
+    e.add_argument("--switch-after", type=int, metavar="N", help="wave, with the ga: "
+                   "after N generations go on with direct genes, the population expanded "
+                   "(HybrID; default: the config's, 0: never)")
     e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
     e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
                    "stalls, none (go on), random (start again at a random genome) or best "

@@ -28,6 +28,7 @@ FEEDBACK_FORMS = ("none", "contact", "contact_events", "joint_angle", "joint_pos
 DRIVES = ("speed", "servo")  # how Output_i drives a joint's motor (simulation.py)
 MAX_POPULATION = 10_000
 DESCRIPTORS = ("front_duty", "back_duty", "frequency", "height", "swing")  # see descriptors.py
+MAX_GENERATIONS = 1_000_000
 MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
 ALGORITHMS = ("ga", "map-elites", "random", "cma-es")  # search/interface.py
 ENCODINGS = ("direct", "wave")  # model/encoding.py
@@ -107,7 +108,7 @@ class GAConfig:
     """Table 2 and the GA choices the paper leaves open."""
 
     population: int = _num(100, 2, MAX_POPULATION, "population size")
-    generations: int = _num(150, 1, 1_000_000, "maximum number of generations")
+    generations: int = _num(150, 1, MAX_GENERATIONS, "maximum number of generations")
     elites: int = _num(30, 1, MAX_POPULATION - 1, "elites kept unchanged each generation")
     crossover_rate: float = _num(0.7, 0.0, 1.0, "probability that a non-elite is crossed")
     mutation_rate: float = _num(0.05, 0.0, 1.0, "per-gene mutation probability")
@@ -302,6 +303,10 @@ class GenomeConfig:
                                "wave: each segment's initial states from the 2-segment "
                                "genome's a and b; alternate gives a, b, a, b, ...; linear "
                                "runs from a (the tail) to b (the head)", reset=True)
+    switch_after: int = _num(0, 0, MAX_GENERATIONS, "wave, with the ga: generations of wave "
+                             "genes, after which the GA goes on with direct genes, its whole "
+                             "population expanded (HybrID); 0: wave genes throughout",
+                             reset=True)
 
 
 def _written_in_full(data: dict[str, Any]) -> bool:
@@ -412,6 +417,10 @@ class LabConfig:
 
     def _check_search(self) -> None:
         search = self.search
+        if self.genome.switch_after and (self.genome.encoding != "wave"
+                                         or search.algorithm != "ga"):
+            raise ConfigError("genome.switch_after turns the GA's wave genes into direct ones: "
+                              "it needs genome.encoding wave and search.algorithm ga (or 0)")
         if search.algorithm != "map-elites":
             return
         if self.genome.encoding != "direct":

@@ -1,7 +1,8 @@
 """The searches a run can use, behind one interface: the paper's GA (``ga.py``),
 MAP-Elites (``mapelites.py``, with the ``[qd]`` extra), random sampling (``random.py``,
 the baseline) or CMA-ES (``cma_es.py``), as ``search.algorithm``
-says; over a ``wave`` genome's genes (``encoded.py``) when ``genome.encoding`` says so."""
+says; over a ``wave`` genome's genes (``encoded.py``) when ``genome.encoding`` says so, and
+then over direct genes when ``genome.switch_after`` says so (``hybrid.py``)."""
 
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ from ..model.genome import Genome
 from .cma_es import CMAES
 from .encoded import EncodedSearch
 from .ga import Best, GeneticAlgorithm, Lineage
+from .hybrid import HybridSearch
 from .random import RandomSearch
 
 
@@ -74,6 +76,8 @@ def make_search(config: LabConfig, start: Genome | None = None) -> Search:
     """The search ``config.search.algorithm`` names, over the genes ``genome.encoding``
     names; ``start``, a genome of the body (``grow``), is its starting point: a member of
     the GA's first generation, CMA-ES' first mean."""
+    if config.genome.switch_after:
+        return HybridSearch(config, _make, start)
     if config.genome.encoding != "direct":
         return EncodedSearch(config, _make, start)
     return _make(config, start)

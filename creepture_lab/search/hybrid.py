@@ -1,0 +1,145 @@
+"""HybrID (Clune et al., IEEE TEC 2011): the GA on ``wave`` genes, then on direct genes
+(``genome.switch_after``).
+
+The wave genes, 32 at any length, get a long body to a walking gait fast and then stall;
+the direct genes, (2 x segments)^2 + 8 x segments, can fine-tune each segment. For the
+first ``switch_after`` generations this is the wave GA (``EncodedSearch``). Right after
+that generation's ``tell`` the whole population, expanded to whole genomes with its fitness,
+becomes a direct GA's, which breeds on from it with the same generator: nothing is
+evaluated again. So a checkpoint holds the genes before the switch and whole genomes from
+it, and ``generation >= switch_after`` says which."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Iterable, Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..model.config import LabConfig
+from ..model.genome import Genome
+from .encoded import EncodedSearch
+from .ga import Best, GeneticAlgorithm, Lineage
+
+if TYPE_CHECKING:
+    from .interface import Search
+
+
+def direct_config(config: LabConfig) -> LabConfig:
+    """The config the GA runs under after the switch: the run's, on direct genes."""
+    return dataclasses.replace(config, genome=dataclasses.replace(
+        config.genome, encoding="direct", switch_after=0))
+
+
+class HybridSearch:
+    """``Search``: the wave GA, then a direct GA from its population (module docstring)."""
+
+    def __init__(self, config: LabConfig, make: Callable[[LabConfig, Genome | None], Search],
+                 start: Genome | None = None) -> None:
+        self.config = config
+        self.wave = EncodedSearch(config, make, start)
+        self.direct: GeneticAlgorithm | None = None
+
+    @property
+    def _now(self) -> Search:
+        return self.direct if self.direct is not None else self.wave
+
+    def _switch(self) -> None:
+        """The wave population, as whole genomes, becomes the direct GA's."""
+        wave = self.wave
+        direct = GeneticAlgorithm(direct_config(self.config))
+        direct.rng = wave.rng  # one generator for the whole run (its checkpoint holds one)
+        direct.generation = wave.generation
+        direct.weights, direct.states = wave.weights.copy(), wave.states.copy()
+        direct.fitness, direct.extras = wave.fitness.copy(), list(wave.extras)
+        direct.cached = np.ones(len(direct.fitness), dtype=bool)
+        direct.lineage = wave.lineage
+        direct.best = wave.best
+        self.direct = direct
+
+    # --- what the run reads ---------------------------------------------------------------
+    @property
+    def rng(self) -> np.random.Generator:
+        return self._now.rng
+
+    @property
+    def generation(self) -> int:
+        return self._now.generation
+
+    @generation.setter
+    def generation(self, value: int) -> None:
+        self._now.generation = value
+
+    @property
+    def best(self) -> Best | None:
+        return self._now.best
+
+    @best.setter
+    def best(self, best: Best | None) -> None:
+        self._now.best = best
+
+    @property
+    def evaluation_config(self) -> LabConfig:
+        drawn = self._now.evaluation_config  # a best's file records the run's genome section
+        return dataclasses.replace(drawn, genome=self.config.genome)
+
+    @property
+    def weights(self) -> np.ndarray:
+        return self._now.weights
+
+    @property
+    def states(self) -> np.ndarray:
+        return self._now.states
+
+    @property
+    def fitness(self) -> np.ndarray:
+        return self._now.fitness
+
+    @property
+    def extras(self) -> list[Any]:
+        return self._now.extras
+
+    @property
+    def lineage(self) -> Lineage:
+        return self._now.lineage
+
+    @property
+    def elite_count(self) -> int:
+        return self._now.elite_count
+
+    # --- ask / tell and the rest ----------------------------------------------------------
+    def ask(self) -> list[Genome]:
+        return self._now.ask()
+
+    def tell(self, fitness: Sequence[float], extras: Sequence[Any] | None = None) -> None:
+        self._now.tell(fitness, extras)
+        if self.direct is None and self.wave.generation >= self.config.genome.switch_after:
+            self._switch()
+
+    def set_config(self, config: LabConfig) -> None:
+        self.wave.set_config(config)  # refuses a new genome section, as a wave run does
+        if self.direct is not None:
+            self.direct.set_config(direct_config(config))
+        self.config = config
+
+    def favour(self, ranks: Iterable[int]) -> None:
+        self._now.favour(ranks)
+
+    def columns(self) -> dict[str, float]:
+        return self._now.columns()
+
+    def files(self) -> dict[str, bytes]:
+        return self._now.files()
+
+    def state_arrays(self) -> dict[str, np.ndarray]:
+        return self._now.state_arrays()
+
+    def load_state(self, arrays: dict[str, np.ndarray]) -> None:
+        """A checkpoint from the switch on holds the direct GA's population."""
+        if self.wave.generation < self.config.genome.switch_after:
+            self.wave.load_state(arrays)
+            return
+        self._switch()
+        assert self.direct is not None
+        self.direct.load_state(arrays)

@@ -1,0 +1,101 @@
+"""genome.switch_after (search/hybrid.py): the GA on wave genes, then on direct genes from
+the whole expanded population, with the GA's guarantees: a seed gives one run on 1 or 2
+workers, a resume after SIGKILL (before or after the switch) equals the uninterrupted run
+on either engine, one-line errors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import main_cli
+from test_random_search import resume_equals_uninterrupted, same_run_on_1_and_2_workers
+
+from creepture_lab.errors import ConfigError, GenomeError
+from creepture_lab.model import encoding
+from creepture_lab.model.config import LabConfig
+from creepture_lab.model.genome import Genome, load_genome
+from creepture_lab.search.interface import make_search
+
+
+def _config(**overrides) -> LabConfig:
+    return LabConfig().with_overrides({"body.segments": 4, "ga.population": 12,
+                                       "ga.elites": 3, "ga.seed": 7,
+                                       "genome.encoding": "wave", **overrides})
+
+
+def _is_wave(weights: np.ndarray, states: np.ndarray) -> bool:
+    try:
+        encoding.genes(Genome(weights, states))
+    except GenomeError:
+        return False
+    return True
+
+
+def test_before_the_switch_it_is_the_wave_ga_then_it_breeds_the_whole_genomes():
+    hybrid, wave = make_search(_config(**{"genome.switch_after": 3})), make_search(_config())
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        asked = hybrid.ask()
+        assert asked == wave.ask()
+        fitness = rng.normal(size=len(asked))
+        hybrid.tell(fitness)
+        wave.tell(fitness)
+    # switched: the same population, fitness and best, as whole genomes; nothing to evaluate
+    assert np.array_equal(hybrid.weights, wave.weights)
+    assert np.array_equal(hybrid.states, wave.states)
+    assert np.array_equal(hybrid.fitness, wave.fitness)
+    assert hybrid.best is not None and hybrid.best.genome == wave.best.genome
+    asked = hybrid.ask()
+    assert len(asked) == 12 - 3  # the elites keep their fitness
+    assert asked != wave.ask()
+    assert not all(_is_wave(g.weights, g.initial_state) for g in asked)
+    assert all(_is_wave(w, s) for w, s in zip(wave.weights, wave.states))
+    assert hybrid.generation == 3
+
+
+@pytest.mark.parametrize("engine", ["pymunk", "box2d"])
+def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine):
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 2.0}\n")
+    out = same_run_on_1_and_2_workers(tmp_path, (
+        "evolve", "--encoding", "wave", "--switch-after", 1, "--config", config,
+        "--engine", engine, "--segments", 3, "--population", 10, "--elites", 2,
+        "--generations", 3, "--seed", 9))
+    saved = load_genome(out / "best.yaml")
+    assert (saved.config.genome.encoding, saved.config.genome.switch_after) == ("wave", 1)
+
+
+@pytest.mark.parametrize("engine, switch", [("pymunk", 2), ("box2d", 2), ("pymunk", 6)])
+def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, switch):
+    # killed after 3 or more checkpoints: after the switch at 2, mostly before it at 6
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 2.0}\n")
+    resume_equals_uninterrupted(tmp_path, [
+        "evolve", "--encoding", "wave", "--switch-after", str(switch), "--config", config,
+        "--engine", engine, "--segments", "3", "--population", "10", "--elites", "3",
+        "--generations", "8", "--seed", "3", "--workers", "2"])
+    checkpoint = np.load(tmp_path / "killed" / "checkpoint.npz")
+    assert checkpoint["weights"].shape[1:] == (6, 6)  # the direct GA's whole genomes
+
+
+@pytest.mark.parametrize("overrides", [
+    {"genome.switch_after": 5},
+    {"genome.switch_after": 5, "genome.encoding": "wave", "search.algorithm": "cma-es"},
+    {"genome.switch_after": 5, "genome.encoding": "wave", "search.algorithm": "random"}])
+def test_it_needs_wave_genes_and_the_ga(overrides):
+    with pytest.raises(ConfigError, match="needs genome.encoding wave and search.algorithm ga"):
+        LabConfig().with_overrides(overrides)
+
+
+def test_bad_flags_get_one_line(tmp_path):
+    for args, message in [
+            (["--switch-after", "3"], "needs genome.encoding wave"),
+            (["--encoding", "wave", "--switch-after", "-1"],
+             "genome.switch_after must be in [0, 1e+06]")]:
+        proc = main_cli("evolve", *args, "--out", tmp_path / "r")
+        assert proc.returncode != 0 and message in proc.stderr, proc.stderr
+        assert proc.stderr.strip().count("\n") == 0, proc.stderr

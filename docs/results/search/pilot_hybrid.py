@@ -14,6 +14,9 @@ out (9001-9003), at 4, 6 and 8 segments. Three arms at the GA's budget:
   where the wave runs stall; at 4 and 8 segments pilot_wave_states.py's runs), then 119
   generations of direct genes (8,360) started from that best (``evolve --from``: member 0 of
   the first generation, the rest drawn): 10,490 in all;
+- ``carried``: the same switch by ``genome.switch_after: 30``, which hands the direct GA
+  the whole expanded population with its fitness, nothing evaluated again: 150 generations,
+  10,530 evaluations;
 - ``alternate``: 150 generations of wave genes with alternating states.
 Runs go to pilot-hybrid/segments-N/<arm>/seed-S (the hybrid's second half; its first in
 ``wave``); the table to pilot-hybrid.md and .csv."""
@@ -31,7 +34,7 @@ HERE = Path(__file__).parent
 OUT = HERE / "pilot-hybrid"
 SEEDS = (9001, 9002, 9003)
 SEGMENTS = (8, 6, 4)
-ARMS = ("direct", "hybrid", "alternate")
+ARMS = ("direct", "hybrid", "carried", "alternate")
 SWITCH = 30  # generations of wave genes: 2,130 evaluations, the stall of the full runs
 HORIZONS = (1000, 2100, 10530)
 WAVE = ["--encoding", "wave", "--wave-states", "alternate"]
@@ -58,6 +61,9 @@ def run(segments: int, arm: str, seed: int) -> None:
         evolve_and_replay(path(segments, arm, seed), [*args, "--generations", "150"])
     elif arm == "alternate":
         evolve_and_replay(path(segments, arm, seed), [*args, *WAVE, "--generations", "150"])
+    elif arm == "carried":
+        evolve_and_replay(path(segments, arm, seed), [
+            *args, *WAVE, "--switch-after", str(SWITCH), "--generations", "150"])
     else:
         first = wave_half(segments, seed)
         evolve_and_replay(first, [*args, *WAVE, "--generations", str(SWITCH)])
@@ -84,7 +90,8 @@ def table(rows: list[dict[str, object]]) -> list[str]:
     lines = ["# HybrID: wave genes, then direct genes (issue 34)", "",
              "Made by `python docs/results/search/pilot_hybrid.py`. The paper's GA, Box2D, "
              "`original`, pilot seeds 9001-9003. hybrid: 30 generations of wave genes "
-             "(alternating states), then 119 of direct genes from their best.", "",
+             "(alternating states), then 119 of direct genes from their best; carried: "
+             "the same switch with the whole population (`genome.switch_after: 30`).", "",
              "| segments | arm | " + " | ".join(f"seed {s} @10,530" for s in SEEDS) +
              " | median @1,000 | median @2,100 | median @10,530 | median 60 s distance |",
              "|---:|---|" + "---:|" * (len(SEEDS) + 4)]
@@ -104,8 +111,9 @@ def table(rows: list[dict[str, object]]) -> list[str]:
 
 
 def main() -> None:
-    # direct and hybrid first (the comparison the pilot is for), then wave genes alone
-    jobs = [(g, a, s) for g in SEGMENTS for a in ARMS[:2] for s in SEEDS] + \
+    # direct and the two hybrids first (the comparison the pilot is for), then wave genes
+    # alone
+    jobs = [(g, a, s) for g in SEGMENTS for a in ARMS[:3] for s in SEEDS] + \
         [(g, "alternate", s) for g in SEGMENTS for s in SEEDS]
     run_pairs(run, jobs)
     rows = [row(g, a, s) for g, a, s in jobs if (path(g, a, s) / "replay.json").exists()]

@@ -5,7 +5,9 @@
 # (pilot_cma_libraries.py): left out here.
 #   SEGMENTS="4" SEEDS="1 2 3" SEARCHES="ga random cma-es ga-wave cma-es-wave" run-search.sh
 # (and cma-es-best: CMA-ES with search.restart best, the restarts pilot's choice; and
-# ga-wave-alternate: the GA on wave genes whose states alternate, the wave pilot's choice)
+# ga-wave-alternate: the GA on wave genes whose states alternate, the wave pilot's choice;
+# ga-hybrid: those wave genes for 30 generations, then direct genes, the population carried
+# (genome.switch_after), the HybrID pilot's choice: pilot_hybrid.py)
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 OUT=docs/results/search/runs
@@ -14,14 +16,18 @@ for segments in ${SEGMENTS:-4}; do
 for seed in ${SEEDS:-1 2 3}; do
 for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
   # ga-wave: the wave genes' first rule, linear; ga-wave-alternate: alternating initial
-  # states (pilot_wave_states.py), the default since
+  # states (pilot_wave_states.py), the default since 2026-12-24
   states=(--wave-states linear); [[ $search == *-alternate ]] && states=(--wave-states alternate)
-  algorithm=${search%-alternate}; algorithm=${algorithm%-wave}
-  encoding=direct; [[ $search == *-wave* ]] && encoding=wave
+  switch=()
+  if [[ $search == *-hybrid ]]; then
+    states=(--wave-states alternate); switch=(--switch-after 30)
+  fi
+  algorithm=${search%-alternate}; algorithm=${algorithm%-wave}; algorithm=${algorithm%-hybrid}
+  encoding=direct; [[ $search == *-wave* || $search == *-hybrid ]] && encoding=wave
   restart=()  # cma-es-best: CMA-ES restarting at the run's best when it stalls
   if [[ $algorithm == cma-es-best ]]; then algorithm=cma-es; restart=(--restart best); fi
   genes=$(( segments * 2 ))
-  [[ $encoding == wave ]] && genes=4
+  [[ $encoding == wave ]] && genes=4  # CMA-ES' population; the GA's is 100
   case $algorithm in
     cma-es) lambda=$(python3 -c "import math; n=$genes*$genes+4*$genes; print(4+int(3*math.log(n)))")
             generations=$(( (BUDGET + lambda - 1) / lambda ));;
@@ -35,7 +41,7 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
     creepture-lab evolve --resume $out --workers 2
   else
     creepture-lab evolve --config original --engine box2d --segments $segments \
-        --algorithm $algorithm "${restart[@]}" --encoding $encoding "${states[@]}" \
+        --algorithm $algorithm "${restart[@]}" --encoding $encoding "${states[@]}" "${switch[@]}" \
         --generations $generations --seed $seed \
         --workers 2 --out $out
   fi

@@ -74,6 +74,30 @@ def test_segments_wait_for_reset_in_a_new_run_directory(engine, tmp_path):
     assert (tmp_path / "run-001" / "best.yaml").exists()  # the first run is kept
 
 
+def test_settings_that_wait_for_reset_are_checked_together_and_reset_always_takes_them(
+        engine, tmp_path):
+    engine.propose("fitness.min_seconds", 1.0)
+    engine.propose("search.algorithm", "map-elites")
+    with pytest.raises(ConfigError, match="search.algorithm map-elites needs fitness.window "
+                                          ".*waiting for Reset"):
+        engine.propose("fitness.window", "random")  # in force now, but Reset could not take it
+    assert engine.config.fitness.window == "fixed"
+    engine.propose("search.algorithm", "ga")  # the value in force: nothing waits for it
+    assert engine.status.pending == {}
+    engine.propose("genome.encoding", "wave")
+    engine.propose("genome.switch_after", 2)  # needs the wave genes waiting with it
+    assert engine.status.pending == {"genome.encoding": "wave", "genome.switch_after": 2}
+    with pytest.raises(ConfigError, match="needs genome.encoding wave"):
+        engine.propose("genome.encoding", "direct")  # would leave Reset a config it refuses
+    with pytest.raises(ConfigError, match="needs genome.encoding wave"):
+        engine.propose("search.algorithm", "cma-es")
+    assert engine.pending_config().genome.switch_after == 2
+    engine.reset()
+    wait_until(lambda: engine.status.run.endswith("run-002"))
+    assert engine.evolution.config.genome.switch_after == 2
+    assert "switch_after: 2" in (tmp_path / "run-002" / "config.yaml").read_text()
+
+
 def test_a_restarted_lab_continues_the_newest_run(tmp_path):
     first = LabRunner(SMALL, LocalEvaluator(), tmp_path)
     first.start_thread()

@@ -182,30 +182,45 @@ class LabRunner:
         Reset, for settings that change the genome). Raises ConfigError if invalid."""
         self.received.append((time.time(), key, value))
         with self._lock:
-            candidate = self._config.with_value(key, value)
             if field_info(key)["reset"]:
-                self._reset_pending[key] = candidate.value(key)
+                # checked with the other settings waiting for Reset: that is where it lands
+                pending = {**self._reset_pending, key: value}
+                candidate = self._config.with_overrides(pending)
+                pending[key] = candidate.value(key)
+                if pending[key] == self._config.value(key):
+                    del pending[key]  # back to the value in force: nothing waits
+                self._reset_pending = pending
                 self._publish_status()  # show "pending until Reset" at once
             else:
+                candidate = self._config.with_value(key, value)
+                self._check_with_pending(candidate)
                 self._config = candidate
         self._commands.put(("config", None))
         return candidate
+
+    def _check_with_pending(self, config: LabConfig) -> None:
+        """Refuse a setting in force now that the settings waiting for Reset would not
+        take, so that Reset always can."""
+        if not self._reset_pending:
+            return
+        try:
+            config.with_overrides(self._reset_pending)
+        except ConfigError as exc:
+            raise ConfigError(f"{exc} (with {', '.join(sorted(self._reset_pending))} "
+                              "waiting for Reset)") from None
 
     def load_config(self, config: LabConfig, source: str = "lab") -> None:
         """Take a whole config (an upload, a preset, another run's): the settings that can
         change mid-run from the next generation; the others (segments, engine, terrain,
         seed) at the next Reset. ``source`` goes on the record (lab, or resume)."""
         with self._lock:
-            self._source = source
             current = self.evolution.config
-            keep = {}
-            for key in reset_keys():
-                new, old = config.value(key), current.value(key)
-                self._reset_pending.pop(key, None)
-                if new != old:
-                    self._reset_pending[key] = new
-                keep[key] = old
-            self._config = config.with_overrides(keep)
+            keep = {key: current.value(key) for key in reset_keys()}
+            in_force = config.with_overrides(keep)  # raises before anything changes
+            self._source = source
+            self._reset_pending = {key: config.value(key) for key in reset_keys()
+                                   if config.value(key) != keep[key]}
+            self._config = in_force
             self._publish_status()
         self._commands.put(("config", None))
 

@@ -102,8 +102,8 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("search.restart", "CMA-ES restart when stalled", "dropdown"),
         Control("genome.encoding", "genes", "dropdown"),
         Control("genome.wave_states", "wave genes' initial states", "dropdown"),
-        Control("genome.switch_after", "direct genes after (generations; 0: never)",
-                "number", 0, 100_000, 1),
+        Control("genome.switch_after", "direct genes after (0: never)", "number", 0,
+                100_000, 1),
     )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),

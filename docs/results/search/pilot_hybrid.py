@@ -8,7 +8,8 @@ lead to the full budget?
     .venv/bin/python docs/results/search/pilot_hybrid.py --table   # finished runs only
 
 The paper's GA, Box2D, ``original``, portable numerics, the pilot seeds the full runs leave
-out (9001-9003), at 4, 6 and 8 segments. Three arms at the GA's budget:
+out (9001-9003), at 4, 6 and 8 segments. Three arms at the GA's budget (the wave genes
+alone are the full runs' ``ga-wave-alternate``):
 - ``direct``: 150 generations of direct genes (10,530 evaluations);
 - ``hybrid``: 30 generations of wave genes with alternating states (2,130 evaluations,
   where the wave runs stall; at 4 and 8 segments pilot_wave_states.py's runs), then 119
@@ -16,8 +17,7 @@ out (9001-9003), at 4, 6 and 8 segments. Three arms at the GA's budget:
   the first generation, the rest drawn): 10,490 in all;
 - ``carried``: the same switch by ``genome.switch_after: 30``, which hands the direct GA
   the whole expanded population with its fitness, nothing evaluated again: 150 generations,
-  10,530 evaluations;
-- ``alternate``: 150 generations of wave genes with alternating states.
+  10,530 evaluations.
 Runs go to pilot-hybrid/segments-N/<arm>/seed-S (the hybrid's second half; its first in
 ``wave``); the table to pilot-hybrid.md and .csv."""
 
@@ -34,7 +34,7 @@ HERE = Path(__file__).parent
 OUT = HERE / "pilot-hybrid"
 SEEDS = (9001, 9002, 9003)
 SEGMENTS = (8, 6, 4)
-ARMS = ("direct", "hybrid", "carried", "alternate")
+ARMS = ("direct", "hybrid", "carried")
 SWITCH = 30  # generations of wave genes: 2,130 evaluations, the stall of the full runs
 HORIZONS = (1000, 2100, 10530)
 WAVE = ["--encoding", "wave", "--wave-states", "alternate"]
@@ -59,8 +59,6 @@ def run(segments: int, arm: str, seed: int) -> None:
     args = common(segments, seed)
     if arm == "direct":
         evolve_and_replay(path(segments, arm, seed), [*args, "--generations", "150"])
-    elif arm == "alternate":
-        evolve_and_replay(path(segments, arm, seed), [*args, *WAVE, "--generations", "150"])
     elif arm == "carried":
         evolve_and_replay(path(segments, arm, seed), [
             *args, *WAVE, "--switch-after", str(SWITCH), "--generations", "150"])
@@ -111,10 +109,7 @@ def table(rows: list[dict[str, object]]) -> list[str]:
 
 
 def main() -> None:
-    # direct and the two hybrids first (the comparison the pilot is for), then wave genes
-    # alone
-    jobs = [(g, a, s) for g in SEGMENTS for a in ARMS[:3] for s in SEEDS] + \
-        [(g, "alternate", s) for g in SEGMENTS for s in SEEDS]
+    jobs = [(g, a, s) for g in SEGMENTS for a in ARMS for s in SEEDS]
     run_pairs(run, jobs)
     rows = [row(g, a, s) for g, a, s in jobs if (path(g, a, s) / "replay.json").exists()]
     write_tables(OUT, rows, table(rows))

@@ -18,7 +18,8 @@ from creepture_lab import plot_groups, read_groups, table_of_groups
 HERE = Path(__file__).parent
 RUNS = HERE / "runs"
 MARKS = (1000, 2100, 10530)
-ORDER = ("ga", "random", "cma-es", "cma-es-best", "ga-wave", "cma-es-wave", "ga-wave-alternate")
+ORDER = ("ga", "random", "cma-es", "cma-es-best", "ga-wave", "cma-es-wave", "ga-wave-alternate",
+         "ga-hybrid")
 PAPER_60S = {2: 185.0, 3: 138.0, 4: 119.0, 5: 61.0}  # Table 3, 60 s
 # "faster to a good gait": the paper GA's median 150-generation champion at 4 segments
 # (Table 3 under portable numerics, results.md section 7), to reach within 2,100 evaluations

@@ -64,6 +64,7 @@ def main() -> None:
                              "evaluations": int(c.evaluations[-1]),
                              "best": float(c.best[-1]), "distance_60": distance_60(c.path)})
         lines += against_random(groups)
+        lines += against(groups, "ga", "the paper's GA", only=("ga-wave-alternate", "ga-hybrid"))
         if segments in TARGETS:
             lines += to_reach(groups, TARGETS[segments], extrapolate=segments in ANCHOR)
         if segments in PAPER_60S:
@@ -83,14 +84,20 @@ def main() -> None:
 
 def against_random(groups: list) -> list[str]:
     """The issue's honesty check: each search against random sampling on the same seed."""
+    return against(groups, "random", "random sampling")
+
+
+def against(groups: list, baseline: str, title: str,
+            only: tuple[str, ...] | None = None) -> list[str]:
+    """Each search (of ``only``, if given) against ``baseline`` on the same seed."""
     by_name = {g.name: {c.path.name: c for c in g.curves} for g in groups}
-    base = by_name.get("random")
+    base = by_name.get(baseline)
     if not base:
         return []
-    lines = ["", "Against random sampling on the same seed (seeds won, median gain):", "",
+    lines = ["", f"Against {title} on the same seed (seeds won, median gain):", "",
              "| search | at 1,000 evals | at 10,530 evals |", "|---|---|---|"]
     for name, runs in by_name.items():
-        if name == "random":
+        if name == baseline or (only is not None and name not in only):
             continue
         cells = []
         for mark in (1000, 10530):

@@ -27,6 +27,7 @@ from .errors import ConfigError, CreeptureError, GenomeError, RunError, RunLocke
 from .model.config import (
     ALGORITHMS,
     ENCODINGS,
+    LAB_PRESET,
     MAX_POPULATION,
     MAX_SEGMENTS,
     PRESETS,
@@ -93,6 +94,7 @@ __all__ = [
     "DESCRIPTORS",
     "ENCODINGS",
     "ENGINES",
+    "LAB_PRESET",
     "MAX_POPULATION",
     "MAX_SEGMENTS",
     "PAPER_TABLE3",

@@ -104,7 +104,7 @@ def test_with_value_validates_and_field_info_describes():
 
 
 def test_presets_load_by_name_and_differ_as_model_md_says():
-    paper, original, main = (load_config(name) for name in PRESETS)
+    paper, original, main, lab = (load_config(name) for name in PRESETS)
     assert paper == LabConfig() == load_config(None)
     assert (original.cpg.m1, original.cpg.m2, original.body.first_beam_friction) == \
         (720.0, 720.0, 0.2)
@@ -113,6 +113,19 @@ def test_presets_load_by_name_and_differ_as_model_md_says():
         ("original", "original", 0.01, 0.01, 0.001)
     assert main.ga.elites == 70 and main.fitness_ticks == 1900
     assert main.with_overrides({"ga.elites": 30, "fitness.seconds": 20.0}) == original
+    assert lab == paper.with_overrides({"genome.encoding": "wave", "genome.switch_after": 30,
+                                        "genome.wave_states": "alternate"})
+
+
+def test_serve_with_no_config_runs_the_lab_preset_and_with_one_that_config(monkeypatch):
+    from creepture_lab.cli.main import main
+
+    seen = []
+    monkeypatch.setattr("creepture_lab.lab.server.serve",
+                        lambda config, **kw: seen.append((config, kw["adopt"])) or 0)
+    assert main(["serve", "--port", "0"]) == 0
+    assert main(["serve", "--port", "0", "--config", "paper"]) == 0
+    assert seen == [(load_config("lab"), True), (LabConfig(), False)]
 
 
 def test_a_config_path_still_works_and_unknown_names_are_one_line(tmp_path):

@@ -14,6 +14,7 @@ from typing import Any
 
 from .. import (
     DESCRIPTORS,
+    LAB_PRESET,
     Change,
     ConfigError,
     CreeptureError,
@@ -440,7 +441,8 @@ def serve(args: argparse.Namespace) -> int:
         access.check_token(token, "--token")
     elif os.environ.get(access.ENV):  # set but empty counts as unset
         token = access.check_token(os.environ[access.ENV], access.ENV)
-    config = config_from(args.config, {"body.engine": args.engine})
+    # no config: the lab's preset (the paper's creature, evolved by HybrID)
+    config = config_from(args.config or LAB_PRESET, {"body.engine": args.engine})
     asked = args.config is not None or args.engine is not None
     if args.resume is not None and not (Path(args.resume) / "checkpoint.npz").is_file():
         raise ConfigError(f"--resume {args.resume}: not a run directory with a generation "

@@ -298,7 +298,8 @@ def _add_serve(sub: Any) -> None:
                    "- . _ ~. Default: $CREEPTURE_LAB_TOKEN if set, else a new one on any "
                    "host but loopback (which stays open)")
     s.add_argument("--port", type=_bounded("--port", 0, 65535), default=8080)
-    s.add_argument("--config", help=CONFIG_HELP)
+    s.add_argument("--config", help=f"a preset ({', '.join(PRESETS)}; default lab, the "
+                   "paper's creature evolved by HybrID) or a config YAML file")
     s.add_argument("--engine", choices=ENGINES, help="physics engine (default: the config's)")
     s.add_argument("--out", default="runs/lab", help="where the lab's runs go (default: "
                    "runs/lab); its newest run is continued if it was made under the config "

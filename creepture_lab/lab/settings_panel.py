@@ -168,7 +168,9 @@ class SettingsPanel:
                                        hint="paper: Tables 1 and 2 on the original body; "
                                        "original: the original program as it ran (gain 720, "
                                        "first-beam friction 0.2, its GA operators); "
-                                       "original-main: with its 70 elites and 1900-tick window")
+                                       "original-main: with its 70 elites and 1900-tick window; "
+                                       "lab: paper evolved by HybrID (wave genes, then direct "
+                                       "after 30 generations), serve's default")
         gui.add_button("Load preset", hint="Its settings from the next generation; the ones "
                        "that need a Reset wait for it").on_click(self._load_preset)
         config = engine.pending_config()

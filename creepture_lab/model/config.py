@@ -530,11 +530,13 @@ class LabConfig:
         return LabConfig.from_dict(data)
 
 
-PRESETS = ("paper", "original", "original-main")
+PRESETS = ("paper", "original", "original-main", "lab")
 """Bundled configs: ``paper`` (the defaults: Tables 1 and 2 on the original body),
 ``original`` (the original program as it ran: motor gain 720, first-beam friction 0.2, its
-GA operators) and ``original-main`` (``original`` with its main program's 70 elites and
-1900-tick window)."""
+GA operators), ``original-main`` (``original`` with its main program's 70 elites and
+1900-tick window) and ``lab`` (``paper`` evolved by HybrID: wave genes, then direct genes
+after 30 generations; what ``serve`` runs with no config)."""
+LAB_PRESET = "lab"
 
 
 def preset_text(name: str) -> str:

@@ -23,10 +23,9 @@ Runs go to pilot-hybrid/segments-N/<arm>/seed-S (the hybrid's second half; its f
 
 from __future__ import annotations
 
-import statistics
 from pathlib import Path
 
-from pilot_runs import evolve_and_replay, measured, run_pairs, write_tables
+from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, write_tables
 
 from creepture_lab.runs.run import read_history
 
@@ -98,13 +97,7 @@ def table(rows: list[dict[str, object]]) -> list[str]:
             mine = [r for r in rows if r["segments"] == segments and r["arm"] == arm]
             if len(mine) < len(SEEDS):
                 continue
-
-            def median(key: str, runs: list[dict[str, object]] = mine) -> str:
-                return f"{statistics.median(float(str(r[key])) for r in runs):.1f}"
-
-            lines.append(f"| {segments} | {arm} | " + " | ".join(
-                [*(f"{float(str(r['best@10530'])):.1f}" for r in mine),
-                 *(median(f"best@{h}") for h in HORIZONS), median("distance_60s")]) + " |")
+            lines.append(f"| {segments} | {arm} | {horizon_cells(mine, 10530, HORIZONS)} |")
     return lines
 
 

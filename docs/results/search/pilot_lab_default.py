@@ -14,10 +14,9 @@ Runs go to pilot-lab-default/<arm>/seed-S; the table to pilot-lab-default.md and
 
 from __future__ import annotations
 
-import statistics
 from pathlib import Path
 
-from pilot_runs import evolve_and_replay, measured, run_pairs, write_tables
+from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, write_tables
 
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-lab-default"
@@ -46,13 +45,7 @@ def table(rows: list[dict[str, object]]) -> list[str]:
         mine = [r for r in rows if r["arm"] == arm]
         if len(mine) < len(SEEDS):
             continue
-
-        def median(key: str, runs: list[dict[str, object]] = mine) -> str:
-            return f"{statistics.median(float(str(r[key])) for r in runs):.1f}"
-
-        lines.append(f"| {arm} | " + " | ".join(
-            [*(f"{float(str(r['best@6930'])):.1f}" for r in mine),
-             *(median(f"best@{h}") for h in HORIZONS), median("distance_60s")]) + " |")
+        lines.append(f"| {arm} | {horizon_cells(mine, 6930, HORIZONS)} |")
     return lines
 
 

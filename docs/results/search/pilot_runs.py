@@ -65,3 +65,14 @@ def cells(runs: Sequence[dict[str, Any]]) -> str:
 
     return " | ".join([*(f"{float(r['best@2100']):.1f}" for r in runs), median("best@1000"),
                        median("best@2100"), median("distance_60s")])
+
+
+def horizon_cells(runs: Sequence[dict[str, Any]], each: int,
+                  horizons: Sequence[int]) -> str:
+    """A table row's numbers: each run's best within ``each`` evaluations, then the medians
+    of the best within each horizon and of the 60 s distance."""
+    def median(key: str) -> str:
+        return f"{statistics.median(float(r[key]) for r in runs):.1f}"
+
+    return " | ".join([*(f"{float(r[f'best@{each}']):.1f}" for r in runs),
+                       *(median(f"best@{h}") for h in horizons), median("distance_60s")])

@@ -25,7 +25,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, write_tables
+from pilot_runs import (
+    distance_60s,
+    evolve_and_replay,
+    horizon_cells,
+    measured,
+    run_pairs,
+    write_tables,
+)
 
 from creepture_lab.runs.run import read_history
 
@@ -78,9 +85,8 @@ def row(segments: int, arm: str, seed: int) -> dict[str, object]:
     curve = [(r.evaluations, r.best_fitness) for r in first] + \
         [(offset + r.evaluations, r.best_fitness) for r in second]
     within = {f"best@{h}": max(f for e, f in curve if e <= h) for h in HORIZONS}
-    distance = measured(out, HORIZONS[:1])["distance_60s"]
     return {"segments": segments, "arm": arm, "seed": seed, **within,
-            "distance_60s": distance}
+            "distance_60s": distance_60s(out)}
 
 
 def table(rows: list[dict[str, object]]) -> list[str]:

@@ -30,13 +30,17 @@ def evolve_and_replay(out: Path, args: Sequence[str]) -> None:
     (out / "replay.json").write_text(replay)
 
 
+def distance_60s(out: Path) -> float:
+    """The 60 s distance of a finished run's best (its replay.json)."""
+    return float(json.loads((out / "replay.json").read_text())["distance"]["60"])
+
+
 def measured(out: Path, horizons: Sequence[int]) -> dict[str, float]:
     """The best fitness within each horizon of evaluations, and the best's 60 s distance."""
     history = read_history(out / "history.csv")
     within = {f"best@{h}": max(r.best_fitness for r in history if r.evaluations <= h)
               for h in horizons}
-    distance = json.loads((out / "replay.json").read_text())["distance"]["60"]
-    return {**within, "distance_60s": distance}
+    return {**within, "distance_60s": distance_60s(out)}
 
 
 def run_pairs(run: Callable[..., None], jobs: Sequence[tuple[Any, ...]]) -> None:

@@ -155,3 +155,6 @@ genome:                 # what the search evolves (docs/config.md)
                         # from a at the tail to b at the head (docs/notebook.md, issue 34)
   switch_after: 0       # wave, with the ga: after this many generations the GA goes on
                         # with direct genes, its population expanded (HybrID); 0: never
+  switch_from: population  # switch_after: the direct GA starts from the whole wave
+                        # population (population), or from fresh random genomes with the
+                        # wave best as member 0 (best)

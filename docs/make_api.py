@@ -19,7 +19,7 @@ GROUPS = [
     ("Configuration and presets", ["LabConfig", "CPGConfig", "GAConfig", "BodyConfig",
                                    "WorldConfig", "FitnessConfig", "SearchConfig",
                                    "GenomeConfig", "ALGORITHMS", "ENCODINGS", "WAVE_STATES",
-                                   "RESTARTS", "PRESETS", "LAB_PRESET",
+                                   "SWITCH_FROM", "RESTARTS", "PRESETS", "LAB_PRESET",
                                    "load_config",
                                    "preset_text", "field_info", "MAX_SEGMENTS",
                                    "MAX_POPULATION"]),

@@ -1,5 +1,6 @@
 """genome.switch_after (search/hybrid.py): the GA on wave genes, then on direct genes from
-the whole expanded population, with the GA's guarantees: a seed gives one run on 1 or 2
+the whole expanded population (or, with switch_from best, from fresh genomes and the wave
+best), with the GA's guarantees: a seed gives one run on 1 or 2
 workers, a resume after SIGKILL (before or after the switch) equals the uninterrupted run
 on either engine, one-line errors."""
 
@@ -14,6 +15,8 @@ from creepture_lab.errors import ConfigError, GenomeError
 from creepture_lab.model import encoding
 from creepture_lab.model.config import LabConfig
 from creepture_lab.model.genome import Genome, load_genome
+from creepture_lab.runs.evaluation import LocalEvaluator
+from creepture_lab.runs.run import Evolution, read_history
 from creepture_lab.search.interface import make_search
 
 
@@ -51,6 +54,50 @@ def test_before_the_switch_it_is_the_wave_ga_then_it_breeds_the_whole_genomes():
     assert not all(_is_wave(g.weights, g.initial_state) for g in asked)
     assert all(_is_wave(w, s) for w, s in zip(wave.weights, wave.states))
     assert hybrid.generation == 3
+
+
+def test_from_the_best_the_direct_genes_start_from_fresh_genomes_and_the_wave_best():
+    config = _config(**{"genome.switch_after": 2, "genome.switch_from": "best"})
+    hybrid, carried = make_search(config), make_search(
+        config.with_value("genome.switch_from", "population"))
+    rng = np.random.default_rng(1)
+    for _ in range(2):
+        fitness = rng.normal(size=len(hybrid.ask()))
+        assert hybrid.ask() == carried.ask()
+        hybrid.tell(fitness)
+        carried.tell(fitness)
+    best = hybrid.best
+    assert best is not None and best.fitness == hybrid.fitness[0]
+    asked = hybrid.ask()
+    assert len(asked) == 12 - 1  # all but the best, whose fitness is known
+    assert best.genome not in asked
+    assert not any(_is_wave(g.weights, g.initial_state) for g in asked)
+    # fresh genomes, not children of the wave population (which the carried run breeds)
+    assert not any(np.array_equal(g.weights, w) for g in asked for w in carried.weights)
+    hybrid.tell(np.full(len(asked), -100.0))
+    assert hybrid.best.genome == best.genome and hybrid.fitness[0] == best.fitness
+    assert len(hybrid.ask()) == 12 - 3  # then the GA as ever: the elites keep theirs
+
+
+def test_from_the_best_a_resume_from_the_switchs_checkpoint_equals_the_whole_run(tmp_path):
+    config = _config(**{"body.segments": 3, "ga.population": 8, "ga.elites": 2,
+                        "fitness.seconds": 1.0, "ga.generations": 4,
+                        "genome.switch_after": 2, "genome.switch_from": "best"})
+    with Evolution(config, LocalEvaluator(), tmp_path / "whole") as run:
+        for _ in range(4):
+            run.step()
+    with Evolution(config, LocalEvaluator(), tmp_path / "cut") as run:
+        run.step()
+        run.step()  # the switch: its checkpoint holds the population before the redraw
+    with Evolution.resume(tmp_path / "cut", LocalEvaluator()) as run:
+        run.step()
+        run.step()
+    whole, cut = (read_history(tmp_path / d / "history.csv") for d in ("whole", "cut"))
+    assert [r.evaluations for r in cut] == [8, 14, 21, 27]  # the redraw: 7 new genomes
+    assert [(r.best_fitness, r.mean_fitness) for r in cut] == \
+        [(r.best_fitness, r.mean_fitness) for r in whole]
+    assert (tmp_path / "cut" / "best.yaml").read_text() == \
+        (tmp_path / "whole" / "best.yaml").read_text()
 
 
 @pytest.mark.parametrize("engine", ["pymunk", "box2d"])
@@ -95,7 +142,9 @@ def test_bad_flags_get_one_line(tmp_path):
     for args, message in [
             (["--switch-after", "3"], "needs genome.encoding wave"),
             (["--encoding", "wave", "--switch-after", "-1"],
-             "genome.switch_after must be in [0, 1e+06]")]:
+             "genome.switch_after must be in [0, 1e+06]"),
+            (["--encoding", "wave", "--switch-after", "3", "--switch-from", "worst"],
+             "invalid choice: 'worst'")]:
         proc = main_cli("evolve", *args, "--out", tmp_path / "r")
         assert proc.returncode != 0 and message in proc.stderr, proc.stderr
         assert proc.stderr.strip().count("\n") == 0, proc.stderr

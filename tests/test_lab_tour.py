@@ -31,6 +31,7 @@ from creepture_lab.lab.scene import CAMERA_LOOK_AT, LANE_WIDTH, PICKED_COLOUR
 from creepture_lab.model.config import LabConfig
 from creepture_lab.model.genome import Genome, SavedGenome
 from creepture_lab.model.simulation import simulate
+from creepture_lab.runs.changes import BESTS_DIR
 from creepture_lab.runs.run import read_history
 from creepture_lab.runs.rundir import read_records, read_steering
 
@@ -385,19 +386,27 @@ def test_the_engine_dropdown_waits_for_a_reset_then_the_run_is_on_box2d(page, la
     assert replay["fitness"] == saved.result["fitness"]
 
 
+def servo_stretch_best(run):
+    """The file of the stretch best measured with servo joints, once there is one."""
+    for path in sorted((run / BESTS_DIR).glob("stretch-*.yaml")):
+        text = path.read_text()
+        if text and SavedGenome.from_yaml(text).config.body.drive == "servo":
+            return path
+    return None
+
+
 def test_the_joint_drive_dropdown_puts_the_next_generations_on_servo_joints(page, lab):
     tab(page, "Settings")
     if not input_for(page, "joint drive").is_visible():
         page.get_by_text("Body", exact=True).first.click()  # open the folder
     choose(page, "joint drive", "servo")
     page.mouse.move(5, 5)  # no tooltip over the dropdown in the screenshot
-    best = run_dir(lab) / "best.yaml"
-    # a new drive drops every cached fitness, so the next generation's best is a servo one
-    wait_until(lambda: best.exists() and
-               SavedGenome.from_yaml(best.read_text()).config.body.drive == "servo", 120,
-               what="a best measured with servo joints")
+    # a new drive starts a stretch, whose best is kept in bests/: best.yaml stays the best
+    # of all stretches, which a servo gait need not beat
+    servo_best = wait_until(lambda: servo_stretch_best(run_dir(lab)), 120,
+                            what="a stretch best measured with servo joints")
     page.screenshot(path=ARTIFACTS / "tour-servo.png")
-    saved = SavedGenome.from_yaml(best.read_text())
+    saved = SavedGenome.from_yaml(servo_best.read_text())
     assert "drive: servo" in (run_dir(lab) / "config.yaml").read_text()
     servo = simulate([saved.genome], saved.config)[0]
     assert servo.fitness == saved.result["fitness"]

@@ -19,6 +19,7 @@ from .. import (
     MAX_SEGMENTS,
     PRESETS,
     RESTARTS,
+    SWITCH_FROM,
     TERRAINS,
     WAVE_STATES,
     __version__,
@@ -127,6 +128,9 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--switch-after", type=int, metavar="N", help="wave, with the ga: "
                    "after N generations go on with direct genes, the population expanded "
                    "(HybrID; default: the config's, 0: never)")
+    e.add_argument("--switch-from", choices=SWITCH_FROM, help="--switch-after: the direct "
+                   "GA starts from the whole wave population (population) or from fresh "
+                   "random genomes and the wave best (best; default: the config's)")
     e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
     e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
                    "stalls, none (go on), random (start again at a random genome) or best "

@@ -104,6 +104,7 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("genome.wave_states", "wave genes' initial states", "dropdown"),
         Control("genome.switch_after", "direct genes after (0: never)", "number", 0,
                 100_000, 1),
+        Control("genome.switch_from", "direct genes start from", "dropdown"),
     )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),

@@ -33,6 +33,7 @@ MAX_CELLS = 10_000  # a map-elites grid's cells: each holds a whole genome
 ALGORITHMS = ("ga", "map-elites", "random", "cma-es")  # search/interface.py
 ENCODINGS = ("direct", "wave")  # model/encoding.py
 WAVE_STATES = ("linear", "alternate")  # a wave genome's initial-state rule (encoding.py)
+SWITCH_FROM = ("population", "best")  # HybrID: what the direct genes start from
 EMITTERS = ("mutation", "crossover", "cma-mae")  # how map-elites makes children (mapelites.py)
 RESTARTS = ("none", "random", "best")  # what cma-es does when it stalls (search/cma_es.py)
 # A config file's search section written before the emitter keys existed (every run
@@ -307,6 +308,10 @@ class GenomeConfig:
                              "genes, after which the GA goes on with direct genes, its whole "
                              "population expanded (HybrID); 0: wave genes throughout",
                              reset=True)
+    switch_from: str = _choice("population", SWITCH_FROM,
+                               "switch_after: what the direct GA starts from; population: the "
+                               "whole wave population, with its fitness; best: a fresh random "
+                               "population with the wave genes' best as member 0", reset=True)
 
 
 def _written_in_full(data: dict[str, Any]) -> bool:

@@ -217,6 +217,7 @@ class GeneticAlgorithm:
         self.evaluation_config = config  # what the asked generation is evaluated under
         self.lineage = Lineage.fresh(0)
         self.favourites: list[int] = []  # ranks to carry as elites at the next breeding
+        self.redraw = False  # the next ask draws afresh, keeping rank 0 (HybrID's best)
 
     # --- settings ------------------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:
@@ -271,6 +272,8 @@ class GeneticAlgorithm:
         if self._asked is None:
             if self.generation == 0:
                 self._random_population()
+            elif self.redraw:
+                self._redraw_around_best()
             else:
                 self._breed()
             self.evaluation_config = self._draw_generation()
@@ -336,6 +339,17 @@ class GeneticAlgorithm:
         self.extras = [None] * size
         self.cached = np.zeros(size, dtype=bool)
         self.lineage = Lineage.fresh(size)
+
+    def _redraw_around_best(self) -> None:
+        """A fresh random population whose member 0 is the current best (rank 0), its
+        fitness known: only the drawn members are evaluated."""
+        weights, states = self.weights[0].copy(), self.states[0].copy()
+        fitness, extra = self.fitness[0], self.extras[0]
+        self._random_population()
+        self.weights[0], self.states[0] = weights, states
+        self.fitness[0], self.extras[0], self.cached[0] = fitness, extra, True
+        self.lineage.parent[0], self.lineage.carried[0] = 0, True
+        self.redraw = False
 
     def _carry_favourites(self) -> np.ndarray:
         """Reorder the population so the elites to carry come first: the favourites, then

@@ -6,8 +6,11 @@ the direct genes, (2 x segments)^2 + 8 x segments, can fine-tune each segment. F
 first ``switch_after`` generations this is the wave GA (``EncodedSearch``). Right after
 that generation's ``tell`` the whole population, expanded to whole genomes with its fitness,
 becomes a direct GA's, which breeds on from it with the same generator: nothing is
-evaluated again. So a checkpoint holds the genes before the switch and whole genomes from
-it, and ``generation >= switch_after`` says which."""
+evaluated again. With ``genome.switch_from: best`` the direct GA draws a fresh random
+population instead, the wave genes' best as its member 0 with its fitness known: more
+diversity for the direct genes, 99 more evaluations. So a checkpoint holds the genes
+before the switch and whole genomes from it, and ``generation >= switch_after`` says
+which."""
 
 from __future__ import annotations
 
@@ -56,6 +59,7 @@ class HybridSearch:
         direct.cached = np.ones(len(direct.fitness), dtype=bool)
         direct.lineage = wave.lineage
         direct.best = wave.best
+        direct.redraw = self.config.genome.switch_from == "best"
         self.direct = direct
 
     # --- what the run reads ---------------------------------------------------------------
@@ -143,3 +147,6 @@ class HybridSearch:
         self._switch()
         assert self.direct is not None
         self.direct.load_state(arrays)
+        # a checkpoint at the switch: the fresh population is drawn at the next ask
+        self.direct.redraw = self.config.genome.switch_from == "best" and \
+            self.direct.generation == self.config.genome.switch_after

@@ -7,7 +7,9 @@
 # (and cma-es-best: CMA-ES with search.restart best, the restarts pilot's choice; and
 # ga-wave-alternate: the GA on wave genes whose states alternate, the wave pilot's choice;
 # ga-hybrid: those wave genes for 30 generations, then direct genes, the population carried
-# (genome.switch_after), the HybrID pilot's choice: pilot_hybrid.py)
+# (genome.switch_after), the HybrID pilot's choice: pilot_hybrid.py; ga-hybrid-best: the
+# same switch to fresh genomes and the wave best, genome.switch_from best, the pilot's
+# "from the best" arm)
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 OUT=docs/results/search/runs
@@ -19,11 +21,13 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
   # states (pilot_wave_states.py), the default since 2026-12-24
   states=(--wave-states linear); [[ $search == *-alternate ]] && states=(--wave-states alternate)
   switch=()
-  if [[ $search == *-hybrid ]]; then
+  if [[ $search == *-hybrid || $search == *-hybrid-best ]]; then
     states=(--wave-states alternate); switch=(--switch-after 30)
+    [[ $search == *-best ]] && switch+=(--switch-from best)
   fi
-  algorithm=${search%-alternate}; algorithm=${algorithm%-wave}; algorithm=${algorithm%-hybrid}
-  encoding=direct; [[ $search == *-wave* || $search == *-hybrid ]] && encoding=wave
+  algorithm=${search%-hybrid-best}; algorithm=${algorithm%-alternate}
+  algorithm=${algorithm%-wave}; algorithm=${algorithm%-hybrid}
+  encoding=direct; [[ $search == *-wave* || $search == *-hybrid* ]] && encoding=wave
   restart=()  # cma-es-best: CMA-ES restarting at the run's best when it stalls
   if [[ $algorithm == cma-es-best ]]; then algorithm=cma-es; restart=(--restart best); fi
   genes=$(( segments * 2 ))

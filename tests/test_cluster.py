@@ -26,29 +26,34 @@ def _listening(port: int) -> bool:
         return s.connect_ex(("127.0.0.1", port)) == 0
 
 
-@pytest.fixture(scope="module")
-def scheduler(tmp_path_factory):
+def _cluster(log: Path, workers: int, env: dict[str, str] | None = None):
+    """A scheduler and ``workers`` one-thread workers on loopback, started as a user would
+    (the workers with ``env``); yields its address."""
     port = free_port()
-    log = tmp_path_factory.mktemp("dask")
     procs = [subprocess.Popen([DASK, "scheduler", "--host", "127.0.0.1", "--port", str(port),
                                "--no-dashboard"], cwd=ROOT, stdout=subprocess.DEVNULL,
                               stderr=open(log / "scheduler.log", "w"))]
     address = f"tcp://127.0.0.1:{port}"
     wait_until(lambda: _listening(port), 60, 0.1, "the scheduler to listen")
-    for k in range(2):
+    for k in range(workers):
         procs.append(subprocess.Popen(
             [DASK, "worker", address, "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
              "--host", "127.0.0.1"], cwd=ROOT, stdout=subprocess.DEVNULL,
-            stderr=open(log / f"worker{k}.log", "w")))
+            stderr=open(log / f"worker{k}.log", "w"), env=env))
     from dask.distributed import Client
 
     with Client(address, timeout="30s") as client:
-        client.wait_for_workers(2, timeout=60)
+        client.wait_for_workers(workers, timeout=60)
     yield address
     for p in reversed(procs):
         p.terminate()
     for p in procs:
         p.wait(timeout=30)
+
+
+@pytest.fixture(scope="module")
+def scheduler(tmp_path_factory):
+    yield from _cluster(tmp_path_factory.mktemp("dask"), 2)
 
 
 def fitness_columns(out: Path) -> list[list[str]]:
@@ -78,3 +83,23 @@ def test_unreachable_scheduler_is_one_line(tmp_path):
                           env=env, cwd=ROOT)
     assert proc.returncode == 2 and proc.stderr.startswith("error: cannot reach the Dask")
     assert "Traceback" not in proc.stderr
+
+
+def test_a_worker_started_without_the_libm_pin_is_refused_in_one_line(tmp_path):
+    from creepture_lab.model.numerics import libm_pinned
+    from creepture_lab.runs.pinning import unpinned_environ
+
+    if not libm_pinned():
+        pytest.skip("no libm pin on this machine (glibc on x86-64 only)")
+    env = unpinned_environ(os.environ)  # as a user starts a worker on another machine
+    address = next(cluster := _cluster(tmp_path, 1, env))
+    try:
+        proc = run_cli("evolve", *RUN, "--scheduler", address, "--out", tmp_path / "run")
+    finally:
+        next(cluster, None)  # stops the cluster
+    assert proc.returncode == 2, proc.stderr
+    last = proc.stderr.strip().splitlines()[-1]
+    assert last.startswith("error: a Dask worker on ") and \
+        "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4" in last, proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert not (tmp_path / "run" / "best.yaml").exists()  # nothing CPU-picked was kept

@@ -4,6 +4,12 @@ LocalCluster on this machine). Optional: ``pip install 'creepture-lab[cluster]'`
 The same chunks and the same worker task as the process pool, so the results are
 bit-identical to ``--workers N``. Dask reruns a task whose worker is lost (``retries``).
 The wait for chunks is a stop's safe point (``lifecycle.check_stop``), as the pool's is.
+
+A worker this package did not start does not inherit its libm pin (docs/numerics.md): a
+portable run whose own process is pinned sends each chunk with a check, and a worker started
+without the pin refuses it, so that no result of a CPU-picked libm enters the run. Dask
+tries the chunk again elsewhere; if it keeps landing on such workers the run stops with a
+one-line error that says how to start them.
 """
 
 from __future__ import annotations
@@ -16,6 +22,7 @@ from typing import Any
 from ..errors import ConfigError, RunError
 from ..model.config import LabConfig
 from ..model.genome import Genome
+from ..model.numerics import LIBM_PIN, libm_pinned
 from ..model.simulation import Evaluation
 from .evaluation import (
     CLOSED_POLL,
@@ -29,6 +36,23 @@ from .evaluation import (
 from .lifecycle import check_stop, parent_token, watch_parent
 
 RETRIES = 3
+
+
+class UnpinnedWorker(Exception):
+    """A worker whose libm is not pinned was sent a chunk that needs it."""
+
+
+def evaluate_pinned(weights: Any, states: Any, config: LabConfig,
+                    times: Sequence[float] = ()) -> Any:
+    """``evaluate_packed``, on a worker whose libm is pinned only."""
+    if not libm_pinned():
+        import socket
+
+        raise UnpinnedWorker(
+            f"a Dask worker on {socket.gethostname()} (pid {os.getpid()}) was started without "
+            f"the libm pin, so its results would depend on its CPU: start the workers with "
+            f"GLIBC_TUNABLES={LIBM_PIN} (docs/numerics.md)")
+    return evaluate_packed(weights, states, config, times)
 
 
 def _watch_parent_plugin(pid: int, started: str | None) -> Any:
@@ -72,6 +96,7 @@ class DaskEvaluator(Evaluator):
             self._client.register_plugin(_watch_parent_plugin(*parent_token()),
                                          name="watch-parent")
         self.workers = max(1, sum(self._client.nthreads().values()))
+        self._pinned = libm_pinned()  # then portable chunks go to pinned workers only
 
     def describe(self) -> str:
         return f"Dask at {self._scheduler} ({self.workers} worker threads)"
@@ -82,7 +107,9 @@ class DaskEvaluator(Evaluator):
 
         self.workers = max(1, sum(self._client.nthreads().values()))  # the cluster may scale
         parts = chunk_slices(len(genomes), self.workers)
-        futures = {self._client.submit(evaluate_packed, *pack(genomes[p]), config, pure=False,
+        task = evaluate_pinned if self._pinned and config.world.numerics == "portable" \
+            else evaluate_packed
+        futures = {self._client.submit(task, *pack(genomes[p]), config, pure=False,
                                        retries=RETRIES): p for p in parts}
         results: list[Evaluation | None] = [None] * len(genomes)
         done, finished = 0, as_completed(futures)
@@ -96,7 +123,10 @@ class DaskEvaluator(Evaluator):
                 continue
             for fut in finished.next_batch(block=False):
                 part = futures[fut]
-                results[part] = fut.result()
+                try:
+                    results[part] = fut.result()
+                except UnpinnedWorker as exc:
+                    raise RunError(str(exc)) from None
                 done += part.stop - part.start
                 if progress:
                     progress(done, len(genomes))

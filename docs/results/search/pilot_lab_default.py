@@ -4,7 +4,8 @@ workers evaluate about 6,900 genomes (100 generations), and the goal is the pape
 150-generation median on that config (47.1, docs/results/pymunk-paper). Does the GA on wave
 genes with alternating states for 30 generations, then on direct genes with the population
 carried (``genome.switch_after: 30``, the HybrID pilot's choice), get there in fewer
-evaluations?
+evaluations? And (a second round) with the direct genes started from fresh genomes and the
+wave best (``genome.switch_from: best``)?
 
     .venv/bin/python docs/results/search/pilot_lab_default.py           # resumable
     .venv/bin/python docs/results/search/pilot_lab_default.py --table   # finished runs only
@@ -21,8 +22,9 @@ from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, wr
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-lab-default"
 SEEDS = (9001, 9002, 9003)
-ARMS = {"direct": [], "hybrid": ["--encoding", "wave", "--wave-states", "alternate",
-                                 "--switch-after", "30"]}
+HYBRID = ["--encoding", "wave", "--wave-states", "alternate", "--switch-after", "30"]
+ARMS = {"direct": [], "hybrid": HYBRID,
+        "hybrid-best": [*HYBRID, "--switch-from", "best"]}  # added 2026-12-24, second round
 HORIZONS = (2100, 6930, 10530)  # 6,930: 100 generations, what the lab evaluates in 60 s
 ANCHOR = 47.1  # the paper GA's median 150-generation champion on this config
 
@@ -37,7 +39,8 @@ def table(rows: list[dict[str, object]]) -> list[str]:
     lines = ["# The lab's default with HybrID (issue 34)", "",
              "Made by `python docs/results/search/pilot_lab_default.py`. `paper` (pymunk, 4 "
              "segments), pilot seeds 9001-9003. hybrid: `genome.switch_after: 30` on wave "
-             f"genes with alternating states. The goal's anchor: {ANCHOR}.", "",
+             f"genes with alternating states; hybrid-best: the same, `genome.switch_from: best`. "
+             f"The goal's anchor: {ANCHOR}.", "",
              "| arm | " + " | ".join(f"seed {s} @6,930" for s in SEEDS) +
              " | median @2,100 | median @6,930 | median @10,530 | median 60 s distance |",
              "|---|" + "---:|" * (len(SEEDS) + 4)]

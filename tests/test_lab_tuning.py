@@ -247,10 +247,17 @@ def test_choosing_cma_es_starts_a_run_of_it_drawn_against_evaluations(page, lab)
     wait_until(lambda: lab.engine.status.state == "paused", 60, what="pause")
 
 
+FITS_THE_WINDOW = """() => [...document.querySelectorAll('button')].every(b => {
+    const r = b.getBoundingClientRect();
+    return r.width === 0 || r.right <= window.innerWidth; })"""
+
+
 def shots(page, name: str, stem: str) -> None:
     """The tab at the two window sizes the docs show (docs/images/tab-*.png)."""
     for width, height in ((1500, 950), (1280, 720)):
         page.set_viewport_size({"width": width, "height": height})
         tab(page, name)
+        # the panel lays itself out again after a resize: until then it overflows the window
+        page.wait_for_function(FITS_THE_WINDOW, timeout=30_000)
         page.screenshot(path=ARTIFACTS / f"{stem}-{width}.png")
     page.set_viewport_size(VIEWPORT)

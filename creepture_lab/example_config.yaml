@@ -104,6 +104,10 @@ fitness:                # eq. 6: fitness = distance - gamma * energy / num
                         # with initial states moved by up to jitter; 0: off (the paper)
   jitter: 1.0e-09       # how far each initial state of a copy moves (uniform in +-jitter)
   jitter_quantile: 0.0  # the quantile of the copies' fitnesses that scores it (0: the worst)
+  jitter_draw: fixed    # fixed: a genome's copies come from its own bits (and jitter_seed),
+                        # the same every generation; random (the GA): each generation draws
+                        # a jitter_seed, so the copies change and the elites are scored again
+  jitter_seed: 0        # mixed into the copies' draw (0: the genome's bits alone)
 
 search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, a map of gaits
   algorithm: ga         # ga (the paper's) or map-elites (the best genome of every cell of a

@@ -210,6 +210,37 @@ def test_robust_fitness_is_the_worst_of_the_genome_and_its_jittered_copies():
     assert simulate([other, saved.genome], robust)[1].fitness == got.fitness
 
 
+def test_drawn_per_generation_the_copies_change_and_the_elites_are_scored_again(tmp_path):
+    from creepture_lab.model.simulation import simulate
+    from creepture_lab.runs.evaluation import LocalEvaluator
+    from creepture_lab.runs.run import Evolution, read_history
+
+    saved = _gait()
+    seeded = saved.genome.jittered(1e-6, 3, seed=5)
+    assert seeded != saved.genome.jittered(1e-6, 3)  # a seed moves the copies...
+    assert seeded == saved.genome.jittered(1e-6, 3, seed=5)  # ...the same ones each time
+    config = LabConfig().with_overrides({
+        "body.segments": 2, "ga.population": 8, "ga.elites": 3, "ga.generations": 3,
+        "ga.seed": 4, "fitness.seconds": 2.0, "fitness.jitters": 2, "fitness.jitter": 1e-6,
+        "fitness.jitter_draw": "random"})
+    with Evolution(config, LocalEvaluator(), tmp_path / "run") as run:
+        for _ in range(3):
+            run.step()
+        best = run.best_yaml()
+    rows = read_history(tmp_path / "run" / "history.csv")
+    assert [r.evaluations for r in rows] == [8, 16, 24]  # the elites too, every generation
+    kept = SavedGenome.from_yaml(best)
+    drawn = kept.config.fitness
+    assert (drawn.jitter_draw, drawn.jitters) == ("fixed", 2) and drawn.jitter_seed > 0
+    # the best's file holds its generation's seed: it replays to its robust fitness
+    assert simulate([kept.genome], kept.config)[0].fitness == kept.result["fitness"]
+    fixed = config.with_value("fitness.jitter_draw", "fixed")
+    with Evolution(fixed, LocalEvaluator()) as run:
+        run.step()
+        run.step()
+        assert run.evaluations == 8 + 5  # fixed copies: the elites keep their fitness
+
+
 def test_replay_jitter_reports_the_spread_the_python_api_gives(tmp_path):
     from creepture_lab import jitter_spread
 
@@ -247,7 +278,10 @@ def test_bad_robust_fitness_settings_are_one_line(tmp_path):
     for text, fragment in (("fitness: {jitters: 1000}", "fitness.jitters must be in [0, 100]"),
                            ("fitness: {jitter: 0}", "fitness.jitter must be in (0, 0.1]"),
                            ("fitness: {jitter_quantile: 0.9}", "fitness.jitter_quantile"),
-                           ("world: {numerics: fast}", "world.numerics must be one of")):
+                           ("world: {numerics: fast}", "world.numerics must be one of"),
+                           ("fitness: {jitters: 2, jitter_draw: random}\n"
+                            "search: {algorithm: cma-es}", "jitter_draw random draws"),
+                           ("fitness: {jitter_draw: sometimes}", "fitness.jitter_draw")):
         bad = tmp_path / "bad.yaml"
         bad.write_text(text + "\n")
         assert_clean_error(main_cli("evolve", "--config", bad, "--out", tmp_path / "r"),

@@ -232,6 +232,13 @@ class FitnessConfig:
                          "copy moves (uniform in +-jitter)", lo_open=True)
     jitter_quantile: float = _num(0.0, 0.0, 0.5, "robust fitness: the quantile of the "
                                   "fitnesses that scores the genome (0: the worst)")
+    jitter_draw: str = _choice("fixed", ("fixed", "random"),
+                               "robust fitness: fixed: a genome's copies come from its own "
+                               "bits and jitter_seed, the same every generation; random (the "
+                               "GA): each generation draws a jitter_seed, so the copies change "
+                               "and the elites are scored again")
+    jitter_seed: int = _num(0, 0, 2**63 - 1, "robust fitness: mixed into the draw of each "
+                            "genome's copies (0: the genome's bits alone)")
 
 
 @dataclass(frozen=True)
@@ -426,6 +433,9 @@ class LabConfig:
                                          or search.algorithm != "ga"):
             raise ConfigError("genome.switch_after turns the GA's wave genes into direct ones: "
                               "it needs genome.encoding wave and search.algorithm ga (or 0)")
+        if self.fitness.jitter_draw == "random" and search.algorithm != "ga":
+            raise ConfigError("fitness.jitter_draw random draws the copies per generation of "
+                              "the GA: it needs search.algorithm ga (or jitter_draw fixed)")
         if search.algorithm != "map-elites":
             return
         if self.genome.encoding != "direct":

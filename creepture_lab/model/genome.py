@@ -55,11 +55,13 @@ class Genome:
         return cls(rng.integers(-1, 2, size=(num, num), dtype=np.int8),
                    rng.uniform(-1.0, 1.0, size=(num, 4)))
 
-    def jittered(self, eps: float, count: int) -> list[Genome]:
+    def jittered(self, eps: float, count: int, seed: int = 0) -> list[Genome]:
         """``count`` copies with each initial state moved by eps * U(-1, 1) (kept in
-        [-1, 1]), drawn from a seed made of the genome's own bits: the same copies in any
-        batch, process or machine."""
-        digest = hashlib.sha256(self.weights.tobytes() + self.initial_state.tobytes()).digest()
+        [-1, 1]), drawn from a seed made of the genome's own bits and ``seed`` (0: its bits
+        alone): the same copies in any batch, process or machine."""
+        salt = seed.to_bytes(8, "little") if seed else b""
+        digest = hashlib.sha256(self.weights.tobytes() + self.initial_state.tobytes()
+                                + salt).digest()
         rng = np.random.default_rng(int.from_bytes(digest[:8], "little"))
         return [Genome(self.weights, np.clip(self.initial_state + eps * rng.uniform(
             -1.0, 1.0, self.initial_state.shape), -1.0, 1.0)) for _ in range(count)]

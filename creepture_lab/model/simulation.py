@@ -253,7 +253,8 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     k = config.fitness.jitters
     if not k or not genomes:
         return _simulate(genomes, config, times, record, timer, check)
-    batch = [h for g in genomes for h in (g, *g.jittered(config.fitness.jitter, k))]
+    fit = config.fitness
+    batch = [h for g in genomes for h in (g, *g.jittered(fit.jitter, k, fit.jitter_seed))]
     results = _simulate(batch, config, times, record, timer, check)
     own = results[::k + 1]
     for i, result in enumerate(own):

@@ -40,6 +40,7 @@ from ..model.genome import Genome
 from ..model.simulation import Evaluation
 
 TERRAIN_SEEDS = 2**31  # a drawn terrain seed is below this (what the lab's seed box shows)
+JITTER_SEEDS = 2**62  # a drawn seed of the robust fitness' copies is in [1, this)
 
 
 @dataclass
@@ -309,7 +310,8 @@ class GeneticAlgorithm:
         """The generation's evaluation config: the run's, or with what it draws here from
         the GA's generator (the same for every member): with a ``random`` window, a fixed
         window of a whole number of ticks and the fitness scaled to ``fitness.seconds``;
-        with ``world.terrain_draw: random``, the terrain seed."""
+        with ``world.terrain_draw: random``, the terrain seed; with ``fitness.jitter_draw:
+        random``, the seed of the robust fitness' copies."""
         fit, dt = self.config.fitness, self.config.world.step
         drawn: dict[str, object] = {}
         if fit.window == "random":
@@ -320,6 +322,9 @@ class GeneticAlgorithm:
         if self.config.world.terrain_draw == "random":
             drawn |= {"world.terrain_draw": "fixed",
                       "world.terrain_seed": int(self.rng.integers(0, TERRAIN_SEEDS))}
+        if fit.jitters and fit.jitter_draw == "random":
+            drawn |= {"fitness.jitter_draw": "fixed",
+                      "fitness.jitter_seed": int(self.rng.integers(1, JITTER_SEEDS))}
         return self.config.with_overrides(drawn) if drawn else self.config
 
     # --- breeding ------------------------------------------------------------------------

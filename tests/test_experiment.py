@@ -93,3 +93,20 @@ def test_an_experiment_stopped_part_way_has_the_tables_of_the_runs_that_finished
     with open(tmp_path / "runs.csv") as f:
         assert [(r["segments"], r["run"]) for r in csv.DictReader(f)] == [("2", "1")]
     assert "| 2 | 1 |" in (tmp_path / "table3.md").read_text()
+
+
+def test_an_experiment_recorded_before_the_wave_genes_grows_under_todays_defaults(tmp_path):
+    from conftest import ROOT
+
+    from creepture_lab.model.config import load_config
+    from creepture_lab.workflows.experiment import _earlier_segments
+
+    pilot = ROOT / "docs/results/portable/pilot-robust"
+    out = tmp_path / "robust-60s"
+    out.mkdir()
+    (out / "experiment.json").write_text((pilot / "robust-60s/experiment.json").read_text())
+    config = load_config(str(pilot / "robust-60s.yaml")).with_value("ga.generations", 60)
+    assert config.genome.wave_states == "alternate"  # today's default; the record: linear
+    assert _earlier_segments(out, config, 3001) == [2]  # direct genes: it does not matter
+    with pytest.raises(RunError, match="genome.encoding = 'direct', not 'wave'"):
+        _earlier_segments(out, config.with_value("genome.encoding", "wave"), 3001)

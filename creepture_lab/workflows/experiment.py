@@ -87,6 +87,8 @@ def _per_run(data: dict[str, Any]) -> dict[str, Any]:
     config = LabConfig.from_dict(data).to_dict()
     config["body"].pop("segments")
     config["ga"].pop("seed")
+    if config["genome"]["encoding"] == "direct":  # the wave genes' settings do not apply
+        config["genome"] = {"encoding": "direct"}
     return config
 
 

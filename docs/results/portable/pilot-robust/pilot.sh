@@ -6,8 +6,10 @@
 # Resumable. Then: python docs/results/portable/pilot-robust/spreads.py
 set -euo pipefail
 cd "$(dirname "$0")"
-# Round 3 (a session later): robust-60s-k8, the worst of 8 over 60 s.
-for variant in robust-60s plain-60s robust-20s-1e-6 plain robust-60s-k8; do  # costliest first
+# Round 3 (a session later): robust-60s-k8, the worst of 8 over 60 s. Round 4
+# (2026-12-24): robust-60s-k4-drawn, the worst of 4 over 60 s with the copies drawn anew
+# each generation (fitness.jitter_draw random), so the elites are scored again.
+for variant in robust-60s plain-60s robust-20s-1e-6 plain robust-60s-k8 robust-60s-k4-drawn; do
   config=$variant.yaml; [[ $variant == plain ]] && config=original
   creepture-lab experiment --config $config --engine box2d --segments 2 --runs 2 \
       --generations 60 --seed 3001 --workers 2 --out $variant

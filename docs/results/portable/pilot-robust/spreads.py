@@ -23,6 +23,8 @@ VARIANTS = {  # name: what its fitness is
     "robust-20s-1e-6": "worst of 5, jitter 1e-6, 20 s window",
     "robust-60s": "worst of 5, jitter 1e-9, 60 s window",
     "robust-60s-k8": "worst of 8, jitter 1e-9, 60 s window (round 3)",
+    "robust-60s-k4-drawn": "worst of 4, jitter 1e-9, 60 s window, copies drawn each "
+                           "generation (round 4)",
 }
 
 

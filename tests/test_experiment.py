@@ -105,7 +105,8 @@ def test_an_experiment_recorded_before_the_wave_genes_grows_under_todays_default
     out = tmp_path / "robust-60s"
     out.mkdir()
     (out / "experiment.json").write_text((pilot / "robust-60s/experiment.json").read_text())
-    config = load_config(str(pilot / "robust-60s.yaml")).with_value("ga.generations", 60)
+    config = load_config(str(pilot / "robust-60s.yaml")).with_overrides(
+        {"ga.generations": 60, "body.engine": "box2d"})  # as pilot.sh gives them
     assert config.genome.wave_states == "alternate"  # today's default; the record: linear
     assert _earlier_segments(out, config, 3001) == [2]  # direct genes: it does not matter
     with pytest.raises(RunError, match="genome.encoding = 'direct', not 'wave'"):

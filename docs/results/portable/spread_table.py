@@ -37,12 +37,16 @@ GROUPS = {  # name: (engine, the champions' best.yaml files)
 }
 SPREAD = """
 import json, sys
-from creepture_lab import jitter_spread, load_genome
+from creepture_lab import jitter_spread, load_genome, simulate
 out = []
 for path in json.loads(sys.stdin.read()):
     saved = load_genome(path)
     s20, s60 = jitter_spread(saved.genome, saved.config, 1e-9, 20, (20.0, 60.0))
-    out.append({"path": path, **s60.to_dict(), "relative_20s": s20.relative})
+    # the same 20 copies: how many walk within 5 % of the genome's own 60 s distance
+    copies = simulate(saved.genome.jittered(1e-9, 20),
+                      saved.config.with_value("fitness.jitters", 0), (60.0,))
+    near = sum(abs(c.distances[60.0] - s60.own) <= 0.05 * abs(s60.own) for c in copies)
+    out.append({"path": path, **s60.to_dict(), "relative_20s": s20.relative, "near": near})
 print(json.dumps(out))
 """
 

@@ -1,6 +1,8 @@
 """The robust-fitness pilot's table (pilot.sh here): each variant's champions, their 60 s
 distance and its spread under 20 jitters of 1e-9 (as results.md section 7 measures it),
-at 20 s and 60 s. Writes spreads.md and spreads.csv here.
+at 20 s and 60 s, and how many of the 20 jittered copies walk within 5 % of the
+champion's own 60 s distance (the spread is the range, so one outlier sets it). Writes
+spreads.md and spreads.csv here.
 
     .venv/bin/python docs/results/portable/pilot-robust/spreads.py
 """
@@ -37,7 +39,8 @@ def main() -> None:
     groups = {v: sorted((HERE / v).glob("segments-2/run-*/best.yaml")) for v in VARIANTS}
     got = spreads([p for files in groups.values() for p in files])
     table, lines = [], ["| fitness | runs | 60 s distance (each run) | spread at 60 s, % "
-                        "(each run) | spread at 20 s, % |", "|---|---:|---|---|---:|"]
+                        "(each run) | spread at 20 s, % | copies within 5 % at 60 s, of 20 "
+                        "(each run) |", "|---|---:|---|---|---:|---|"]
     for variant, files in groups.items():
         rows = [got[str(p)] for p in files]
         if not rows:
@@ -45,12 +48,13 @@ def main() -> None:
         for p, r in zip(files, rows):
             table.append({"variant": variant, "run": p.parent.name, "distance_60s": r["own"],
                           "spread_pct": 100 * r["relative"],
-                          "spread_pct_20s": 100 * r["relative_20s"]})
+                          "spread_pct_20s": 100 * r["relative_20s"], "near": r["near"]})
         own = [r["own"] for r in rows]
         spread = [100 * r["relative"] for r in rows]
         spread_20 = [100 * r["relative_20s"] for r in rows]
+        near = ", ".join(str(r["near"]) for r in rows)
         lines.append(f"| {VARIANTS[variant]} | {len(rows)} | {_listed(own)} | "
-                     f"{_listed(spread)} | {statistics.median(spread_20):.1f} |")
+                     f"{_listed(spread)} | {statistics.median(spread_20):.1f} | {near} |")
     with open(HERE / "spreads.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, list(table[0]))
         writer.writeheader()

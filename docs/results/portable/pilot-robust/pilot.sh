@@ -14,3 +14,9 @@ for variant in robust-60s plain-60s robust-20s-1e-6 plain robust-60s-k8 robust-6
   creepture-lab experiment --config $config --engine box2d --segments 2 --runs 2 \
       --generations 60 --seed 3001 --workers 2 --out $variant
 done
+# Round 4b (2026-12-24): two more runs each (seed 3002) of the drawn copies and of the two
+# it is read against, the worst of 5 fixed copies and the plain 60 s window.
+for variant in robust-60s-k4-drawn robust-60s plain-60s; do
+  creepture-lab experiment --config $variant.yaml --engine box2d --segments 2 --runs 2 \
+      --generations 60 --seed 3002 --workers 2 --out $variant/seed-3002
+done

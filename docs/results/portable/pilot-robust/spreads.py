@@ -36,7 +36,8 @@ def _listed(values: list[float]) -> str:
 
 
 def main() -> None:
-    groups = {v: sorted((HERE / v).glob("segments-2/run-*/best.yaml")) for v in VARIANTS}
+    groups = {v: sorted((HERE / v).glob("segments-2/run-*/best.yaml")) +  # seed 3001
+              sorted((HERE / v).glob("seed-*/segments-2/run-*/best.yaml")) for v in VARIANTS}
     got = spreads([p for files in groups.values() for p in files])
     table, lines = [], ["| fitness | runs | 60 s distance (each run) | spread at 60 s, % "
                         "(each run) | spread at 20 s, % | copies within 5 % at 60 s, of 20 "

@@ -45,8 +45,13 @@ for path in json.loads(sys.stdin.read()):
     # the same 20 copies: how many walk within 5 % of the genome's own 60 s distance
     copies = simulate(saved.genome.jittered(1e-9, 20),
                       saved.config.with_value("fitness.jitters", 0), (60.0,))
-    near = sum(abs(c.distances[60.0] - s60.own) <= 0.05 * abs(s60.own) for c in copies)
-    out.append({"path": path, **s60.to_dict(), "relative_20s": s20.relative, "near": near})
+    near = [abs(c.distances[60.0] - s60.own) <= 0.05 * abs(s60.own) for c in copies]
+    # a robust fitness with fixed copies was scored on the first of these very copies
+    fit = saved.config.fitness
+    seen = fit.jitters if (fit.jitter_draw, fit.jitter_seed, fit.jitter) == \
+        ("fixed", 0, 1e-9) else 0
+    out.append({"path": path, **s60.to_dict(), "relative_20s": s20.relative,
+                "near": sum(near), "seen": seen, "near_unseen": sum(near[seen:])})
 print(json.dumps(out))
 """
 

@@ -41,7 +41,8 @@ def main() -> None:
     got = spreads([p for files in groups.values() for p in files])
     table, lines = [], ["| fitness | runs | 60 s distance (each run) | spread at 60 s, % "
                         "(each run) | spread at 20 s, % | copies within 5 % at 60 s, of 20 "
-                        "(each run) |", "|---|---:|---|---|---:|---|"]
+                        "(each run) | of the copies its fitness did not see (each run) |",
+                        "|---|---:|---|---|---:|---|---|"]
     for variant, files in groups.items():
         rows = [got[str(p)] for p in files]
         if not rows:
@@ -49,13 +50,16 @@ def main() -> None:
         for p, r in zip(files, rows):
             table.append({"variant": variant, "run": p.parent.name, "distance_60s": r["own"],
                           "spread_pct": 100 * r["relative"],
-                          "spread_pct_20s": 100 * r["relative_20s"], "near": r["near"]})
+                          "spread_pct_20s": 100 * r["relative_20s"], "near": r["near"],
+                          "near_unseen": r["near_unseen"], "unseen": 20 - r["seen"]})
         own = [r["own"] for r in rows]
         spread = [100 * r["relative"] for r in rows]
         spread_20 = [100 * r["relative_20s"] for r in rows]
         near = ", ".join(str(r["near"]) for r in rows)
+        unseen = ", ".join(f"{r['near_unseen']} of {20 - r['seen']}" for r in rows)
         lines.append(f"| {VARIANTS[variant]} | {len(rows)} | {_listed(own)} | "
-                     f"{_listed(spread)} | {statistics.median(spread_20):.1f} | {near} |")
+                     f"{_listed(spread)} | {statistics.median(spread_20):.1f} | {near} | "
+                     f"{unseen} |")
     with open(HERE / "spreads.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, list(table[0]))
         writer.writeheader()

@@ -79,6 +79,22 @@ def test_from_the_best_the_direct_genes_start_from_fresh_genomes_and_the_wave_be
     assert len(hybrid.ask()) == 12 - 3  # then the GA as ever: the elites keep theirs
 
 
+def test_from_the_best_favourites_chosen_at_the_switch_join_the_best():
+    hybrid = make_search(_config(**{"genome.switch_after": 1, "genome.switch_from": "best"}))
+    assert len(hybrid.ask()) == 12
+    hybrid.tell(6.0 - np.arange(12.0))  # rank r has fitness 6 - r
+    chosen = [Genome(hybrid.weights[r], hybrid.states[r]) for r in (0, 4, 7)]
+    hybrid.favour([4, 7])
+    asked = hybrid.ask()
+    assert len(asked) == 12 - 3 and not any(g in asked for g in chosen)
+    kept = [Genome(w, s) for w, s in zip(hybrid.weights[:3], hybrid.states[:3])]
+    assert kept == chosen and hybrid.fitness[:3].tolist() == [6.0, 2.0, -1.0]
+    assert hybrid.lineage.favourite[:3].tolist() == [False, True, True]
+    hybrid.tell(np.full(len(asked), -100.0))
+    assert hybrid.fitness[:3].tolist() == [6.0, 2.0, -1.0]  # carried, never evaluated again
+    assert len(hybrid.ask()) == 12 - 3  # and no favourite left over for the next breeding
+
+
 def test_from_the_best_a_resume_from_the_switchs_checkpoint_equals_the_whole_run(tmp_path):
     config = _config(**{"body.segments": 3, "ga.population": 8, "ga.elites": 2,
                         "fitness.seconds": 1.0, "ga.generations": 4,

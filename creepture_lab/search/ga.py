@@ -346,15 +346,18 @@ class GeneticAlgorithm:
         self.lineage = Lineage.fresh(size)
 
     def _redraw_around_best(self) -> None:
-        """A fresh random population whose member 0 is the current best (rank 0), its
-        fitness known: only the drawn members are evaluated."""
-        weights, states = self.weights[0].copy(), self.states[0].copy()
-        fitness, extra = self.fitness[0], self.extras[0]
+        """A fresh random population whose first members are the current best (rank 0) and
+        any favourites, their fitness known: only the drawn members are evaluated."""
+        keep = [0, *(r for r in self.favourites if 0 < r < len(self.fitness))]
+        weights, states = self.weights[keep].copy(), self.states[keep].copy()
+        fitness, extras = self.fitness[keep].copy(), [self.extras[r] for r in keep]
         self._random_population()
-        self.weights[0], self.states[0] = weights, states
-        self.fitness[0], self.extras[0], self.cached[0] = fitness, extra, True
-        self.lineage.parent[0], self.lineage.carried[0] = 0, True
-        self.redraw = False
+        n = len(keep)
+        self.weights[:n], self.states[:n], self.fitness[:n] = weights, states, fitness
+        self.extras[:n], self.cached[:n] = extras, True
+        self.lineage.parent[:n], self.lineage.carried[:n] = keep, True
+        self.lineage.favourite[1:n] = True
+        self.favourites, self.redraw = [], False
 
     def _carry_favourites(self) -> np.ndarray:
         """Reorder the population so the elites to carry come first: the favourites, then

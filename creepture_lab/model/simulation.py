@@ -250,16 +250,16 @@ def simulate(genomes: Sequence[Genome], config: LabConfig, times: Sequence[float
     jittered copies (``Genome.jittered``) in the same batch; its fitness is the
     ``jitter_quantile`` of the K + 1 fitnesses (``robust_fitness``), and everything else in
     its result (distance, energy, recording) is the genome's own."""
-    k = config.fitness.jitters
+    fit = config.fitness
+    k = fit.jitters
     if not k or not genomes:
         return _simulate(genomes, config, times, record, timer, check)
-    fit = config.fitness
     batch = [h for g in genomes for h in (g, *g.jittered(fit.jitter, k, fit.jitter_seed))]
     results = _simulate(batch, config, times, record, timer, check)
     own = results[::k + 1]
     for i, result in enumerate(own):
         result.fitness = robust_fitness([r.fitness for r in results[i * (k + 1):(i + 1) * (k + 1)]],
-                                        config.fitness.jitter_quantile)
+                                        fit.jitter_quantile)
     return own
 
 

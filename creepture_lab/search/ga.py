@@ -218,7 +218,7 @@ class GeneticAlgorithm:
         self.evaluation_config = config  # what the asked generation is evaluated under
         self.lineage = Lineage.fresh(0)
         self.favourites: list[int] = []  # ranks to carry as elites at the next breeding
-        self.redraw = False  # the next ask draws afresh, keeping rank 0 (HybrID's best)
+        self.redraw = False  # the next ask draws afresh but for rank 0 and the favourites
 
     # --- settings ------------------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:

@@ -147,6 +147,5 @@ class HybridSearch:
         self._switch()
         assert self.direct is not None
         self.direct.load_state(arrays)
-        # a checkpoint at the switch: the fresh population is drawn at the next ask
-        self.direct.redraw = self.config.genome.switch_from == "best" and \
-            self.direct.generation == self.config.genome.switch_after
+        # only a checkpoint at the switch has its fresh population still to draw
+        self.direct.redraw &= self.direct.generation == self.config.genome.switch_after

@@ -39,6 +39,9 @@ ga:                     # Table 2: the genetic algorithm
                         # (x + s * mutation_range * x, a random sign s: +-1 % of its value)
   state_grid: 0.0       # initial states on this grid (0: continuous; the original: 0.001)
   seed: 0               # seed of the GA's random generator: same seed, same run
+  elite_fitness: latest # an elite scored again (fitness.jitter_draw, window or terrain_draw
+                        # random): latest, its new score; worst, the worst of all its
+                        # scores (a lucky draw does not keep it an elite, or the best)
 
 body:                   # the creature as the original program built it (model.md)
   engine: pymunk        # physics engine: pymunk, or box2d (the original's; pip extra [box2d])

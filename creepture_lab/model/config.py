@@ -125,6 +125,10 @@ class GAConfig:
     state_grid: float = _num(0.0, 0.0, 0.5, "initial states drawn on this grid in (-1, 1) "
                              "(0: continuous; the original: 0.001)")
     seed: int = _num(0, 0, 2**63 - 1, "seed of the GA's random generator", reset=True)
+    elite_fitness: str = _choice("latest", ("latest", "worst"),
+                                 "an elite scored again (a fitness drawn each generation): "
+                                 "latest (its new score) or worst (the worst of all its "
+                                 "scores, so a lucky draw does not keep it)")
 
 
 @dataclass(frozen=True)

@@ -365,13 +365,17 @@ class Evolution:
 
     def _keep_best(self, config: LabConfig, changed: bool) -> None:
         """The search's best becomes its stretch's when it is new, or when the stretch has
-        none yet (a best carried over keeps its fitness: the evaluation did not change)."""
+        none yet (a best carried over keeps its fitness: the evaluation did not change).
+        A best with a draw (``ga.elite_fitness: worst``) may be lower than the one it
+        replaces (scored again), and was scored under that draw."""
         best = self.search.best
         kept = self.stretches.get(self.stretch)
         if best is None or (kept is not None and not changed):
             return
-        if kept is None or best.fitness > kept.best.fitness:
+        if kept is None or best.fitness > kept.best.fitness or best.draw is not None:
             scored = config if changed else self._config_of(best, config)
+            if changed and best.draw is not None:
+                scored = self.config.with_overrides(best.draw)
             self.stretches[self.stretch] = StretchBest(self.stretch, best, scored)
 
     def _config_of(self, best: Best, fallback: LabConfig) -> LabConfig:
@@ -623,14 +627,15 @@ class Evolution:
 
 
 def _best_meta(best: Best) -> dict[str, Any]:
+    drawn = {} if best.draw is None else {"draw": best.draw}
     return {"fitness": best.fitness, "generation": best.generation,
-            "distance": best.extra.distance, "energy": best.extra.energy}
+            "distance": best.extra.distance, "energy": best.extra.energy, **drawn}
 
 
 def _best_from(item: dict[str, Any], weights: np.ndarray, states: np.ndarray) -> Best:
     return Best(Genome(weights, states), item["fitness"],
                 Evaluation(item["fitness"], item["distance"], item["energy"]),
-                item["generation"])
+                item["generation"], item.get("draw"))
 
 
 def _same_best(a: Best, b: Best) -> bool:

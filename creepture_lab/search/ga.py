@@ -28,6 +28,7 @@ random`` are drawn once per generation, after breeding.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, fields
 from typing import Any
@@ -91,6 +92,8 @@ class Best:
     fitness: float
     extra: Any
     generation: int
+    draw: dict[str, Any] | None = None  # ga.elite_fitness worst: the overrides it was scored
+    # under (a generation's draw, perhaps an earlier one's); None: the generation's config
 
 
 def check_favourites(ranks: list[int], size: int, elites: int) -> None:
@@ -219,6 +222,11 @@ class GeneticAlgorithm:
         self.lineage = Lineage.fresh(0)
         self.favourites: list[int] = []  # ranks to carry as elites at the next breeding
         self.redraw = False  # the next ask draws afresh but for rank 0 and the favourites
+        # ga.elite_fitness worst: the members' scores before this generation's draw, and
+        # the draw each member's score was taken under
+        self._scores: tuple[np.ndarray, list[Any], np.ndarray, list[Any]] | None = None
+        self._drawn: dict[str, Any] = {}  # this generation's draw
+        self.draws: list[dict[str, Any] | None] = []
 
     # --- settings ------------------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:
@@ -254,15 +262,19 @@ class GeneticAlgorithm:
         return {}
 
     def state_arrays(self) -> dict[str, np.ndarray]:
-        """The population (sorted) and each member's record, for the checkpoint."""
+        """The population (sorted) and each member's record, for the checkpoint (with
+        ``ga.elite_fitness: worst``, the draw each score was taken under)."""
+        drawn = {"draws": np.array([json.dumps(d) for d in self._aligned_draws()])
+                 } if self.draws else {}
         return dict(**population_arrays(self.weights, self.states, self.fitness, self.extras),
-                    cached=self.cached,
+                    cached=self.cached, **drawn,
                     **{f"lineage_{k}": v for k, v in self.lineage.arrays().items()})
 
     def load_state(self, arrays: dict[str, np.ndarray]) -> None:
         self.weights, self.states = arrays["weights"], arrays["states"]
         self.fitness, self.cached = arrays["fitness"], arrays["cached"]
         self.extras = population_extras(arrays)
+        self.draws = [json.loads(str(d)) for d in arrays["draws"]] if "draws" in arrays else []
         self.lineage = Lineage(**{f.name: arrays[f"lineage_{f.name}"]
                                   for f in fields(Lineage)})
 
@@ -278,6 +290,9 @@ class GeneticAlgorithm:
             else:
                 self._breed()
             self.evaluation_config = self._draw_generation()
+            if self.config.ga.elite_fitness == "worst":
+                self._scores = (self.fitness.copy(), list(self.extras), self.cached.copy(),
+                                self._aligned_draws())
             if self.evaluation_config is not self.config:
                 self.cached[:] = False  # last generation's window or ground was another one
             self._asked = np.flatnonzero(~self.cached)
@@ -291,20 +306,67 @@ class GeneticAlgorithm:
         if values.shape != self._asked.shape:
             raise ValueError(f"expected {len(self._asked)} fitness values, got {values.size}")
         extras = list(extras) if extras is not None else [None] * len(values)
-        self.fitness[self._asked] = np.where(np.isnan(values), -np.inf, values)
+        values = np.where(np.isnan(values), -np.inf, values)
+        draws: list[dict[str, Any] | None] = [self._drawn] * len(values)
+        if self._scores is not None:
+            values = self._worst_of_all(values, extras, draws)
+        self.fitness[self._asked] = values
         for i, extra in zip(self._asked.tolist(), extras):
             self.extras[i] = extra
+        if self._scores is not None:
+            for i, draw in zip(self._asked.tolist(), draws):
+                self.draws[i] = draw
         self.cached[:] = True
         self._asked = None
         order = np.argsort(-self.fitness, kind="stable")
         self.weights, self.states = self.weights[order], self.states[order]
         self.fitness = self.fitness[order]
         self.extras = [self.extras[i] for i in order.tolist()]
+        if self.draws:
+            draws = self._aligned_draws()
+            self.draws = [draws[i] for i in order.tolist()]
         self.lineage = self.lineage.take(order)
         self.generation += 1
+        if self._scores is not None:
+            self._scores = None
+            self._rescore_best()
         if self.best is None or self.fitness[0] > self.best.fitness:
             self.best = Best(Genome(self.weights[0].copy(), self.states[0].copy()),
-                             float(self.fitness[0]), self.extras[0], self.generation)
+                             float(self.fitness[0]), self.extras[0], self.generation,
+                             self.draws[0] if self.draws else None)
+
+    def _aligned_draws(self) -> list[dict[str, Any] | None]:
+        """The members' draws, one per member (None where not scored yet)."""
+        self.draws = (self.draws + [None] * len(self.fitness))[:len(self.fitness)]
+        return list(self.draws)
+
+    def _worst_of_all(self, values: np.ndarray, extras: list[Any],
+                      draws: list[dict[str, Any] | None]) -> np.ndarray:
+        """``ga.elite_fitness: worst``: a member scored before (an elite scored again under
+        this generation's draw) keeps the worse of its old score and its new one, with
+        that score's record and draw (``extras`` and ``draws`` are updated in place)."""
+        assert self._scores is not None and self._asked is not None
+        before, records, known, drawn = self._scores
+        old = before[self._asked]
+        keep = known[self._asked] & (old < values)
+        for j in np.flatnonzero(keep).tolist():
+            i = int(self._asked[j])
+            extras[j], draws[j] = records[i], drawn[i]
+        return np.where(keep, old, values)
+
+    def _rescore_best(self) -> None:
+        """With ``ga.elite_fitness: worst`` the best may be scored again, and lower: it then
+        takes its new score (and ``tell`` compares it with the new rank 0)."""
+        best = self.best
+        if best is None:
+            return
+        for i in np.flatnonzero(self.lineage.carried).tolist():
+            if (self.fitness[i] < best.fitness
+                    and np.array_equal(self.weights[i], best.genome.weights)
+                    and np.array_equal(self.states[i], best.genome.initial_state)):
+                self.best = Best(best.genome, float(self.fitness[i]), self.extras[i],
+                                 self.generation, self.draws[i])
+                return
 
     def _draw_generation(self) -> LabConfig:
         """The generation's evaluation config: the run's, or with what it draws here from
@@ -325,6 +387,7 @@ class GeneticAlgorithm:
         if fit.jitters and fit.jitter_draw == "random":
             drawn |= {"fitness.jitter_draw": "fixed",
                       "fitness.jitter_seed": int(self.rng.integers(1, JITTER_SEEDS))}
+        self._drawn = drawn
         return self.config.with_overrides(drawn) if drawn else self.config
 
     # --- breeding ------------------------------------------------------------------------
@@ -342,6 +405,7 @@ class GeneticAlgorithm:
             self.weights[0], self.states[0] = self.start.weights, self.start.initial_state
         self.fitness = np.full(size, -np.inf)
         self.extras = [None] * size
+        self.draws = []
         self.cached = np.zeros(size, dtype=bool)
         self.lineage = Lineage.fresh(size)
 
@@ -351,10 +415,12 @@ class GeneticAlgorithm:
         keep = [0, *(r for r in self.favourites if 0 < r < len(self.fitness))]
         weights, states = self.weights[keep].copy(), self.states[keep].copy()
         fitness, extras = self.fitness[keep].copy(), [self.extras[r] for r in keep]
+        draws = [self._aligned_draws()[r] for r in keep] if self.draws else []
         self._random_population()
         n = len(keep)
         self.weights[:n], self.states[:n], self.fitness[:n] = weights, states, fitness
         self.extras[:n], self.cached[:n] = extras, True
+        self.draws = draws
         self.lineage.parent[:n], self.lineage.carried[:n] = keep, True
         self.lineage.favourite[1:n] = True
         self.favourites, self.redraw = [], False
@@ -372,6 +438,9 @@ class GeneticAlgorithm:
             self.weights, self.states = self.weights[ranks], self.states[ranks]
             self.fitness, self.cached = self.fitness[ranks], self.cached[ranks]
             self.extras = [self.extras[i] for i in ranks.tolist()]
+            if self.draws:
+                draws = self._aligned_draws()
+                self.draws = [draws[i] for i in ranks.tolist()]
         self.favourites = []
         return ranks
 
@@ -406,6 +475,7 @@ class GeneticAlgorithm:
         self.states = np.concatenate([self.states[:elites], s.reshape(children, num, 4)])
         self.fitness = np.concatenate([self.fitness[:elites], np.full(children, -np.inf)])
         self.extras = self.extras[:elites] + [None] * children
+        self.draws = self.draws[:elites]  # the children's come with their scores
         self.cached = np.concatenate([self.cached[:elites], np.zeros(children, dtype=bool)])
         carried = min(elites, old)
         parent = np.full(size, -1, np.int32)

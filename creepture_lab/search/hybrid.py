@@ -57,6 +57,7 @@ class HybridSearch:
         direct.weights, direct.states = wave.weights.copy(), wave.states.copy()
         direct.fitness, direct.extras = wave.fitness.copy(), list(wave.extras)
         direct.cached = np.ones(len(direct.fitness), dtype=bool)
+        direct.draws = list(getattr(wave.inner, "draws", []))  # ga.elite_fitness worst
         direct.lineage = wave.lineage
         direct.best = wave.best
         direct.redraw = self.config.genome.switch_from == "best"

@@ -20,3 +20,10 @@ for variant in robust-60s-k4-drawn robust-60s plain-60s; do
   creepture-lab experiment --config $variant.yaml --engine box2d --segments 2 --runs 2 \
       --generations 60 --seed 3002 --workers 2 --out $variant/seed-3002
 done
+# Round 5 (2026-12-24, a session later): round 4's drawn copies, each elite scored by the
+# worst of all its generations' scores (ga.elite_fitness worst), on round 4's seeds.
+for seed in 3001 3002; do
+  out=robust-60s-k4-drawn-worst; [[ $seed == 3002 ]] && out=$out/seed-3002
+  creepture-lab experiment --config robust-60s-k4-drawn-worst.yaml --engine box2d \
+      --segments 2 --runs 2 --generations 60 --seed $seed --workers 2 --out $out
+done

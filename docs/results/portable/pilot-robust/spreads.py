@@ -27,6 +27,8 @@ VARIANTS = {  # name: what its fitness is
     "robust-60s-k8": "worst of 8, jitter 1e-9, 60 s window (round 3)",
     "robust-60s-k4-drawn": "worst of 4, jitter 1e-9, 60 s window, copies drawn each "
                            "generation (round 4)",
+    "robust-60s-k4-drawn-worst": "round 4, each elite scored by the worst of all its "
+                                 "generations (round 5)",
 }
 
 

@@ -165,3 +165,5 @@ genome:                 # what the search evolves (docs/config.md)
   switch_from: population  # switch_after: the direct GA starts from the whole wave
                         # population (population), or from fresh random genomes with the
                         # wave best as member 0 (best)
+  switch_patience: 0    # switch_after: switch sooner, once the wave best has not improved
+                        # for this many generations; 0: at switch_after only

@@ -116,6 +116,44 @@ def test_from_the_best_a_resume_from_the_switchs_checkpoint_equals_the_whole_run
         (tmp_path / "whole" / "best.yaml").read_text()
 
 
+def test_with_patience_it_switches_once_the_wave_best_stalls():
+    config = _config(**{"genome.switch_after": 50, "genome.switch_patience": 2})
+    hybrid, fixed = make_search(config), make_search(
+        config.with_value("genome.switch_patience", 0))
+    for generation, top in enumerate([1.0, 3.0, 2.0, 2.5], 1):  # the best stalls after 2
+        fitness = np.linspace(top - 10.0, top, len(hybrid.ask()))
+        assert hybrid.ask() == fixed.ask()
+        hybrid.tell(fitness)
+        fixed.tell(fitness)
+        assert hybrid.switched_at == (-1 if generation < 4 else 4)  # 4 - 2 >= patience
+    assert fixed.switched_at == -1 and hybrid.ask() != fixed.ask()
+    assert not all(_is_wave(g.weights, g.initial_state) for g in hybrid.ask())
+
+
+def test_with_patience_a_resume_equals_the_whole_run(tmp_path):
+    config = _config(**{"body.segments": 3, "ga.population": 8, "ga.elites": 2,
+                        "fitness.seconds": 1.0, "ga.generations": 6,
+                        "genome.switch_after": 50, "genome.switch_patience": 1,
+                        "genome.switch_from": "best"})
+    with Evolution(config, LocalEvaluator(), tmp_path / "whole") as run:
+        for _ in range(6):
+            run.step()
+        switched = run.search.switched_at
+    assert 0 < switched < 5  # by patience, with steps to go
+    with Evolution(config, LocalEvaluator(), tmp_path / "cut") as run:
+        for _ in range(switched):
+            run.step()  # the switch's checkpoint: its fresh population still to draw
+    with Evolution.resume(tmp_path / "cut", LocalEvaluator()) as run:
+        assert run.search.switched_at == switched
+        for _ in range(6 - switched):
+            run.step()
+    whole, cut = (read_history(tmp_path / d / "history.csv") for d in ("whole", "cut"))
+    assert [(r.evaluations, r.best_fitness, r.mean_fitness) for r in cut] == \
+        [(r.evaluations, r.best_fitness, r.mean_fitness) for r in whole]
+    assert (tmp_path / "cut" / "best.yaml").read_text() == \
+        (tmp_path / "whole" / "best.yaml").read_text()
+
+
 @pytest.mark.parametrize("engine", ["pymunk", "box2d"])
 def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine):
     if engine == "box2d":
@@ -160,7 +198,10 @@ def test_bad_flags_get_one_line(tmp_path):
             (["--encoding", "wave", "--switch-after", "-1"],
              "genome.switch_after must be in [0, 1e+06]"),
             (["--encoding", "wave", "--switch-after", "3", "--switch-from", "worst"],
-             "invalid choice: 'worst'")]:
+             "invalid choice: 'worst'"),
+            (["--encoding", "wave", "--switch-patience", "3"], "needs genome.switch_after"),
+            (["--encoding", "wave", "--switch-after", "3", "--switch-patience", "-2"],
+             "genome.switch_patience must be in")]:
         proc = main_cli("evolve", *args, "--out", tmp_path / "r")
         assert proc.returncode != 0 and message in proc.stderr, proc.stderr
         assert proc.stderr.strip().count("\n") == 0, proc.stderr

@@ -58,7 +58,9 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
                            "genome.encoding": args.encoding,
                            "genome.wave_states": args.wave_states,
                            "genome.switch_after": args.switch_after,
-                           "genome.switch_from": args.switch_from, "search.sigma": args.sigma,
+                           "genome.switch_from": args.switch_from,
+                           "genome.switch_patience": args.switch_patience,
+                           "search.sigma": args.sigma,
                            "search.restart": args.restart,
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament,
@@ -91,7 +93,8 @@ def evolve(args: argparse.Namespace) -> int:
         if args.config or args.segments or args.population or args.elites or \
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
                 args.encoding or args.wave_states or args.sigma is not None or args.start \
-                or args.restart or args.switch_after is not None or args.switch_from:
+                or args.restart or args.switch_after is not None or args.switch_from \
+                or args.switch_patience is not None:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -170,6 +173,8 @@ def _describe_search(config: LabConfig) -> str:
     genes = "" if config.genome.encoding == "direct" else f", {config.genome.encoding} genes"
     if config.genome.switch_after:
         genes += f", direct after generation {config.genome.switch_after}"
+        if config.genome.switch_patience:
+            genes += f" or {config.genome.switch_patience} without a better wave best"
         if config.genome.switch_from == "best":
             genes += " from the best"
     if s.algorithm == "cma-es":

@@ -131,6 +131,9 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--switch-from", choices=SWITCH_FROM, help="--switch-after: the direct "
                    "GA starts from the whole wave population (population) or from fresh "
                    "random genomes and the wave best (best; default: the config's)")
+    e.add_argument("--switch-patience", type=int, metavar="G", help="--switch-after: "
+                   "switch sooner, once the wave best has not improved for G generations "
+                   "(default: the config's, 0: at --switch-after only)")
     e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
     e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
                    "stalls, none (go on), random (start again at a random genome) or best "

@@ -105,6 +105,8 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("genome.switch_after", "direct genes after (0: never)", "number", 0,
                 100_000, 1),
         Control("genome.switch_from", "direct genes start from", "dropdown"),
+        Control("genome.switch_patience", "or sooner, when stalled for (0: never)", "number",
+                0, 100_000, 1),
     )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),

@@ -323,6 +323,9 @@ class GenomeConfig:
                                "switch_after: what the direct GA starts from; population: the "
                                "whole wave population, with its fitness; best: a fresh random "
                                "population with the wave genes' best as member 0", reset=True)
+    switch_patience: int = _num(0, 0, MAX_GENERATIONS, "switch_after: switch sooner, once the "
+                                "wave genes' best has not improved for this many generations; "
+                                "0: at switch_after only", reset=True)
 
 
 def _written_in_full(data: dict[str, Any]) -> bool:
@@ -437,6 +440,9 @@ class LabConfig:
                                          or search.algorithm != "ga"):
             raise ConfigError("genome.switch_after turns the GA's wave genes into direct ones: "
                               "it needs genome.encoding wave and search.algorithm ga (or 0)")
+        if self.genome.switch_patience and not self.genome.switch_after:
+            raise ConfigError("genome.switch_patience switches HybrID sooner: it needs "
+                              "genome.switch_after (or 0)")
         if self.fitness.jitter_draw == "random" and search.algorithm != "ga":
             raise ConfigError("fitness.jitter_draw random draws the copies per generation of "
                               "the GA: it needs search.algorithm ga (or jitter_draw fixed)")

@@ -3,14 +3,14 @@
 
 The wave genes, 32 at any length, get a long body to a walking gait fast and then stall;
 the direct genes, (2 x segments)^2 + 8 x segments, can fine-tune each segment. For the
-first ``switch_after`` generations this is the wave GA (``EncodedSearch``). Right after
+first ``switch_after`` generations (or until its best has not improved for
+``switch_patience``) this is the wave GA (``EncodedSearch``). Right after
 that generation's ``tell`` the whole population, expanded to whole genomes with its fitness,
 becomes a direct GA's, which breeds on from it with the same generator: nothing is
 evaluated again. With ``genome.switch_from: best`` the direct GA draws a fresh random
 population instead, the wave genes' best as its member 0 with its fitness known: more
 diversity for the direct genes, 99 more evaluations. So a checkpoint holds the genes
-before the switch and whole genomes from it, and ``generation >= switch_after`` says
-which."""
+before the switch and whole genomes from it, and says which (``hybrid_switched_at``)."""
 
 from __future__ import annotations
 
@@ -32,7 +32,7 @@ if TYPE_CHECKING:
 def direct_config(config: LabConfig) -> LabConfig:
     """The config the GA runs under after the switch: the run's, on direct genes."""
     return dataclasses.replace(config, genome=dataclasses.replace(
-        config.genome, encoding="direct", switch_after=0))
+        config.genome, encoding="direct", switch_after=0, switch_patience=0))
 
 
 class HybridSearch:
@@ -43,14 +43,26 @@ class HybridSearch:
         self.config = config
         self.wave = EncodedSearch(config, make, start)
         self.direct: GeneticAlgorithm | None = None
+        self.switched_at = -1  # the generation after which it switched (-1: not yet)
 
     @property
     def _now(self) -> Search:
         return self.direct if self.direct is not None else self.wave
 
-    def _switch(self) -> None:
+    def _due(self) -> bool:
+        """Whether the wave genes are done: at ``switch_after``, or sooner when their best
+        has not improved for ``switch_patience`` generations."""
+        wave, genome = self.wave, self.config.genome
+        if wave.generation >= genome.switch_after:
+            return True
+        best = wave.best
+        return bool(genome.switch_patience) and best is not None and \
+            wave.generation - best.generation >= genome.switch_patience
+
+    def _switch(self, at: int) -> None:
         """The wave population, as whole genomes, becomes the direct GA's."""
         wave = self.wave
+        self.switched_at = at
         direct = GeneticAlgorithm(direct_config(self.config))
         direct.rng = wave.rng  # one generator for the whole run (its checkpoint holds one)
         direct.generation = wave.generation
@@ -119,8 +131,8 @@ class HybridSearch:
 
     def tell(self, fitness: Sequence[float], extras: Sequence[Any] | None = None) -> None:
         self._now.tell(fitness, extras)
-        if self.direct is None and self.wave.generation >= self.config.genome.switch_after:
-            self._switch()
+        if self.direct is None and self._due():
+            self._switch(self.wave.generation)
 
     def set_config(self, config: LabConfig) -> None:
         self.wave.set_config(config)  # refuses a new genome section, as a wave run does
@@ -138,15 +150,18 @@ class HybridSearch:
         return self._now.files()
 
     def state_arrays(self) -> dict[str, np.ndarray]:
-        return self._now.state_arrays()
+        return {**self._now.state_arrays(), "hybrid_switched_at": np.array(self.switched_at)}
 
     def load_state(self, arrays: dict[str, np.ndarray]) -> None:
-        """A checkpoint from the switch on holds the direct GA's population."""
-        if self.wave.generation < self.config.genome.switch_after:
+        """A checkpoint from the switch on holds the direct GA's population (one written
+        before ``hybrid_switched_at`` was: from ``switch_after`` on)."""
+        at = int(arrays["hybrid_switched_at"]) if "hybrid_switched_at" in arrays else \
+            self.config.genome.switch_after
+        if at < 0 or self.wave.generation < at:
             self.wave.load_state(arrays)
             return
-        self._switch()
+        self._switch(at)
         assert self.direct is not None
         self.direct.load_state(arrays)
         # only a checkpoint at the switch has its fresh population still to draw
-        self.direct.redraw &= self.direct.generation == self.config.genome.switch_after
+        self.direct.redraw &= self.direct.generation == at

@@ -17,7 +17,12 @@ alone are the full runs' ``ga-wave-alternate``):
   the first generation, the rest drawn): 10,490 in all;
 - ``carried``: the same switch by ``genome.switch_after: 30``, which hands the direct GA
   the whole expanded population with its fitness, nothing evaluated again: 150 generations,
-  10,530 evaluations.
+  10,530 evaluations;
+- ``stall`` (added 2026-12-24, a session later): the switch when the wave genes stall, by
+  ``genome.switch_patience: 15`` (at the latest after 75 generations), to fresh direct
+  genomes and the wave best (``switch_from: best``; the full runs' ``ga-hybrid-best``
+  switches at 30). 15 because the full wave runs' best moves in jumps with flat stretches
+  of up to 14 generations before their 30th (and at 10 they would switch by 11 on most).
 Runs go to pilot-hybrid/segments-N/<arm>/seed-S (the hybrid's second half; its first in
 ``wave``); the table to pilot-hybrid.md and .csv."""
 
@@ -40,7 +45,7 @@ HERE = Path(__file__).parent
 OUT = HERE / "pilot-hybrid"
 SEEDS = (9001, 9002, 9003)
 SEGMENTS = (8, 6, 4)
-ARMS = ("direct", "hybrid", "carried")
+ARMS = ("direct", "hybrid", "carried", "stall")
 SWITCH = 30  # generations of wave genes: 2,130 evaluations, the stall of the full runs
 HORIZONS = (1000, 2100, 10530)
 WAVE = ["--encoding", "wave", "--wave-states", "alternate"]
@@ -68,6 +73,10 @@ def run(segments: int, arm: str, seed: int) -> None:
     elif arm == "carried":
         evolve_and_replay(path(segments, arm, seed), [
             *args, *WAVE, "--switch-after", str(SWITCH), "--generations", "150"])
+    elif arm == "stall":
+        evolve_and_replay(path(segments, arm, seed), [
+            *args, *WAVE, "--switch-after", "75", "--switch-patience", "15",
+            "--switch-from", "best", "--generations", "150"])
     else:
         first = wave_half(segments, seed)
         evolve_and_replay(first, [*args, *WAVE, "--generations", str(SWITCH)])
@@ -94,7 +103,9 @@ def table(rows: list[dict[str, object]]) -> list[str]:
              "Made by `python docs/results/search/pilot_hybrid.py`. The paper's GA, Box2D, "
              "`original`, pilot seeds 9001-9003. hybrid: 30 generations of wave genes "
              "(alternating states), then 119 of direct genes from their best; carried: "
-             "the same switch with the whole population (`genome.switch_after: 30`).", "",
+             "the same switch with the whole population (`genome.switch_after: 30`); stall: "
+             "the switch once the wave best is 15 generations old (75 at the latest), to "
+             "fresh genomes and the wave best.", "",
              "| segments | arm | " + " | ".join(f"seed {s} @10,530" for s in SEEDS) +
              " | median @1,000 | median @2,100 | median @10,530 | median 60 s distance |",
              "|---:|---|" + "---:|" * (len(SEEDS) + 4)]

@@ -5,7 +5,8 @@ workers evaluate about 6,900 genomes (100 generations), and the goal is the pape
 genes with alternating states for 30 generations, then on direct genes with the population
 carried (``genome.switch_after: 30``, the HybrID pilot's choice), get there in fewer
 evaluations? And (a second round) with the direct genes started from fresh genomes and the
-wave best (``genome.switch_from: best``)?
+wave best (``genome.switch_from: best``)? And (a third round) with the switch once the wave
+best is 15 generations old, at the latest after 75 (``genome.switch_patience: 15``)?
 
     .venv/bin/python docs/results/search/pilot_lab_default.py           # resumable
     .venv/bin/python docs/results/search/pilot_lab_default.py --table   # finished runs only
@@ -23,8 +24,10 @@ HERE = Path(__file__).parent
 OUT = HERE / "pilot-lab-default"
 SEEDS = (9001, 9002, 9003)
 HYBRID = ["--encoding", "wave", "--wave-states", "alternate", "--switch-after", "30"]
+STALL = [*HYBRID[:-1], "75", "--switch-patience", "15"]  # third round: at the stall
 ARMS = {"direct": [], "hybrid": HYBRID,
-        "hybrid-best": [*HYBRID, "--switch-from", "best"]}  # added 2026-12-24, second round
+        "hybrid-best": [*HYBRID, "--switch-from", "best"],  # added 2026-12-24, second round
+        "hybrid-stall": STALL}
 HORIZONS = (2100, 6930, 10530)  # 6,930: 100 generations, what the lab evaluates in 60 s
 ANCHOR = 47.1  # the paper GA's median 150-generation champion on this config
 
@@ -39,7 +42,9 @@ def table(rows: list[dict[str, object]]) -> list[str]:
     lines = ["# The lab's default with HybrID (issue 34)", "",
              "Made by `python docs/results/search/pilot_lab_default.py`. `paper` (pymunk, 4 "
              "segments), pilot seeds 9001-9003. hybrid: `genome.switch_after: 30` on wave "
-             f"genes with alternating states; hybrid-best: the same, `genome.switch_from: best`. "
+             f"genes with alternating states; hybrid-best: the same, `genome.switch_from: best`; "
+             "hybrid-stall: the switch once the wave best is 15 generations old (75 at the "
+             "latest), the population carried. "
              f"The goal's anchor: {ANCHOR}.", "",
              "| arm | " + " | ".join(f"seed {s} @6,930" for s in SEEDS) +
              " | median @2,100 | median @6,930 | median @10,530 | median 60 s distance |",

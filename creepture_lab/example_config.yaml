@@ -160,8 +160,9 @@ genome:                 # what the search evolves (docs/config.md)
   wave_states: alternate  # wave: each segment's initial states from the 2-segment genome's
                         # a (its first segment's) and b: alternate, a, b, a, b, ...; linear,
                         # from a at the tail to b at the head (docs/notebook.md, issue 34)
-  switch_after: 0       # wave, with the ga: after this many generations the GA goes on
-                        # with direct genes, its population expanded (HybrID); 0: never
+  switch_after: 0       # wave, with the ga or cma-es: after this many generations the search
+                        # goes on with direct genes, the GA's population expanded, CMA-ES'
+                        # mean at the wave best (HybrID); 0: never
   switch_from: population  # switch_after: the direct GA starts from the whole wave
                         # population (population), or from fresh random genomes with the
                         # wave best as member 0 (best)

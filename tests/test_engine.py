@@ -90,7 +90,7 @@ def test_settings_that_wait_for_reset_are_checked_together_and_reset_always_take
     with pytest.raises(ConfigError, match="needs genome.encoding wave"):
         engine.propose("genome.encoding", "direct")  # would leave Reset a config it refuses
     with pytest.raises(ConfigError, match="needs genome.encoding wave"):
-        engine.propose("search.algorithm", "cma-es")
+        engine.propose("search.algorithm", "random")
     assert engine.pending_config().genome.switch_after == 2
     engine.reset()
     wait_until(lambda: engine.status.run.endswith("run-002"))

@@ -6,6 +6,8 @@ on either engine, one-line errors."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 from conftest import main_cli
@@ -183,12 +185,54 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, swit
     assert checkpoint["weights"].shape[1:] == (6, 6)  # the direct GA's whole genomes
 
 
+def test_with_cma_es_the_direct_distribution_starts_at_the_wave_best():
+    from creepture_lab.search.cma_es import CMAES, _genes_of, default_population
+
+    config = _config(**{"search.algorithm": "cma-es", "genome.switch_after": 2})
+    hybrid, wave = make_search(config), make_search(config.with_value("genome.switch_after", 0))
+    rng = np.random.default_rng(2)
+    for _ in range(2):
+        asked = hybrid.ask()
+        assert asked == wave.ask() and len(asked) == default_population(32)
+        fitness = rng.normal(size=len(asked))
+        hybrid.tell(fitness)
+        wave.tell(fitness)
+    best = hybrid.best
+    assert best is not None and best.genome == wave.best.genome
+    direct = hybrid.direct
+    assert isinstance(direct, CMAES) and hybrid.switched_at == 2
+    assert np.array_equal(direct._cma._cma._mean, _genes_of(best.genome))  # at the wave best
+    asked = hybrid.ask()
+    assert len(asked) == default_population(8 * 8 + 4 * 8)  # whole genomes, a new lambda
+    assert not all(_is_wave(g.weights, g.initial_state) for g in asked)
+    hybrid.tell(np.full(len(asked), -100.0))
+    assert hybrid.best is best and hybrid.generation == 3
+
+
+@pytest.mark.parametrize("engine", ["pymunk", "box2d"])
+def test_with_cma_es_a_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine):
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    config = tmp_path / "short.yaml"
+    config.write_text("fitness: {seconds: 2.0}\n")
+    resume_equals_uninterrupted(tmp_path, [
+        "evolve", "--algorithm", "cma-es", "--restart", "random", "--encoding", "wave",
+        "--switch-after", "2", "--config", config, "--engine", engine, "--segments", "3",
+        "--generations", "8", "--seed", "3", "--workers", "2"])
+    checkpoint = np.load(tmp_path / "killed" / "checkpoint.npz")
+    assert checkpoint["weights"].shape[1:] == (6, 6)  # the direct CMA-ES' whole genomes
+    assert int(checkpoint["hybrid_switched_at"]) == 2
+    # the run's generator (its restarts draw from it) where the uninterrupted run left it
+    reference = np.load(tmp_path / "reference" / "checkpoint.npz")
+    assert json.loads(str(checkpoint["meta"]))["rng"] == json.loads(str(reference["meta"]))["rng"]
+
+
 @pytest.mark.parametrize("overrides", [
     {"genome.switch_after": 5},
-    {"genome.switch_after": 5, "genome.encoding": "wave", "search.algorithm": "cma-es"},
     {"genome.switch_after": 5, "genome.encoding": "wave", "search.algorithm": "random"}])
-def test_it_needs_wave_genes_and_the_ga(overrides):
-    with pytest.raises(ConfigError, match="needs genome.encoding wave and search.algorithm ga"):
+def test_it_needs_wave_genes_and_the_ga_or_cma_es(overrides):
+    with pytest.raises(ConfigError, match="needs genome.encoding wave and search.algorithm ga "
+                                          "or cma-es"):
         LabConfig().with_overrides(overrides)
 
 

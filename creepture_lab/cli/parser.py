@@ -125,9 +125,10 @@ def _add_evolve(sub: Any) -> None:
                    "states, linear (from the tail's to the head's) or alternate (the two "
                    "segments' states in turn); also how a --from genome of another length "
                    "grows (default: its own rule)")
-    e.add_argument("--switch-after", type=int, metavar="N", help="wave, with the ga: "
-                   "after N generations go on with direct genes, the population expanded "
-                   "(HybrID; default: the config's, 0: never)")
+    e.add_argument("--switch-after", type=int, metavar="N", help="wave, with the ga "
+                   "or cma-es: after N generations go on with direct genes, the GA's "
+                   "population expanded, CMA-ES' mean at the wave best (HybrID; default: the "
+                   "config's, 0: never)")
     e.add_argument("--switch-from", choices=SWITCH_FROM, help="--switch-after: the direct "
                    "GA starts from the whole wave population (population) or from fresh "
                    "random genomes and the wave best (best; default: the config's)")

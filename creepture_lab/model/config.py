@@ -315,9 +315,10 @@ class GenomeConfig:
                                "wave: each segment's initial states from the 2-segment "
                                "genome's a and b; alternate gives a, b, a, b, ...; linear "
                                "runs from a (the tail) to b (the head)", reset=True)
-    switch_after: int = _num(0, 0, MAX_GENERATIONS, "wave, with the ga: generations of wave "
-                             "genes, after which the GA goes on with direct genes, its whole "
-                             "population expanded (HybrID); 0: wave genes throughout",
+    switch_after: int = _num(0, 0, MAX_GENERATIONS, "wave, with the ga or cma-es: generations "
+                             "of wave genes, after which the search goes on with direct genes "
+                             "(HybrID: the GA's whole population expanded, CMA-ES' mean at "
+                             "the wave best); 0: wave genes throughout",
                              reset=True)
     switch_from: str = _choice("population", SWITCH_FROM,
                                "switch_after: what the direct GA starts from; population: the "
@@ -437,9 +438,10 @@ class LabConfig:
     def _check_search(self) -> None:
         search = self.search
         if self.genome.switch_after and (self.genome.encoding != "wave"
-                                         or search.algorithm != "ga"):
-            raise ConfigError("genome.switch_after turns the GA's wave genes into direct ones: "
-                              "it needs genome.encoding wave and search.algorithm ga (or 0)")
+                                         or search.algorithm not in ("ga", "cma-es")):
+            raise ConfigError("genome.switch_after turns the wave genes into direct ones: it "
+                              "needs genome.encoding wave and search.algorithm ga or cma-es "
+                              "(or 0)")
         if self.genome.switch_patience and not self.genome.switch_after:
             raise ConfigError("genome.switch_patience switches HybrID sooner: it needs "
                               "genome.switch_after (or 0)")

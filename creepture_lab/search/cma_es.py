@@ -81,10 +81,12 @@ def _genes_of(genome: Genome) -> np.ndarray:
 class CMAES:
     """``search.algorithm: cma-es``; see the module docstring."""
 
-    def __init__(self, config: LabConfig, start: Genome | None = None) -> None:
+    def __init__(self, config: LabConfig, start: Genome | None = None,
+                 rng: np.random.Generator | None = None) -> None:
         self.config = config
         self.evaluation_config = config
-        self.rng = np.random.default_rng(config.ga.seed)
+        # its own from ga.seed, or a run's (HybrID's direct genes after the wave genes)
+        self.rng = np.random.default_rng(config.ga.seed) if rng is None else rng
         self.generation = 0
         num = config.num
         self._nw = num * num

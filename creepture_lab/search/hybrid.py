@@ -1,15 +1,16 @@
-"""HybrID (Clune et al., IEEE TEC 2011): the GA on ``wave`` genes, then on direct genes
-(``genome.switch_after``).
+"""HybrID (Clune et al., IEEE TEC 2011): the GA (or CMA-ES) on ``wave`` genes, then on
+direct genes (``genome.switch_after``).
 
 The wave genes, 32 at any length, get a long body to a walking gait fast and then stall;
 the direct genes, (2 x segments)^2 + 8 x segments, can fine-tune each segment. For the
 first ``switch_after`` generations (or until its best has not improved for
-``switch_patience``) this is the wave GA (``EncodedSearch``). Right after
-that generation's ``tell`` the whole population, expanded to whole genomes with its fitness,
+``switch_patience``) this is the wave search (``EncodedSearch``). Right after that
+generation's ``tell`` the whole population, expanded to whole genomes with its fitness,
 becomes a direct GA's, which breeds on from it with the same generator: nothing is
 evaluated again. With ``genome.switch_from: best`` the direct GA draws a fresh random
 population instead, the wave genes' best as its member 0 with its fitness known: more
-diversity for the direct genes, 99 more evaluations. So a checkpoint holds the genes
+diversity for the direct genes, 99 more evaluations. CMA-ES has no population to carry:
+the direct CMA-ES' first mean is the wave best, either way. So a checkpoint holds the genes
 before the switch and whole genomes from it, and says which (``hybrid_switched_at``)."""
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import numpy as np
 
 from ..model.config import LabConfig
 from ..model.genome import Genome
+from .cma_es import CMAES
 from .encoded import EncodedSearch
 from .ga import Best, GeneticAlgorithm, Lineage
 
@@ -36,13 +38,13 @@ def direct_config(config: LabConfig) -> LabConfig:
 
 
 class HybridSearch:
-    """``Search``: the wave GA, then a direct GA from its population (module docstring)."""
+    """``Search``: the wave search, then a direct one from it (module docstring)."""
 
     def __init__(self, config: LabConfig, make: Callable[[LabConfig, Genome | None], Search],
                  start: Genome | None = None) -> None:
         self.config = config
         self.wave = EncodedSearch(config, make, start)
-        self.direct: GeneticAlgorithm | None = None
+        self.direct: GeneticAlgorithm | CMAES | None = None
         self.switched_at = -1  # the generation after which it switched (-1: not yet)
 
     @property
@@ -59,10 +61,14 @@ class HybridSearch:
         return bool(genome.switch_patience) and best is not None and \
             wave.generation - best.generation >= genome.switch_patience
 
-    def _switch(self, at: int) -> None:
-        """The wave population, as whole genomes, becomes the direct GA's."""
+    def _switch(self, at: int, resuming: bool = False) -> None:
+        """The wave population, as whole genomes, becomes the direct GA's (or the direct
+        CMA-ES starts at the wave best)."""
         wave = self.wave
         self.switched_at = at
+        if self.config.search.algorithm == "cma-es":
+            self.direct = self._direct_cma(resuming)
+            return
         direct = GeneticAlgorithm(direct_config(self.config))
         direct.rng = wave.rng  # one generator for the whole run (its checkpoint holds one)
         direct.generation = wave.generation
@@ -74,6 +80,22 @@ class HybridSearch:
         direct.best = wave.best
         direct.redraw = self.config.genome.switch_from == "best"
         self.direct = direct
+
+    def _direct_cma(self, resuming: bool) -> CMAES:
+        """A direct CMA-ES whose first mean is the wave best, drawn from the run's generator
+        (on a resume the checkpoint then gives its distribution and the generator's state,
+        which is already past these draws)."""
+        wave, before = self.wave, self.wave.rng.bit_generator.state
+        start = None if wave.best is None else wave.best.genome
+        direct = CMAES(direct_config(self.config), start, rng=wave.rng)
+        if resuming:
+            wave.rng.bit_generator.state = before
+        direct.generation = wave.generation
+        direct.weights, direct.states = wave.weights.copy(), wave.states.copy()
+        direct.fitness, direct.extras = wave.fitness.copy(), list(wave.extras)
+        direct.lineage = Lineage.fresh(len(direct.fitness))
+        direct.best = wave.best
+        return direct
 
     # --- what the run reads ---------------------------------------------------------------
     @property
@@ -160,8 +182,9 @@ class HybridSearch:
         if at < 0 or self.wave.generation < at:
             self.wave.load_state(arrays)
             return
-        self._switch(at)
+        self._switch(at, resuming=True)
         assert self.direct is not None
         self.direct.load_state(arrays)
-        # only a checkpoint at the switch has its fresh population still to draw
-        self.direct.redraw &= self.direct.generation == at
+        if isinstance(self.direct, GeneticAlgorithm):
+            # only a checkpoint at the switch has its fresh population still to draw
+            self.direct.redraw &= self.direct.generation == at

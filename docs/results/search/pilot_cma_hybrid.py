@@ -1,0 +1,82 @@
+"""Pilot (issue 34): HybrID with CMA-ES. The GA's HybrID switches from wave genes to direct
+genes; with CMA-ES the switch starts a direct CMA-ES whose first mean is the wave best
+(``--algorithm cma-es --encoding wave --switch-after N``). Does it beat direct CMA-ES at
+the GA's budget on long bodies, where the wave genes lead early?
+
+    .venv/bin/python docs/results/search/pilot_cma_hybrid.py           # resumable
+    .venv/bin/python docs/results/search/pilot_cma_hybrid.py --table   # finished runs only
+
+Box2D, ``original``, portable numerics, pilot seeds 9001-9003 (left out of the full runs),
+8 segments, then 6. Two arms at 10,530 evaluations:
+- ``cma-es``: direct CMA-ES (lambda 21 at 8 segments, 19 at 6), as the full runs' ``cma-es``;
+- ``cma-hybrid``: 150 generations of wave CMA-ES (lambda 14: 2,100 evaluations, where the
+  GA's HybrID switches), then direct CMA-ES from the wave best for the rest of the budget.
+Runs go to pilot-cma-hybrid/segments-N/<arm>/seed-S; the table to pilot-cma-hybrid.md."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, write_tables
+
+HERE = Path(__file__).parent
+OUT = HERE / "pilot-cma-hybrid"
+SEEDS = (9001, 9002, 9003)
+SEGMENTS = (8, 6)
+ARMS = ("cma-es", "cma-hybrid")
+BUDGET = 10530
+WAVE_GENERATIONS = 150  # 2,100 evaluations at lambda 14
+HORIZONS = (1000, 2100, 10530)
+
+
+def lam(segments: int) -> int:
+    """CMA-ES' default population for a whole genome of this body."""
+    num = 2 * segments
+    return 4 + int(3 * math.log(num * num + 4 * num))
+
+
+def path(segments: int, arm: str, seed: int) -> Path:
+    return OUT / f"segments-{segments}" / arm / f"seed-{seed}"
+
+
+def run(segments: int, arm: str, seed: int) -> None:
+    args = ["--config", "original", "--engine", "box2d", "--segments", str(segments),
+            "--seed", str(seed), "--algorithm", "cma-es"]
+    if arm == "cma-es":
+        generations = math.ceil(BUDGET / lam(segments))
+    else:
+        rest = BUDGET - WAVE_GENERATIONS * 14
+        generations = WAVE_GENERATIONS + math.ceil(rest / lam(segments))
+        args += ["--encoding", "wave", "--wave-states", "alternate",
+                 "--switch-after", str(WAVE_GENERATIONS)]
+    evolve_and_replay(path(segments, arm, seed), [*args, "--generations", str(generations)])
+
+
+def table(rows: list[dict[str, object]]) -> list[str]:
+    lines = ["# HybrID with CMA-ES (issue 34)", "",
+             "Made by `python docs/results/search/pilot_cma_hybrid.py`. Box2D, `original`, "
+             "pilot seeds 9001-9003. cma-hybrid: 150 generations of wave CMA-ES (2,100 "
+             "evaluations, alternating states), then direct CMA-ES from the wave best.", "",
+             "| segments | arm | " + " | ".join(f"seed {s} @10,530" for s in SEEDS) +
+             " | median @1,000 | median @2,100 | median @10,530 | median 60 s distance |",
+             "|---:|---|" + "---:|" * (len(SEEDS) + 4)]
+    for segments in SEGMENTS:
+        for arm in ARMS:
+            mine = [r for r in rows if r["segments"] == segments and r["arm"] == arm]
+            if len(mine) == len(SEEDS):
+                lines.append(f"| {segments} | {arm} | "
+                             f"{horizon_cells(mine, BUDGET, HORIZONS)} |")
+    return lines
+
+
+def main() -> None:
+    jobs = [(g, a, s) for g in SEGMENTS for a in ARMS for s in SEEDS]
+    run_pairs(run, jobs)
+    rows = [{"segments": g, "arm": a, "seed": s, **measured(path(g, a, s), HORIZONS)}
+            for g, a, s in jobs if (path(g, a, s) / "replay.json").exists()]
+    write_tables(OUT, rows, table(rows))
+
+
+if __name__ == "__main__":
+    main()

@@ -170,19 +170,27 @@ def test_a_seed_gives_one_run_on_1_and_2_workers(tmp_path, engine):
     assert (saved.config.genome.encoding, saved.config.genome.switch_after) == ("wave", 1)
 
 
-@pytest.mark.parametrize("engine, switch", [("pymunk", 2), ("box2d", 2), ("pymunk", 6)])
-def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, switch):
+@pytest.mark.parametrize("engine, switch, algorithm", [
+    ("pymunk", 2, "ga"), ("box2d", 2, "ga"), ("pymunk", 6, "ga"), ("pymunk", 2, "cma-es"),
+    ("box2d", 2, "cma-es")])
+def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, switch, algorithm):
     # killed after 3 or more checkpoints: after the switch at 2, mostly before it at 6
     if engine == "box2d":
         pytest.importorskip("Box2D")
     config = tmp_path / "short.yaml"
     config.write_text("fitness: {seconds: 2.0}\n")
+    search = ["--population", "10", "--elites", "3"] if algorithm == "ga" else \
+        ["--algorithm", "cma-es", "--restart", "random"]  # its restarts draw from the run's
     resume_equals_uninterrupted(tmp_path, [
-        "evolve", "--encoding", "wave", "--switch-after", str(switch), "--config", config,
-        "--engine", engine, "--segments", "3", "--population", "10", "--elites", "3",
-        "--generations", "8", "--seed", "3", "--workers", "2"])
+        "evolve", "--encoding", "wave", "--switch-after", str(switch), *search, "--config",
+        config, "--engine", engine, "--segments", "3", "--generations", "8", "--seed", "3",
+        "--workers", "2"])
     checkpoint = np.load(tmp_path / "killed" / "checkpoint.npz")
-    assert checkpoint["weights"].shape[1:] == (6, 6)  # the direct GA's whole genomes
+    assert checkpoint["weights"].shape[1:] == (6, 6)  # the direct search's whole genomes
+    assert int(checkpoint["hybrid_switched_at"]) == switch
+    # the run's generator where the uninterrupted run left it
+    reference = np.load(tmp_path / "reference" / "checkpoint.npz")
+    assert json.loads(str(checkpoint["meta"]))["rng"] == json.loads(str(reference["meta"]))["rng"]
 
 
 def test_with_cma_es_the_direct_distribution_starts_at_the_wave_best():
@@ -207,24 +215,6 @@ def test_with_cma_es_the_direct_distribution_starts_at_the_wave_best():
     assert not all(_is_wave(g.weights, g.initial_state) for g in asked)
     hybrid.tell(np.full(len(asked), -100.0))
     assert hybrid.best is best and hybrid.generation == 3
-
-
-@pytest.mark.parametrize("engine", ["pymunk", "box2d"])
-def test_with_cma_es_a_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine):
-    if engine == "box2d":
-        pytest.importorskip("Box2D")
-    config = tmp_path / "short.yaml"
-    config.write_text("fitness: {seconds: 2.0}\n")
-    resume_equals_uninterrupted(tmp_path, [
-        "evolve", "--algorithm", "cma-es", "--restart", "random", "--encoding", "wave",
-        "--switch-after", "2", "--config", config, "--engine", engine, "--segments", "3",
-        "--generations", "8", "--seed", "3", "--workers", "2"])
-    checkpoint = np.load(tmp_path / "killed" / "checkpoint.npz")
-    assert checkpoint["weights"].shape[1:] == (6, 6)  # the direct CMA-ES' whole genomes
-    assert int(checkpoint["hybrid_switched_at"]) == 2
-    # the run's generator (its restarts draw from it) where the uninterrupted run left it
-    reference = np.load(tmp_path / "reference" / "checkpoint.npz")
-    assert json.loads(str(checkpoint["meta"]))["rng"] == json.loads(str(reference["meta"]))["rng"]
 
 
 @pytest.mark.parametrize("overrides", [

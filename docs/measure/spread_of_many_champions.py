@@ -31,12 +31,17 @@ def main() -> None:
     rows = [{"run": str(p.relative_to(RUNS).parent), "median_60s": got[str(p)]["median"],
              "spread_60s": got[str(p)]["relative"], "spread_20s": got[str(p)]["relative_20s"]}
             for p in paths]
+    write_record(OUT, rows)
+
+
+def write_record(out: Path, rows: list[dict]) -> None:
+    """The champions' rows (each with its ``spread_60s``) and their summary, to ``out``."""
     spread = [r["spread_60s"] for r in rows]
     record = {"champions": len(rows), "jitter": 1e-9, "repeats": 20,
               "median_spread_60s": statistics.median(spread), "min_spread_60s": min(spread),
               "within_5_percent": sum(s <= 0.05 for s in spread),
               "within_10_percent": sum(s <= 0.10 for s in spread), "runs": rows}
-    OUT.write_text(json.dumps(record, indent=1) + "\n")
+    out.write_text(json.dumps(record, indent=1) + "\n")
     print(f"{record['within_5_percent']} of {len(rows)} champions spread by 5 % or less at "
           f"60 s (10 % or less: {record['within_10_percent']}); median "
           f"{100 * record['median_spread_60s']:.1f} %, least {100 * min(spread):.1f} %")

@@ -81,7 +81,29 @@ def test_a_typed_value_is_applied_whole(page, lab):
     # leaving the box applies too
     type_into(page, "tau", "0.75", then="Tab")
     wait_until(lambda: lab.engine.config.cpg.tau == 0.75, 30, what="tau 0.75")
-    assert [c.new for c in read_changes(run_dir(lab)) if c.key == "cpg.tau"] == [0.9, 0.75]
+    wait_until(lambda: [c.new for c in read_changes(run_dir(lab)) if c.key == "cpg.tau"]
+               == [0.9, 0.75], 30, what="changes.jsonl to hold 0.9, then 0.75")
+
+
+def test_a_value_typed_fast_or_pasted_is_applied_whole(page, lab):
+    # viser sends a control's messages at most every 50 ms and keeps only the latest, so an
+    # Enter right after the last key could send the submit in place of the value waiting
+    tab(page, "Settings")
+    for value in ("0.85", "1.35", "0.65"):
+        box = number_box(page, "tau")
+        box.click()
+        box.press("Control+a")
+        page.keyboard.type(value)  # no pause between keys, then Enter at once
+        page.keyboard.press("Enter")
+        wait_until(lambda: lab.engine.config.cpg.tau == float(value), 30,
+                   what=f"tau {value}, as typed")
+    assert [v for _, k, v in lab.engine.received if k == "cpg.tau"][-3:] == [0.85, 1.35, 0.65]
+    box = number_box(page, "tau")
+    box.click()
+    box.press("Control+a")
+    page.keyboard.insert_text("0.95")  # pasted
+    page.keyboard.press("Enter")
+    wait_until(lambda: lab.engine.config.cpg.tau == 0.95, 30, what="tau 0.95, as pasted")
 
 
 def test_an_out_of_range_value_is_refused_and_changes_nothing(page, lab):

@@ -5,14 +5,53 @@
 // implicit submission); this script also submits when the box loses focus or a slider is
 // released. Mantine's own blur handler is kept from running: it would clamp an out-of-range
 // number to the range and send that, a value nobody typed.
+//
+// viser sends a control's messages through one throttle (one every 50 ms) that keeps only
+// the latest message waiting: a submit made within 50 ms of the last keystroke (a fast
+// typist's Enter, a paste) would replace the value still waiting, and the form would apply
+// the value before it. So every submit, the browser's own included, waits until the
+// control has been quiet for longer than the throttle.
 (() => {
   if (window.__creeptureCommit) return;
   window.__creeptureCommit = true;
 
-  const formOf = (el) => (el instanceof Element ? el.closest("form") : null);
-  const submit = (form) => {
-    if (form && form.isConnected) form.requestSubmit();
+  const QUIET_MS = 80; // more than viser's 50 ms throttle
+  let lastChange = 0;
+  const changed = () => {
+    lastChange = performance.now();
   };
+  window.addEventListener("input", changed, true);
+
+  const formOf = (el) => (el instanceof Element ? el.closest("form") : null);
+  const ours = new WeakSet(); // forms this script is submitting now
+  const submitNow = (form) => {
+    if (!form || !form.isConnected) return;
+    ours.add(form);
+    try {
+      // an event of our own: after the browser's submission was held back, requestSubmit()
+      // fired nothing (Chromium 150)
+      form.dispatchEvent(new Event("submit", { bubbles: true, cancelable: true }));
+    } finally {
+      ours.delete(form);
+    }
+  };
+  const submit = (form) => {
+    const wait = lastChange + QUIET_MS - performance.now();
+    if (wait > 0) setTimeout(() => submitNow(form), wait);
+    else submitNow(form);
+  };
+  // Enter's implicit submission: held back (before viser's handler sees it), sent when quiet.
+  window.addEventListener(
+    "submit",
+    (event) => {
+      const form = event.target;
+      if (!(form instanceof HTMLFormElement) || ours.has(form)) return;
+      event.preventDefault();
+      event.stopPropagation();
+      submit(form);
+    },
+    true,
+  );
 
   window.addEventListener(
     "focusout",
@@ -34,6 +73,14 @@
     (event) => {
       const slider = event.target instanceof Element ? event.target.closest(".mantine-Slider-root") : null;
       sliding = slider ? formOf(slider) : null;
+      if (sliding) changed();
+    },
+    true,
+  );
+  window.addEventListener(
+    "pointermove",
+    () => {
+      if (sliding) changed(); // a drag sends values as it goes
     },
     true,
   );
@@ -42,8 +89,10 @@
     () => {
       const form = sliding;
       sliding = null;
-      // after the slider's own handler has sent its last value
-      if (form) setTimeout(() => submit(form), 0);
+      if (form) {
+        changed(); // its last value goes out on release
+        submit(form);
+      }
     },
     true,
   );
@@ -53,7 +102,10 @@
     (event) => {
       const el = event.target;
       if (!STEP_KEYS.includes(event.key) || !(el instanceof Element)) return;
-      if (el.closest(".mantine-Slider-root")) submit(formOf(el));
+      if (el.closest(".mantine-Slider-root")) {
+        changed(); // the key moved it
+        submit(formOf(el));
+      }
     },
     true,
   );

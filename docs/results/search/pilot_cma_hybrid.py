@@ -7,7 +7,7 @@ the GA's budget on long bodies, where the wave genes lead early?
     .venv/bin/python docs/results/search/pilot_cma_hybrid.py --table   # finished runs only
 
 Box2D, ``original``, portable numerics, pilot seeds 9001-9003 (left out of the full runs),
-8 segments, then 6. Two arms at 10,530 evaluations:
+8 segments (6 later, if 8 says so). Two arms at 10,530 evaluations:
 - ``cma-es``: direct CMA-ES (lambda 21 at 8 segments, 19 at 6), as the full runs' ``cma-es``;
 - ``cma-hybrid``: 150 generations of wave CMA-ES (lambda 14: 2,100 evaluations, where the
   GA's HybrID switches), then direct CMA-ES from the wave best for the rest of the budget.
@@ -23,7 +23,7 @@ from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, wr
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-cma-hybrid"
 SEEDS = (9001, 9002, 9003)
-SEGMENTS = (8, 6)
+SEGMENTS = (8,)  # 6 when there is time: not run yet
 ARMS = ("cma-es", "cma-hybrid")
 BUDGET = 10530
 WAVE_GENERATIONS = 150  # 2,100 evaluations at lambda 14

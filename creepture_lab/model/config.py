@@ -321,12 +321,13 @@ class GenomeConfig:
                              "the wave best); 0: wave genes throughout",
                              reset=True)
     switch_from: str = _choice("population", SWITCH_FROM,
-                               "switch_after: what the direct GA starts from; population: the "
-                               "whole wave population, with its fitness; best: a fresh random "
-                               "population with the wave genes' best as member 0", reset=True)
-    switch_patience: int = _num(0, 0, MAX_GENERATIONS, "switch_after: switch sooner, once the "
-                                "wave genes' best has not improved for this many generations; "
-                                "0: at switch_after only", reset=True)
+                               "HybrID (switch_after): what the direct GA starts from; "
+                               "population: the whole wave population, with its fitness; best: "
+                               "a fresh random population with the wave genes' best as member 0",
+                               reset=True)
+    switch_patience: int = _num(0, 0, MAX_GENERATIONS, "HybrID (switch_after): switch sooner, "
+                                "once the wave genes' best has not improved for this many "
+                                "generations; 0: at switch_after only", reset=True)
 
 
 def _written_in_full(data: dict[str, Any]) -> bool:

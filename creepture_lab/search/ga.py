@@ -23,7 +23,9 @@ fixes the run. Members chosen by hand (``favour``) pass to the next generation a
 in place of the weakest elites, whatever their fitness. Each member carries its
 ``Lineage``: the member of the previous generation it started from, its elite partner and
 how much of it came from where. A ``random`` fitness window and ``world.terrain_draw:
-random`` are drawn once per generation, after breeding.
+random`` are drawn once per generation, after breeding (and ``fitness.jitter_draw: random``,
+the robust fitness' copies); the elites are then scored again, and with
+``ga.elite_fitness: worst`` each keeps the worst of its scores, and the best can fall.
 """
 
 from __future__ import annotations

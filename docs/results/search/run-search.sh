@@ -9,7 +9,8 @@
 # ga-hybrid: those wave genes for 30 generations, then direct genes, the population carried
 # (genome.switch_after), the HybrID pilot's choice: pilot_hybrid.py; ga-hybrid-best: the
 # same switch to fresh genomes and the wave best, genome.switch_from best, the pilot's
-# "from the best" arm)
+# "from the best" arm; cma-es-hybrid: wave CMA-ES for 150 generations, 2,100 evaluations,
+# then direct CMA-ES from the wave best, pilot_cma_hybrid.py's arm)
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 OUT=docs/results/search/runs
@@ -25,6 +26,7 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
     states=(--wave-states alternate); switch=(--switch-after 30)
     [[ $search == *-best ]] && switch+=(--switch-from best)
   fi
+  if [[ $search == cma-es-hybrid ]]; then switch=(--switch-after 150); fi
   algorithm=${search%-hybrid-best}; algorithm=${algorithm%-alternate}
   algorithm=${algorithm%-wave}; algorithm=${algorithm%-hybrid}
   encoding=direct; [[ $search == *-wave* || $search == *-hybrid* ]] && encoding=wave
@@ -34,7 +36,11 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
   [[ $encoding == wave ]] && genes=4  # CMA-ES' population; the GA's is 100
   case $algorithm in
     cma-es) lambda=$(python3 -c "import math; n=$genes*$genes+4*$genes; print(4+int(3*math.log(n)))")
-            generations=$(( (BUDGET + lambda - 1) / lambda ));;
+            generations=$(( (BUDGET + lambda - 1) / lambda ))
+            if [[ $search == cma-es-hybrid ]]; then  # 150 of lambda 14, then whole genomes
+              lambda=$(python3 -c "import math; n=$(( segments * 2 )); print(4+int(3*math.log(n*n+4*n)))")
+              generations=$(( 150 + (BUDGET - 2100 + lambda - 1) / lambda ))
+            fi;;
     *) generations=150;;
   esac
   out=$OUT/segments-$segments/$search/seed-$seed

@@ -118,6 +118,23 @@ def _add_evolve(sub: Any) -> None:
                    help="the search (default: the config's): ga; map-elites, a map of gaits "
                    "(needs the [qd] extra); random, random sampling (the baseline); or "
                    "cma-es")
+    _add_genes(e)
+    e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
+    e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
+                   "stalls, none (go on), random (start again at a random genome) or best "
+                   "(at the run's best)")
+    e.add_argument("--from", dest="start", metavar="GENOME", help="start from this genome "
+                   "(a genome file or a run directory's best; a wave or 2-segment genome is "
+                   "grown to --segments): the GA's first generation holds it, CMA-ES' first "
+                   "mean is it; kept as start.yaml")
+    _add_map_elites(e)
+    e.add_argument("--out", help="run directory to write")
+    e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
+    e.set_defaults(func=commands.evolve)
+
+
+def _add_genes(e: Any) -> None:
+    """`evolve`'s genes: the encoding and HybrID's switch to direct genes."""
     e.add_argument("--encoding", choices=ENCODINGS, help="the genes (default: the config's): "
                    "direct, every weight and state; or wave, a 2-segment genome copied along "
                    "the body")
@@ -135,14 +152,10 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--switch-patience", type=int, metavar="G", help="--switch-after: "
                    "switch sooner, once the wave best has not improved for G generations "
                    "(default: the config's, 0: at --switch-after only)")
-    e.add_argument("--sigma", type=float, help="cma-es: the initial step size")
-    e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
-                   "stalls, none (go on), random (start again at a random genome) or best "
-                   "(at the run's best)")
-    e.add_argument("--from", dest="start", metavar="GENOME", help="start from this genome "
-                   "(a genome file or a run directory's best; a wave or 2-segment genome is "
-                   "grown to --segments): the GA's first generation holds it, CMA-ES' first "
-                   "mean is it; kept as start.yaml")
+
+
+def _add_map_elites(e: Any) -> None:
+    """`evolve`'s map-elites settings."""
     e.add_argument("--descriptors", metavar="X,Y", help="map-elites: the grid's two behaviour "
                    f"descriptors, of {', '.join(d.name for d in DESCRIPTORS)}")
     e.add_argument("--cells", metavar="N|NX,NY", help="map-elites: cells per axis")
@@ -160,9 +173,6 @@ def _add_evolve(sub: Any) -> None:
                    "how far a cell's threshold moves towards a genome that beats it (1: CMA-ME)")
     e.add_argument("--tournament", type=int, metavar="K", help="map-elites: each parent is "
                    "the fittest of K elites drawn uniformly (1: uniform choice)")
-    e.add_argument("--out", help="run directory to write")
-    e.add_argument("--resume", metavar="DIR", help="continue the run in DIR")
-    e.set_defaults(func=commands.evolve)
 
 
 def _add_experiment(sub: Any) -> None:

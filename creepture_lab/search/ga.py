@@ -417,7 +417,8 @@ class GeneticAlgorithm:
         keep = [0, *(r for r in self.favourites if 0 < r < len(self.fitness))]
         weights, states = self.weights[keep].copy(), self.states[keep].copy()
         fitness, extras = self.fitness[keep].copy(), [self.extras[r] for r in keep]
-        draws = [self._aligned_draws()[r] for r in keep] if self.draws else []
+        aligned = self._aligned_draws() if self.draws else []
+        draws = [aligned[r] for r in keep] if aligned else []
         self._random_population()
         n = len(keep)
         self.weights[:n], self.states[:n], self.fitness[:n] = weights, states, fitness

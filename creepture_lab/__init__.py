@@ -71,9 +71,11 @@ from .runs.run import (
     Ancestor,
     Evolution,
     GenerationStats,
+    LastPopulation,
     Population,
     StretchBest,
     history_csv,
+    last_population,
     read_history,
 )
 from .runs.rundir import RunLock, read_records, read_steering
@@ -85,6 +87,16 @@ from .workflows.adapt import ADAPT_DEFAULTS, Adaptation, AdaptDefaults, Attempt,
 from .workflows.bench import run_bench
 from .workflows.compare import Curve, Group, plot_groups, read_groups, table_of_groups, values_at
 from .workflows.experiment import PAPER_TABLE3, replay_distances, run_experiment
+from .workflows.pick import (
+    PICK_DEFAULTS,
+    PICK_FILE,
+    Candidate,
+    Pick,
+    PickDefaults,
+    pick_config,
+    pick_sturdiest,
+    save_pick,
+)
 from .workflows.render import render, render_gif
 from .workflows.spread import Spread, jitter_spread
 
@@ -99,6 +111,8 @@ __all__ = [
     "MAX_POPULATION",
     "MAX_SEGMENTS",
     "PAPER_TABLE3",
+    "PICK_DEFAULTS",
+    "PICK_FILE",
     "PRESETS",
     "RESTARTS",
     "SWITCH_FROM",
@@ -111,6 +125,7 @@ __all__ = [
     "BodyConfig",
     "CPGBatch",
     "CPGConfig",
+    "Candidate",
     "Change",
     "ConfigError",
     "CreeptureError",
@@ -129,9 +144,12 @@ __all__ = [
     "Group",
     "LabConfig",
     "LabRunner",
+    "LastPopulation",
     "Layout",
     "Lineage",
     "LocalEvaluator",
+    "Pick",
+    "PickDefaults",
     "Population",
     "ProcessEvaluator",
     "ProgressBar",
@@ -162,11 +180,14 @@ __all__ = [
     "grow",
     "history_csv",
     "jitter_spread",
+    "last_population",
     "load_config",
     "load_genome",
     "machine",
     "machine_note",
     "make_evaluator",
+    "pick_config",
+    "pick_sturdiest",
     "plot_groups",
     "preset_text",
     "read_changes",
@@ -184,6 +205,7 @@ __all__ = [
     "restart_pinned_for",
     "run_bench",
     "run_experiment",
+    "save_pick",
     "simulate",
     "stop_on_signals",
     "stop_pool",

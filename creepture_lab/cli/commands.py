@@ -330,6 +330,38 @@ def _stretch_best(run: Path, stretch: int) -> SavedGenome:
     return load_genome(path)
 
 
+def pick(args: argparse.Namespace) -> int:
+    from .. import RunLock, RunLockedError, make_evaluator, pick_sturdiest, save_pick
+
+    run = Path(args.run)
+    if not run.is_dir():
+        raise ConfigError(f"{run} is not a run directory")
+    if RunLock.held_by_other(run):
+        raise RunLockedError(f"{run} is being written by a run: pick it once the run stops")
+    args.hint.say("pick keeps no state: run it again")
+    with make_evaluator(args.workers, args.scheduler) as evaluator:
+        check_engine(load_config(run / "config.yaml").body)
+        found = pick_sturdiest(run, evaluator, args.candidates, args.copies, args.seed)
+    path = save_pick(found, run, args.out)
+    if args.json:
+        print(json.dumps({"generation": found.generation, "picked": found.picked.source,
+                          "file": str(path), "copies": args.copies, "seed": args.seed,
+                          "candidates": [{"source": c.source, "run_fitness": c.run_fitness,
+                                          "fitness": c.evaluation.fitness,
+                                          "distance": c.evaluation.distance}
+                                         for c in found.candidates]}))
+        return 0
+    print(f"{len(found.candidates)} genomes of {run} (generation {found.generation}), each "
+          f"scored by its worst over {args.copies} copies jittered by up to "
+          f"{found.config.fitness.jitter:g} (seed {args.seed}):")
+    for i, c in enumerate(found.candidates):
+        mark = "  <- picked" if i == found.chosen else ""
+        print(f"  {c.source:>9}: {c.run_fitness:8.3f} in the run, {c.evaluation.fitness:8.3f} "
+              f"now{mark}")
+    print(f"saved {path} (replay it: creepture-lab replay {path})")
+    return 0
+
+
 def bench(args: argparse.Namespace) -> int:
     from .. import run_bench
 

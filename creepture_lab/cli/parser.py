@@ -17,6 +17,7 @@ from .. import (
     ENGINES,
     MAX_POPULATION,
     MAX_SEGMENTS,
+    PICK_DEFAULTS,
     PRESETS,
     RESTARTS,
     SWITCH_FROM,
@@ -255,6 +256,31 @@ def _add_adapt(sub: Any) -> None:
     a.set_defaults(func=commands.adapt)
 
 
+def _add_pick(sub: Any) -> None:
+    """`pick`'s arguments."""
+    p = sub.add_parser("pick", help="pick, from a run's champion and last population, the "
+                       "genome whose gait holds best under fresh jittered copies")
+    p.add_argument("run", help="a run directory with its checkpoint (a GA, CMA-ES or HybrID "
+                   "run)")
+    p.add_argument("--candidates", type=_bounded("--candidates", 1, MAX_POPULATION),
+                   default=PICK_DEFAULTS.candidates,
+                   help="the last population's best this many, beside the champion "
+                   f"(default {PICK_DEFAULTS.candidates})")
+    p.add_argument("--copies", type=_bounded("--copies", 1, 100),
+                   default=PICK_DEFAULTS.copies, help="jittered copies each is scored on "
+                   f"(default {PICK_DEFAULTS.copies}), initial states moved by up to the run's "
+                   "fitness.jitter (1e-9 unless set)")
+    p.add_argument("--seed", type=_bounded("--seed", 1, 2**62), default=PICK_DEFAULTS.seed,
+                   help="the copies' seed (default 1; replay --jitter's copies are another "
+                   "draw)")
+    p.add_argument("--out", metavar="FILE", help="write the picked genome here (default: "
+                   "the run's picked.yaml)")
+    p.add_argument("--workers", type=_workers, help="worker processes (default: CPU count)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="evaluate on a Dask cluster")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=commands.pick)
+
+
 def _add_bench(sub: Any) -> None:
     """`bench`'s arguments."""
     b = sub.add_parser("bench", help="evaluations per second against the physics floor")
@@ -344,6 +370,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_experiment(sub)
     _add_replay(sub)
     _add_adapt(sub)
+    _add_pick(sub)
     _add_bench(sub)
     _add_render(sub)
     _add_compare(sub)

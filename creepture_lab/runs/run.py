@@ -553,16 +553,7 @@ class Evolution:
 
     @classmethod
     def _load(cls, out: Path, path: Path, evaluator: Evaluator) -> Evolution:
-        try:
-            with np.load(io.BytesIO(read_text(path, "checkpoint", RunError)),
-                         allow_pickle=False) as data:
-                arrays = {k: data[k] for k in data.files}
-            meta = json.loads(str(arrays["meta"]))
-        except (OSError, ValueError, KeyError) as exc:
-            raise RunError(f"{path} is not a readable checkpoint ({exc})") from None
-        if meta.get("format") != CHECKPOINT_FORMAT:
-            raise RunError(f"{path} is not a {CHECKPOINT_FORMAT} checkpoint (written by "
-                           "another version: start a new run)")
+        arrays, meta = _read_checkpoint(path)
         if meta.get("version") != __version__:
             raise RunError(f"{out} was written by creepture-lab {meta.get('version')}; this is "
                            f"{__version__}: start a new run")
@@ -624,6 +615,58 @@ class Evolution:
                 best = ga.best  # one object, as in the run that wrote the checkpoint
             self.stretches[item["stretch"]] = StretchBest(item["stretch"], best,
                                                           LabConfig.from_yaml(item["config"]))
+
+
+def _read_checkpoint(path: Path) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """A checkpoint's arrays and metadata (a one-line RunError if it is not one)."""
+    try:
+        with np.load(io.BytesIO(read_text(path, "checkpoint", RunError)),
+                     allow_pickle=False) as data:
+            arrays = {k: data[k] for k in data.files}
+        meta = json.loads(str(arrays["meta"]))
+    except (OSError, ValueError, KeyError) as exc:
+        raise RunError(f"{path} is not a readable checkpoint ({exc})") from None
+    if meta.get("format") != CHECKPOINT_FORMAT:
+        raise RunError(f"{path} is not a {CHECKPOINT_FORMAT} checkpoint (written by "
+                       "another version: start a new run)")
+    return arrays, meta
+
+
+@dataclass(frozen=True)
+class LastPopulation:
+    """What a run's checkpoint holds of its last generation: the population (genomes of
+    the run's body) with its fitness, the run's champion, and the config in force."""
+
+    generation: int
+    weights: np.ndarray
+    states: np.ndarray
+    fitness: np.ndarray
+    champion: Best | None
+    config: LabConfig
+
+
+def last_population(out: str | Path) -> LastPopulation:
+    """Read a run directory's last population from its checkpoint, without resuming (the
+    directory is not written). Refused, in one line, for a run without one of direct
+    genomes (map-elites keeps an archive; wave genes are not the body's genomes)."""
+    out = Path(out)
+    path = out / "checkpoint.npz"
+    if not path.exists():
+        raise RunError(f"{out} has no checkpoint.npz: its last population is not kept "
+                       "(committed runs leave it out; run the run again to remake it)")
+    arrays, meta = _read_checkpoint(path)
+    config = LabConfig.from_yaml(meta["config"])
+    segments = 2 * config.body.segments
+    weights = arrays.get("weights")
+    if config.search.algorithm == "map-elites" or weights is None or \
+            weights.shape[1:] != (segments, segments):
+        raise RunError(f"{out} holds no population of {config.body.segments}-segment "
+                       "genomes (a map-elites run, or a wave-gene run before its switch): "
+                       "pick reads a GA, CMA-ES or HybrID run's last population")
+    champion = None if meta["best"] is None else \
+        _best_from(meta["best"], arrays["best_weights"], arrays["best_states"])
+    return LastPopulation(int(meta["generation"]), weights, arrays["states"],
+                          arrays["fitness"], champion, config)
 
 
 def _best_meta(best: Best) -> dict[str, Any]:

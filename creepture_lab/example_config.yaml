@@ -168,3 +168,5 @@ genome:                 # what the search evolves (docs/config.md)
                         # wave best as member 0 (best)
   switch_patience: 0    # switch_after: switch sooner, once the wave best has not improved
                         # for this many generations; 0: at switch_after only
+  switch_sigma: 0.0     # switch_after with cma-es: the direct CMA-ES' initial step around
+                        # the wave best; 0: search.sigma

@@ -217,6 +217,17 @@ def test_with_cma_es_the_direct_distribution_starts_at_the_wave_best():
     assert hybrid.best is best and hybrid.generation == 3
 
 
+@pytest.mark.parametrize("switch_sigma, step", [(0.0, 0.3), (0.1, 0.1)])
+def test_with_cma_es_the_direct_step_is_switch_sigma_or_sigma(switch_sigma, step):
+    config = _config(**{"search.algorithm": "cma-es", "genome.switch_after": 1,
+                        "genome.switch_sigma": switch_sigma})
+    hybrid = make_search(config)
+    asked = hybrid.ask()
+    hybrid.tell(np.arange(len(asked), dtype=float))
+    assert hybrid.direct is not None and hybrid.direct._cma._cma._sigma == step
+    assert hybrid.direct.config.search.sigma == step and config.search.sigma == 0.3
+
+
 @pytest.mark.parametrize("overrides", [
     {"genome.switch_after": 5},
     {"genome.switch_after": 5, "genome.encoding": "wave", "search.algorithm": "random"}])
@@ -235,7 +246,11 @@ def test_bad_flags_get_one_line(tmp_path):
              "invalid choice: 'worst'"),
             (["--encoding", "wave", "--switch-patience", "3"], "needs genome.switch_after"),
             (["--encoding", "wave", "--switch-after", "3", "--switch-patience", "-2"],
-             "genome.switch_patience must be in")]:
+             "genome.switch_patience must be in"),
+            (["--encoding", "wave", "--switch-after", "3", "--switch-sigma", "0.1"],
+             "needs genome.switch_after and search.algorithm cma-es"),
+            (["--algorithm", "cma-es", "--encoding", "wave", "--switch-after", "3",
+              "--switch-sigma", "3"], "genome.switch_sigma must be in")]:
         proc = main_cli("evolve", *args, "--out", tmp_path / "r")
         assert proc.returncode != 0 and message in proc.stderr, proc.stderr
         assert proc.stderr.strip().count("\n") == 0, proc.stderr

@@ -60,6 +60,7 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
                            "genome.switch_after": args.switch_after,
                            "genome.switch_from": args.switch_from,
                            "genome.switch_patience": args.switch_patience,
+                           "genome.switch_sigma": args.switch_sigma,
                            "search.sigma": args.sigma,
                            "search.restart": args.restart,
                            "search.initial": args.initial, "search.emitter": args.emitter,
@@ -94,7 +95,7 @@ def evolve(args: argparse.Namespace) -> int:
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
                 args.encoding or args.wave_states or args.sigma is not None or args.start \
                 or args.restart or args.switch_after is not None or args.switch_from \
-                or args.switch_patience is not None:
+                or args.switch_patience is not None or args.switch_sigma is not None:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
     elif not args.out:
@@ -175,8 +176,10 @@ def _describe_search(config: LabConfig) -> str:
         genes += f", direct after generation {config.genome.switch_after}"
         if config.genome.switch_patience:
             genes += f" or {config.genome.switch_patience} without a better wave best"
-        if config.genome.switch_from == "best":
+        if config.genome.switch_from == "best" and s.algorithm == "ga":
             genes += " from the best"
+        if config.genome.switch_sigma:
+            genes += f", then sigma {config.genome.switch_sigma:g}"
     if s.algorithm == "cma-es":
         restart = "" if s.restart == "none" else f", restart at {s.restart}"
         return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}{restart}){genes}"

@@ -153,6 +153,9 @@ def _add_genes(e: Any) -> None:
     e.add_argument("--switch-patience", type=int, metavar="G", help="--switch-after: "
                    "switch sooner, once the wave best has not improved for G generations "
                    "(default: the config's, 0: at --switch-after only)")
+    e.add_argument("--switch-sigma", type=float, metavar="S", help="--switch-after with "
+                   "cma-es: the direct CMA-ES' initial step around the wave best (default: "
+                   "the config's, 0: --sigma)")
 
 
 def _add_map_elites(e: Any) -> None:

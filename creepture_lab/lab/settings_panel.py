@@ -107,6 +107,8 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("genome.switch_from", "direct genes start from", "dropdown"),
         Control("genome.switch_patience", "or sooner, when stalled for (0: never)", "number",
                 0, 100_000, 1),
+        Control("genome.switch_sigma", "CMA-ES step after the switch (0: as before)",
+                "slider", 0.0, 2.0, 0.01),
     )),
     ("Body", (
         Control("body.engine", "physics engine", "dropdown"),

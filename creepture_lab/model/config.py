@@ -328,6 +328,9 @@ class GenomeConfig:
     switch_patience: int = _num(0, 0, MAX_GENERATIONS, "HybrID (switch_after): switch sooner, "
                                 "once the wave genes' best has not improved for this many "
                                 "generations; 0: at switch_after only", reset=True)
+    switch_sigma: float = _num(0.0, 0.0, 2.0, "HybrID with cma-es (switch_after): the direct "
+                               "CMA-ES' initial step size around the wave best; 0: "
+                               "search.sigma", reset=True)
 
 
 def _written_in_full(data: dict[str, Any]) -> bool:
@@ -443,6 +446,11 @@ class LabConfig:
             raise ConfigError("genome.switch_after turns the wave genes into direct ones: it "
                               "needs genome.encoding wave and search.algorithm ga or cma-es "
                               "(or 0)")
+        if self.genome.switch_sigma and (not self.genome.switch_after
+                                         or search.algorithm != "cma-es"):
+            raise ConfigError("genome.switch_sigma is the direct CMA-ES' step at HybrID's "
+                              "switch: it needs genome.switch_after and search.algorithm "
+                              "cma-es (or 0)")
         if self.genome.switch_patience and not self.genome.switch_after:
             raise ConfigError("genome.switch_patience switches HybrID sooner: it needs "
                               "genome.switch_after (or 0)")

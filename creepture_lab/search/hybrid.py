@@ -32,9 +32,13 @@ if TYPE_CHECKING:
 
 
 def direct_config(config: LabConfig) -> LabConfig:
-    """The config the GA runs under after the switch: the run's, on direct genes."""
-    return dataclasses.replace(config, genome=dataclasses.replace(
-        config.genome, encoding="direct", switch_after=0, switch_patience=0))
+    """The config the search runs under after the switch: the run's, on direct genes (with
+    CMA-ES, from the step ``genome.switch_sigma`` when it is set)."""
+    sigma = config.genome.switch_sigma or config.search.sigma
+    return dataclasses.replace(
+        config, genome=dataclasses.replace(config.genome, encoding="direct", switch_after=0,
+                                           switch_patience=0, switch_sigma=0.0),
+        search=dataclasses.replace(config.search, sigma=sigma))
 
 
 class HybridSearch:

@@ -10,7 +10,11 @@ Box2D, ``original``, portable numerics, pilot seeds 9001-9003 (left out of the f
 8 segments (6 later, if 8 says so). Two arms at 10,530 evaluations:
 - ``cma-es``: direct CMA-ES (lambda 21 at 8 segments, 19 at 6), as the full runs' ``cma-es``;
 - ``cma-hybrid``: 150 generations of wave CMA-ES (lambda 14: 2,100 evaluations, where the
-  GA's HybrID switches), then direct CMA-ES from the wave best for the rest of the budget.
+  GA's HybrID switches), then direct CMA-ES from the wave best for the rest of the budget;
+- ``cma-hybrid-sigma-0.1`` (a session later, after the full runs' 2 of 5): the same with the
+  direct CMA-ES' first step 0.1 (``--switch-sigma 0.1``, the transfer experiment's
+  fine-tuning step) instead of search.sigma's 0.3, which flips about 1 in 10 weights of
+  the wave best in each first sample.
 Runs go to pilot-cma-hybrid/segments-N/<arm>/seed-S; the table to pilot-cma-hybrid.md."""
 
 from __future__ import annotations
@@ -24,7 +28,7 @@ HERE = Path(__file__).parent
 OUT = HERE / "pilot-cma-hybrid"
 SEEDS = (9001, 9002, 9003)
 SEGMENTS = (8,)  # 6 when there is time: not run yet
-ARMS = ("cma-es", "cma-hybrid")
+ARMS = ("cma-es", "cma-hybrid", "cma-hybrid-sigma-0.1")
 BUDGET = 10530
 WAVE_GENERATIONS = 150  # 2,100 evaluations at lambda 14
 HORIZONS = (1000, 2100, 10530)
@@ -50,6 +54,8 @@ def run(segments: int, arm: str, seed: int) -> None:
         generations = WAVE_GENERATIONS + math.ceil(rest / lam(segments))
         args += ["--encoding", "wave", "--wave-states", "alternate",
                  "--switch-after", str(WAVE_GENERATIONS)]
+        if arm == "cma-hybrid-sigma-0.1":
+            args += ["--switch-sigma", "0.1"]
     evolve_and_replay(path(segments, arm, seed), [*args, "--generations", str(generations)])
 
 

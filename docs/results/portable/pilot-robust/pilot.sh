@@ -27,3 +27,12 @@ for seed in 3001 3002; do
   creepture-lab experiment --config robust-60s-k4-drawn-worst.yaml --engine box2d \
       --segments 2 --runs 2 --generations 60 --seed $seed --workers 2 --out $out
 done
+# Confirm (2026-12-24, a session later): the closing pick (creepture-lab pick) on seeds the
+# final-selection pilot did not use, round 4's drawn copies beside the plain 60 s window.
+# Then: python docs/results/portable/pilot-robust/confirm_pick.py
+for seed in 3003 3004; do
+  for variant in robust-60s-k4-drawn plain-60s; do
+    creepture-lab experiment --config $variant.yaml --engine box2d --segments 2 --runs 2 \
+        --generations 60 --seed $seed --workers 2 --out $variant/seed-$seed
+  done
+done

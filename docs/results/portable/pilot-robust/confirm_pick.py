@@ -1,0 +1,85 @@
+"""Issue 35's closing pick (``creepture-lab pick``), confirmed on seeds the final-selection
+pilot (final_selection.py) did not use: 3003 and 3004, 2 runs each, of round 4's fitness
+(the worst of 4 copies drawn each generation, 60 s) and of the plain 60 s window, 2
+segments, Box2D, 60 generations (pilot.sh's confirm rounds). For each run: ``pick`` with
+its defaults (the champion and the last population's 30 best, each scored by its worst over
+20 copies drawn with seed 1), then the champion and the picked genome each replayed with 20
+other copies (``replay --jitter``'s, seed 0): their 60 s distance, its spread (range over
+median) and the copies within 5 % of their own distance. Writes confirm-pick.md and
+confirm-pick.json here.
+
+    .venv/bin/python docs/results/portable/pilot-robust/confirm_pick.py
+
+``pick`` reads the runs' checkpoints (not committed); its picked.yaml files are, so the
+spreads can be checked with ``replay --jitter 1e-9``."""
+
+from __future__ import annotations
+
+import json
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+
+from spread_table import spreads  # noqa: E402
+
+VARIANTS = {"robust-60s-k4-drawn": "worst of 4 drawn copies, 60 s (round 4)",
+            "plain-60s": "plain, 60 s window"}
+SEEDS = (3003, 3004)
+
+
+def runs(variant: str) -> list[Path]:
+    return [p.parent for seed in SEEDS for p in
+            sorted((HERE / variant / f"seed-{seed}").glob("segments-2/run-*/replay.json"))]
+
+
+def picked(run: Path) -> Path:
+    """The run's picked.yaml, made by the command if it is not there yet."""
+    path = run / "picked.yaml"
+    if not path.exists():
+        subprocess.run(["creepture-lab", "pick", str(run), "--workers", "2", "--json"],
+                       check=True, stdout=open(run / "pick.json", "w"))
+    return path
+
+
+def _cell(r: dict) -> str:
+    return f"{r['own']:.1f}, {100 * r['relative']:.1f}, {r['near']}/20"
+
+
+def main() -> None:
+    jobs = [(v, run) for v in VARIANTS for run in runs(v)]
+    files = [f for _, run in jobs for f in (run / "best.yaml", picked(run))]
+    got = spreads(files)
+    rows, lines = [], ["| fitness | run | champion: 60 s, spread %, near | picked (from): "
+                       "60 s, spread %, near |", "|---|---|---|---|"]
+    for variant, run in jobs:
+        champion, chosen = got[str(run / "best.yaml")], got[str(run / "picked.yaml")]
+        source = json.loads((run / "pick.json").read_text())["picked"] \
+            if (run / "pick.json").exists() else "?"
+        rows.append({"variant": variant, "run": str(run.relative_to(HERE)), "from": source,
+                     "champion": champion, "picked": chosen})
+        lines.append(f"| {variant} | {run.relative_to(HERE / variant)} | {_cell(champion)} | "
+                     f"({source}) {_cell(chosen)} |")
+    lines += ["", "| fitness | runs | champion: 60 s, spread % (median) | picked: 60 s, "
+              "spread % (median) | picked within 5 % |", "|---|---:|---|---|---:|"]
+    for variant, name in VARIANTS.items():
+        mine = [r for r in rows if r["variant"] == variant]
+        if not mine:
+            continue
+
+        def med(who: str, key: str, scale: float = 1.0, rows: list = mine) -> float:
+            return statistics.median(scale * r[who][key] for r in rows)
+        held = sum(r["picked"]["relative"] <= 0.05 for r in mine)
+        lines.append(f"| {name} | {len(mine)} | {med('champion', 'own'):.1f}, "
+                     f"{med('champion', 'relative', 100):.1f} | {med('picked', 'own'):.1f}, "
+                     f"{med('picked', 'relative', 100):.1f} | {held} of {len(mine)} |")
+    (HERE / "confirm-pick.json").write_text(json.dumps(rows, indent=1) + "\n")
+    (HERE / "confirm-pick.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

@@ -42,11 +42,14 @@ def test_the_pick_scores_the_champion_and_the_best_of_the_last_population(run):
     assert found.candidates[0].source == "champion"
     assert found.candidates[0].genome == champion.genome
     assert found.candidates[0].run_fitness == champion.fitness
-    top = [population.genome(r) for r in range(4)]
-    # every candidate is the champion or one of the 4 best, each once
-    assert all(any(c.genome == g for g in [champion.genome, *top]) for c in found.candidates)
-    assert len({c.genome.weights.tobytes() + c.genome.initial_state.tobytes()
-                for c in found.candidates}) == len(found.candidates)
+    # then the 4 best distinct genomes of the last population (an elite and its unchanged
+    # children are one genome), in the order of their run fitness
+    distinct: list = []
+    for rank in range(len(population.fitness)):
+        genome = population.genome(rank)
+        if not any(genome == g for g in [champion.genome, *distinct]):
+            distinct.append(genome)
+    assert [c.genome for c in found.candidates[1:]] == distinct[:4]
     # each score is the worst of the genome's own walk and 3 copies drawn with seed 7
     config = LabConfig().with_overrides(SMALL)
     for c in found.candidates:

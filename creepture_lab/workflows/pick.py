@@ -1,8 +1,9 @@
 """The sturdiest of a run's last genomes (issue 35, docs/numerics.md): a closing step after
-a search. The run's champion and its last population's best each walk under ``copies``
-fresh jittered copies (``Genome.jittered`` with a seed no generation used); each is scored
-by the robust fitness over them (the ``fitness.jitter_quantile`` of its own walk and the
-copies', the worst by default) and the best of those scores is picked.
+a search. The run's champion and its last population's best distinct genomes each walk
+under ``copies`` fresh jittered copies (``Genome.jittered`` with a seed no generation
+used); each is scored by the robust fitness over them (the ``fitness.jitter_quantile`` of
+its own walk and the copies', the worst by default) and the best of those scores is
+picked.
 
 The champion is the best score a search saw, so it is the genome that was luckiest with
 its copies (or with the last bit); scoring the final candidates again on copies none of
@@ -86,9 +87,10 @@ def pick_config(config: LabConfig, copies: int = PICK_DEFAULTS.copies,
 def pick_sturdiest(run: str | Path, evaluator: Evaluator,
                    candidates: int = PICK_DEFAULTS.candidates,
                    copies: int = PICK_DEFAULTS.copies, seed: int = PICK_DEFAULTS.seed) -> Pick:
-    """Score the run's champion and the ``candidates`` best of its last population (a
-    checkpoint of a GA, CMA-ES or HybrID run on direct genes) under ``copies`` jittered
-    copies drawn with ``seed``; pick the best score (the earlier candidate on a tie)."""
+    """Score the run's champion and the ``candidates`` best distinct genomes of its last
+    population (a checkpoint of a GA, CMA-ES or HybrID run on direct genes) under ``copies``
+    jittered copies drawn with ``seed``; pick the best score (the earlier candidate on a
+    tie)."""
     run = Path(run)
     if copies < 1 or candidates < 1:
         raise ConfigError("pick needs at least one candidate and one copy")
@@ -96,9 +98,12 @@ def pick_sturdiest(run: str | Path, evaluator: Evaluator,
     champion = last.champion
     order = np.argsort(-np.nan_to_num(last.fitness, nan=-np.inf), kind="stable")
     pool = [(champion.genome, "champion", champion.fitness)] if champion else []
-    for place, rank in enumerate(order[:candidates]):
+    wanted = len(pool) + candidates
+    for place, rank in enumerate(order):  # elites and their unchanged children repeat
         genome = Genome(last.weights[rank], last.states[rank])
-        if not any(genome == g for g, _, _ in pool):
+        if len(pool) == wanted:
+            break
+        if np.isfinite(last.fitness[rank]) and not any(genome == g for g, _, _ in pool):
             pool.append((genome, f"rank {place + 1}", float(last.fitness[rank])))
     config = pick_config(last.config, copies, seed)
     results = evaluator.evaluate([g for g, _, _ in pool], config)

@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, write_tables
+from pilot_runs import evolve_and_replay, horizon_table, measured, run_pairs, write_tables
 
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-cma-hybrid"
@@ -60,20 +60,11 @@ def run(segments: int, arm: str, seed: int) -> None:
 
 
 def table(rows: list[dict[str, object]]) -> list[str]:
-    lines = ["# HybrID with CMA-ES (issue 34)", "",
+    intro = ["# HybrID with CMA-ES (issue 34)", "",
              "Made by `python docs/results/search/pilot_cma_hybrid.py`. Box2D, `original`, "
              "pilot seeds 9001-9003. cma-hybrid: 150 generations of wave CMA-ES (2,100 "
-             "evaluations, alternating states), then direct CMA-ES from the wave best.", "",
-             "| segments | arm | " + " | ".join(f"seed {s} @10,530" for s in SEEDS) +
-             " | median @1,000 | median @2,100 | median @10,530 | median 60 s distance |",
-             "|---:|---|" + "---:|" * (len(SEEDS) + 4)]
-    for segments in SEGMENTS:
-        for arm in ARMS:
-            mine = [r for r in rows if r["segments"] == segments and r["arm"] == arm]
-            if len(mine) == len(SEEDS):
-                lines.append(f"| {segments} | {arm} | "
-                             f"{horizon_cells(mine, BUDGET, HORIZONS)} |")
-    return lines
+             "evaluations, alternating states), then direct CMA-ES from the wave best.", ""]
+    return horizon_table(intro, rows, ARMS, SEEDS, BUDGET, HORIZONS, SEGMENTS)
 
 
 def main() -> None:

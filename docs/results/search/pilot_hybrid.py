@@ -33,7 +33,7 @@ from pathlib import Path
 from pilot_runs import (
     distance_60s,
     evolve_and_replay,
-    horizon_cells,
+    horizon_table,
     measured,
     run_pairs,
     write_tables,
@@ -99,23 +99,14 @@ def row(segments: int, arm: str, seed: int) -> dict[str, object]:
 
 
 def table(rows: list[dict[str, object]]) -> list[str]:
-    lines = ["# HybrID: wave genes, then direct genes (issue 34)", "",
+    intro = ["# HybrID: wave genes, then direct genes (issue 34)", "",
              "Made by `python docs/results/search/pilot_hybrid.py`. The paper's GA, Box2D, "
              "`original`, pilot seeds 9001-9003. hybrid: 30 generations of wave genes "
              "(alternating states), then 119 of direct genes from their best; carried: "
              "the same switch with the whole population (`genome.switch_after: 30`); stall: "
              "the switch once the wave best is 15 generations old (75 at the latest), to "
-             "fresh genomes and the wave best.", "",
-             "| segments | arm | " + " | ".join(f"seed {s} @10,530" for s in SEEDS) +
-             " | median @1,000 | median @2,100 | median @10,530 | median 60 s distance |",
-             "|---:|---|" + "---:|" * (len(SEEDS) + 4)]
-    for segments in SEGMENTS:
-        for arm in ARMS:
-            mine = [r for r in rows if r["segments"] == segments and r["arm"] == arm]
-            if len(mine) < len(SEEDS):
-                continue
-            lines.append(f"| {segments} | {arm} | {horizon_cells(mine, 10530, HORIZONS)} |")
-    return lines
+             "fresh genomes and the wave best.", ""]
+    return horizon_table(intro, rows, ARMS, SEEDS, 10530, HORIZONS, SEGMENTS)
 
 
 def main() -> None:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pilot_runs import evolve_and_replay, horizon_cells, measured, run_pairs, write_tables
+from pilot_runs import evolve_and_replay, horizon_table, measured, run_pairs, write_tables
 
 HERE = Path(__file__).parent
 OUT = HERE / "pilot-lab-default"
@@ -39,22 +39,14 @@ def run(arm: str, seed: int) -> None:
 
 
 def table(rows: list[dict[str, object]]) -> list[str]:
-    lines = ["# The lab's default with HybrID (issue 34)", "",
+    intro = ["# The lab's default with HybrID (issue 34)", "",
              "Made by `python docs/results/search/pilot_lab_default.py`. `paper` (pymunk, 4 "
              "segments), pilot seeds 9001-9003. hybrid: `genome.switch_after: 30` on wave "
-             f"genes with alternating states; hybrid-best: the same, `genome.switch_from: best`; "
+             "genes with alternating states; hybrid-best: the same, `genome.switch_from: best`; "
              "hybrid-stall: the switch once the wave best is 15 generations old (75 at the "
              "latest), the population carried. "
-             f"The goal's anchor: {ANCHOR}.", "",
-             "| arm | " + " | ".join(f"seed {s} @6,930" for s in SEEDS) +
-             " | median @2,100 | median @6,930 | median @10,530 | median 60 s distance |",
-             "|---|" + "---:|" * (len(SEEDS) + 4)]
-    for arm in ARMS:
-        mine = [r for r in rows if r["arm"] == arm]
-        if len(mine) < len(SEEDS):
-            continue
-        lines.append(f"| {arm} | {horizon_cells(mine, 6930, HORIZONS)} |")
-    return lines
+             f"The goal's anchor: {ANCHOR}.", ""]
+    return horizon_table(intro, rows, ARMS, SEEDS, 6930, HORIZONS)
 
 
 def main() -> None:

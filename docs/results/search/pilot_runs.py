@@ -80,3 +80,23 @@ def horizon_cells(runs: Sequence[dict[str, Any]], each: int,
 
     return " | ".join([*(f"{float(r[f'best@{each}']):.1f}" for r in runs),
                        *(median(f"best@{h}") for h in horizons), median("distance_60s")])
+
+
+def horizon_table(intro: list[str], rows: Sequence[dict[str, Any]], arms: Sequence[str],
+                  seeds: Sequence[int], each: int, horizons: Sequence[int],
+                  segments: Sequence[int] = ()) -> list[str]:
+    """A pilot's table: a row per arm (per body length, if ``segments``) whose seeds are
+    all finished, each seed's best within ``each`` evaluations, then the medians."""
+    lead = "| segments | arm | " if segments else "| arm | "
+    lines = [*intro, lead + " | ".join(f"seed {s} @{each:,}" for s in seeds) + " | " +
+             " | ".join(f"median @{h:,}" for h in horizons) + " | median 60 s distance |",
+             ("|---:|---|" if segments else "|---|") + "---:|" * (len(seeds) +
+                                                               len(horizons) + 1)]
+    for length in segments or (None,):
+        for arm in arms:
+            mine = [r for r in rows if r["arm"] == arm and r.get("segments") == length]
+            if len(mine) == len(seeds):
+                cells = horizon_cells(mine, each, horizons)
+                lines.append(f"| {length} | {arm} | {cells} |" if segments else
+                             f"| {arm} | {cells} |")
+    return lines

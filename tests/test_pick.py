@@ -129,3 +129,18 @@ def test_pick_reads_a_cma_es_run(tmp_path):
     found = pick_sturdiest(tmp_path / "cma", LocalEvaluator(), candidates=3, copies=2)
     assert found.candidates[0].genome == champion.genome and len(found.candidates) >= 2
     assert found.generation == 2
+
+
+def test_pick_refuses_a_wave_gene_run_before_its_switch_and_reads_it_after(tmp_path):
+    # at 2 segments wave genes have the body's shape: only the switch tells them apart
+    config = LabConfig().with_overrides({**SMALL, "genome.encoding": "wave",
+                                         "genome.switch_after": 2, "ga.generations": 1})
+    with Evolution(config, LocalEvaluator(), tmp_path / "wave") as evolution:
+        evolution.run()
+    assert_clean_error(main_cli("pick", tmp_path / "wave", "--workers", 1), "wave-gene run")
+    switched = config.with_overrides({"ga.generations": 3})
+    with Evolution(switched, LocalEvaluator(), tmp_path / "hybrid") as evolution:
+        evolution.run()
+        champion = evolution.best
+    found = pick_sturdiest(tmp_path / "hybrid", LocalEvaluator(), candidates=2, copies=1)
+    assert found.generation == 3 and found.candidates[0].genome == champion.genome

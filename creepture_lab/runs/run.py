@@ -659,7 +659,8 @@ def last_population(out: str | Path) -> LastPopulation:
     segments = 2 * config.body.segments
     weights = arrays.get("weights")
     if config.search.algorithm == "map-elites" or weights is None or \
-            weights.shape[1:] != (segments, segments):
+            weights.shape[1:] != (segments, segments) or \
+            not _direct_genes(config, arrays, int(meta["generation"])):
         raise RunError(f"{out} holds no population of {config.body.segments}-segment "
                        "genomes (a map-elites run, or a wave-gene run before its switch): "
                        "pick reads a GA, CMA-ES or HybrID run's last population")
@@ -667,6 +668,19 @@ def last_population(out: str | Path) -> LastPopulation:
         _best_from(meta["best"], arrays["best_weights"], arrays["best_states"])
     return LastPopulation(int(meta["generation"]), weights, arrays["states"],
                           arrays["fitness"], champion, config)
+
+
+def _direct_genes(config: LabConfig, arrays: dict[str, np.ndarray], generation: int) -> bool:
+    """Whether a checkpoint's population is of direct genes: wave genes hold a 2-segment
+    genome's shape, the body's own at 2 segments, so the shape alone does not tell."""
+    genome = config.genome
+    if genome.encoding == "direct":
+        return True
+    if not genome.switch_after:
+        return False
+    if "hybrid_switched_at" in arrays:
+        return int(arrays["hybrid_switched_at"]) >= 0
+    return generation >= genome.switch_after  # written before the switch was recorded
 
 
 def _best_meta(best: Best) -> dict[str, Any]:

@@ -10,7 +10,8 @@
 # (genome.switch_after), the HybrID pilot's choice: pilot_hybrid.py; ga-hybrid-best: the
 # same switch to fresh genomes and the wave best, genome.switch_from best, the pilot's
 # "from the best" arm; cma-es-hybrid: wave CMA-ES for 150 generations, 2,100 evaluations,
-# then direct CMA-ES from the wave best, pilot_cma_hybrid.py's arm)
+# then direct CMA-ES from the wave best, pilot_cma_hybrid.py's arm; cma-es-hybrid-sigma-S:
+# the same with the direct CMA-ES' first step S, genome.switch_sigma)
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 OUT=docs/results/search/runs
@@ -18,18 +19,20 @@ BUDGET=10530
 for segments in ${SEGMENTS:-4}; do
 for seed in ${SEEDS:-1 2 3}; do
 for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
+  base=$search; step=()  # cma-es-hybrid-sigma-S: cma-es-hybrid with --switch-sigma S
+  if [[ $search == *-sigma-* ]]; then base=${search%-sigma-*}; step=(--switch-sigma ${search##*-sigma-}); fi
   # ga-wave: the wave genes' first rule, linear; ga-wave-alternate: alternating initial
   # states (pilot_wave_states.py), the default since 2026-12-24
-  states=(--wave-states linear); [[ $search == *-alternate ]] && states=(--wave-states alternate)
+  states=(--wave-states linear); [[ $base == *-alternate ]] && states=(--wave-states alternate)
   switch=()
-  if [[ $search == *-hybrid || $search == *-hybrid-best ]]; then
+  if [[ $base == *-hybrid || $base == *-hybrid-best ]]; then
     states=(--wave-states alternate); switch=(--switch-after 30)
-    [[ $search == *-best ]] && switch+=(--switch-from best)
+    [[ $base == *-best ]] && switch+=(--switch-from best)
   fi
-  if [[ $search == cma-es-hybrid ]]; then switch=(--switch-after 150); fi
-  algorithm=${search%-hybrid-best}; algorithm=${algorithm%-alternate}
+  if [[ $base == cma-es-hybrid ]]; then switch=(--switch-after 150); fi
+  algorithm=${base%-hybrid-best}; algorithm=${algorithm%-alternate}
   algorithm=${algorithm%-wave}; algorithm=${algorithm%-hybrid}
-  encoding=direct; [[ $search == *-wave* || $search == *-hybrid* ]] && encoding=wave
+  encoding=direct; [[ $base == *-wave* || $base == *-hybrid* ]] && encoding=wave
   restart=()  # cma-es-best: CMA-ES restarting at the run's best when it stalls
   if [[ $algorithm == cma-es-best ]]; then algorithm=cma-es; restart=(--restart best); fi
   genes=$(( segments * 2 ))
@@ -37,7 +40,7 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
   case $algorithm in
     cma-es) lambda=$(python3 -c "import math; n=$genes*$genes+4*$genes; print(4+int(3*math.log(n)))")
             generations=$(( (BUDGET + lambda - 1) / lambda ))
-            if [[ $search == cma-es-hybrid ]]; then  # 150 of lambda 14, then whole genomes
+            if [[ $base == cma-es-hybrid ]]; then  # 150 of lambda 14, then whole genomes
               lambda=$(python3 -c "import math; n=$(( segments * 2 )); print(4+int(3*math.log(n*n+4*n)))")
               generations=$(( 150 + (BUDGET - 2100 + lambda - 1) / lambda ))
             fi;;
@@ -51,7 +54,7 @@ for search in ${SEARCHES:-ga random cma-es ga-wave cma-es-wave}; do
     creepture-lab evolve --resume $out --workers 2
   else
     creepture-lab evolve --config original --engine box2d --segments $segments \
-        --algorithm $algorithm "${restart[@]}" --encoding $encoding "${states[@]}" "${switch[@]}" \
+        --algorithm $algorithm "${restart[@]}" --encoding $encoding "${states[@]}" "${switch[@]}" "${step[@]}" \
         --generations $generations --seed $seed \
         --workers 2 --out $out
   fi

@@ -19,7 +19,7 @@ HERE = Path(__file__).parent
 RUNS = HERE / "runs"
 MARKS = (1000, 2100, 10530)
 ORDER = ("ga", "random", "cma-es", "cma-es-best", "ga-wave", "cma-es-wave", "ga-wave-alternate",
-         "ga-hybrid", "ga-hybrid-best", "cma-es-hybrid")
+         "ga-hybrid", "ga-hybrid-best", "cma-es-hybrid", "cma-es-hybrid-sigma-0.1")
 PAPER_60S = {2: 185.0, 3: 138.0, 4: 119.0, 5: 61.0}  # Table 3, 60 s
 # "faster to a good gait": the paper GA's median 150-generation champion at 4 segments
 # (Table 3 under portable numerics, results.md section 7), to reach within 2,100 evaluations
@@ -66,7 +66,8 @@ def main() -> None:
         lines += against_random(groups)
         lines += against(groups, "ga", "the paper's GA", only=("ga-wave-alternate", "ga-hybrid",
                                                                 "ga-hybrid-best"))
-        lines += against(groups, "cma-es", "direct CMA-ES", only=("cma-es-hybrid",))
+        lines += against(groups, "cma-es", "direct CMA-ES",
+                         only=("cma-es-hybrid", "cma-es-hybrid-sigma-0.1"))
         if segments in TARGETS:
             lines += to_reach(groups, TARGETS[segments], extrapolate=segments in ANCHOR)
         if segments in PAPER_60S:

@@ -499,7 +499,9 @@ def test_exported_html_plays_from_disk(page, lab, browser, tmp_path):
     wait_until(lambda: beam_pixels(canvas_png(offline)) > 50, 45, 0.5,
                "the creature in the exported page")
     dismiss_webgl_notice(offline, timeout=2_000)
-    offline.screenshot(path=ARTIFACTS / "export-from-file.png")
+    # the page redraws the whole scene in software GL: on a loaded machine a frame can
+    # take longer than the screenshot's default 30 s deadline
+    offline.screenshot(path=ARTIFACTS / "export-from-file.png", timeout=120_000)
     offline.close()
 
 

@@ -1,0 +1,56 @@
+format: creepture-genome/2
+segments: 8
+weights:
+- [1, 0, -1, 0, -1, -1, 1, 0, 0, 0, 0, -1, 0, 0, -1, 0]
+- [0, 1, 1, 0, -1, 0, 1, 0, 0, 0, 0, 0, 0, -1, 0, 0]
+- [0, -1, 1, 0, 1, 0, 0, 1, -1, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, -1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0]
+- [0, 0, 0, 1, 1, -1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0]
+- [0, 0, 0, -1, 0, 0, 1, 1, 0, -1, 0, 1, 0, -1, 0, 0]
+- [0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, -1, 0, 0, 0, 0]
+- [0, 0, 0, -1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, -1, 1, 0, -1, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0]
+- [1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0]
+- [0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, -1, 0, 0]
+- [0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0]
+- [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0]
+initial_state:
+- [-0.124, -0.828, -0.357, -0.348]
+- [0.267, 0.774, -0.142, -0.796]
+- [0.501, 0.252, 0.746, -0.169]
+- [0.686, -0.191, -0.26, 0.106]
+- [0.926, -0.492, -0.009, -0.413]
+- [0.28, 0.458, 0.329, 0.184]
+- [0.391, 0.456, 0.034, -0.673]
+- [0.662, -0.716, -0.209, 0.738]
+- [0.736, -0.443, -0.871, 0.099]
+- [0.715, -0.026, 0.188, 0.232]
+- [0.568, -0.094, 0.647, -0.608]
+- [0.761, -0.875, 0.64, 0.459]
+- [0.535, -0.361, -0.413, 0.318]
+- [0.65, 0.266, -0.687, -0.049]
+- [0.735, -0.051, 0.47, -0.739]
+- [0.5, -0.358, -0.3, 0.02]
+config:
+  cpg: {tau: 0.6, tau_prime: 0.6, beta: 5.5, w0: 2.0, ue: 1.0, m1: 720.0, m2: 720.0, feedback: none, feedback_gain: 0.1, feedback_gains: shared,
+    feedback_tau: 0.1}
+  ga: {population: 100, generations: 552, elites: 30, crossover_rate: 0.7, mutation_rate: 0.01, mutation_range: 0.01, crossover: original,
+    points: 2, mutation: original, state_grid: 0.001, seed: 9001, elite_fitness: latest}
+  body: {engine: box2d, segments: 8, beam_width: 4.0, beam_height: 2.0, radius: 2.0, joint_inset: 0.25, joint_offset: 1.0,
+    circle_spacing: 3.25, pitch: 11.5, joint_limit: 90.0, motor_torque: 500.0, friction: 1.0, first_beam_friction: 0.2, density: 1.0,
+    drive: speed, servo_gain: 10.0, servo_span: 150.0, damage: ''}
+  world: {gravity: -9.8, step: 0.016666666666666666, iterations: 8, position_iterations: 3, ground_friction: 1.0, ground_half_length: 1500.0,
+    terrain: flat, slope_angle: 5.0, stair_height: 0.5, stair_spacing: 10.0, rough_amplitude: 1.0, rough_wavelength: 8.0,
+    terrain_seed: 0, terrain_draw: fixed, numerics: portable}
+  fitness: {seconds: 20.0, gamma: 0.01, distance: head, energy: drive, windows: 1, window: fixed, min_seconds: 20.0, scale: 1.0,
+    measure: eq6, plugin: '', jitters: 0, jitter: 1.0e-09, jitter_quantile: 0.0, jitter_draw: fixed, jitter_seed: 0}
+  search: {algorithm: cma-es, descriptor_x: front_duty, descriptor_y: back_duty, cells_x: 10, cells_y: 10, batch: 100, emitter: crossover,
+    tournament: 4, initial: 100, qd_offset: -100.0, emitters: 5, patience: 1, learning_rate: 0.1, sigma: 0.1, cma_population: 0,
+    restart: none}
+  genome: {encoding: wave, wave_states: alternate, switch_after: 150, switch_from: population, switch_patience: 0, switch_sigma: 0.1}
+result: {fitness: 33.36711096393298, distance: 35.66425323486328, energy: 3675.427633488486, generation: 521, seed: 9001,
+  stretch: 1}
+machine: {cpu: AMD EPYC, arch: x86_64, system: Linux, libc: glibc 2.36, libm: pinned, python: 3.11.7, numpy: 2.4.6}

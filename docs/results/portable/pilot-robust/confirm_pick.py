@@ -1,12 +1,13 @@
 """Issue 35's closing pick (``creepture-lab pick``), confirmed on seeds the final-selection
 pilot (final_selection.py) did not use: 3003 and 3004, 2 runs each, of round 4's fitness
 (the worst of 4 copies drawn each generation, 60 s) and of the plain 60 s window, 2
-segments, Box2D, 60 generations (pilot.sh's confirm rounds). For each run: ``pick`` with
-its defaults (the champion and the last population's 30 best, each scored by its worst over
-20 copies drawn with seed 1), then the champion and the picked genome each replayed with 20
-other copies (``replay --jitter``'s, seed 0): their 60 s distance, its spread (range over
-median) and the copies within 5 % of their own distance. Writes confirm-pick.md and
-confirm-pick.json here.
+segments, Box2D, 60 generations (pilot.sh's confirm rounds); and round 6, the worst of 2
+drawn copies (less pressure, for the distance), and round 7, the worst of 3, on the same
+seeds. For each run: ``pick`` with its defaults (the champion and the last population's 30
+best, each scored by its worst over 20 copies drawn with seed 1), then the champion and the
+picked genome each replayed with 20 other copies (``replay --jitter``'s, seed 0): their 60 s
+distance, its spread (range over median) and the copies within 5 % of their own distance.
+Writes confirm-pick.md and confirm-pick.json here.
 
     .venv/bin/python docs/results/portable/pilot-robust/confirm_pick.py
 
@@ -27,6 +28,8 @@ sys.path.insert(0, str(HERE.parent))
 from spread_table import spreads  # noqa: E402
 
 VARIANTS = {"robust-60s-k4-drawn": "worst of 4 drawn copies, 60 s (round 4)",
+            "robust-60s-k3-drawn": "worst of 3 drawn copies, 60 s (round 7)",
+            "robust-60s-k2-drawn": "worst of 2 drawn copies, 60 s (round 6)",
             "plain-60s": "plain, 60 s window"}
 SEEDS = (3003, 3004)
 
@@ -40,8 +43,9 @@ def picked(run: Path) -> Path:
     """The run's picked.yaml, made by the command if it is not there yet."""
     path = run / "picked.yaml"
     if not path.exists():
-        subprocess.run(["creepture-lab", "pick", str(run), "--workers", "2", "--json"],
-                       check=True, stdout=open(run / "pick.json", "w"))
+        with open(run / "pick.json", "w") as out:
+            subprocess.run(["creepture-lab", "pick", str(run), "--workers", "2", "--json"],
+                           check=True, stdout=out)
     return path
 
 

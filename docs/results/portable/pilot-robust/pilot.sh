@@ -36,3 +36,16 @@ for seed in 3003 3004; do
         --generations 60 --seed $seed --workers 2 --out $variant/seed-$seed
   done
 done
+# Round 6 (2026-12-25): less pressure, so that the distance costs less: the worst of 2 copies
+# drawn each generation (round 4 had 4), on the confirm round's seeds, each run then picked
+# and read beside round 4's picks there (confirm_pick.py).
+for seed in 3003 3004; do
+  creepture-lab experiment --config robust-60s-k2-drawn.yaml --engine box2d --segments 2 \
+      --runs 2 --generations 60 --seed $seed --workers 2 --out robust-60s-k2-drawn/seed-$seed
+done
+# Round 7 (2026-12-25): round 6 left no gait that holds (its picks 42.4 %, 0 of 4 within
+# 5 %), so the point between it and round 4: the worst of 3 drawn copies, same seeds.
+for seed in 3003 3004; do
+  creepture-lab experiment --config robust-60s-k3-drawn.yaml --engine box2d --segments 2 \
+      --runs 2 --generations 60 --seed $seed --workers 2 --out robust-60s-k3-drawn/seed-$seed
+done

@@ -3,7 +3,8 @@ pilot (final_selection.py) did not use: 3003 and 3004, 2 runs each, of round 4's
 (the worst of 4 copies drawn each generation, 60 s) and of the plain 60 s window, 2
 segments, Box2D, 60 generations (pilot.sh's confirm rounds); and round 6, the worst of 2
 drawn copies (less pressure, for the distance), and round 7, the worst of 3, on the same
-seeds. For each run: ``pick`` with its defaults (the champion and the last population's 30
+seeds; and round 4 and the plain window on pymunk, 3 runs of seed 3005 (pilot.sh's last
+round). For each run: ``pick`` with its defaults (the champion and the last population's 30
 best, each scored by its worst over 20 copies drawn with seed 1), then the champion and the
 picked genome each replayed with 20 other copies (``replay --jitter``'s, seed 0): their 60 s
 distance, its spread (range over median) and the copies within 5 % of their own distance.
@@ -30,12 +31,15 @@ from spread_table import spreads  # noqa: E402
 VARIANTS = {"robust-60s-k4-drawn": "worst of 4 drawn copies, 60 s (round 4)",
             "robust-60s-k3-drawn": "worst of 3 drawn copies, 60 s (round 7)",
             "robust-60s-k2-drawn": "worst of 2 drawn copies, 60 s (round 6)",
-            "plain-60s": "plain, 60 s window"}
-SEEDS = (3003, 3004)
+            "plain-60s": "plain, 60 s window",
+            "pymunk/robust-60s-k4-drawn": "pymunk: worst of 4 drawn copies, 60 s (round 4)",
+            "pymunk/plain-60s": "pymunk: plain, 60 s window"}
+SEEDS = {"pymunk": (3005,)}  # Box2D's variants: (3003, 3004)
 
 
 def runs(variant: str) -> list[Path]:
-    return [p.parent for seed in SEEDS for p in
+    seeds = SEEDS.get(variant.split("/")[0], (3003, 3004))
+    return [p.parent for seed in seeds for p in
             sorted((HERE / variant / f"seed-{seed}").glob("segments-2/run-*/replay.json"))]
 
 

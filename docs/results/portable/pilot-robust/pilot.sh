@@ -49,3 +49,9 @@ for seed in 3003 3004; do
   creepture-lab experiment --config robust-60s-k3-drawn.yaml --engine box2d --segments 2 \
       --runs 2 --generations 60 --seed $seed --workers 2 --out robust-60s-k3-drawn/seed-$seed
 done
+# The other engine (2026-12-25): round 4's drawn copies and the plain 60 s window on pymunk,
+# 3 runs from seed 3005 (no pilot used it), each then picked by confirm_pick.py.
+for variant in robust-60s-k4-drawn plain-60s; do
+  creepture-lab experiment --config $variant.yaml --engine pymunk --segments 2 --runs 3 \
+      --generations 60 --seed 3005 --workers 2 --out pymunk/$variant/seed-3005
+done

@@ -3,11 +3,12 @@ pilot (final_selection.py) did not use: 3003 and 3004, 2 runs each, of round 4's
 (the worst of 4 copies drawn each generation, 60 s) and of the plain 60 s window, 2
 segments, Box2D, 60 generations (pilot.sh's confirm rounds); and round 6, the worst of 2
 drawn copies (less pressure, for the distance), and round 7, the worst of 3, on the same
-seeds; and round 4 and the plain window on pymunk, 3 runs of seed 3005 (pilot.sh's last
-round). For each run: ``pick`` with its defaults (the champion and the last population's 30
-best, each scored by its worst over 20 copies drawn with seed 1), then the champion and the
-picked genome each replayed with 20 other copies (``replay --jitter``'s, seed 0): their 60 s
-distance, its spread (range over median) and the copies within 5 % of their own distance.
+seeds; and round 4 and the plain window on pymunk, 3 runs of seed 3005 at 2 and at 4
+segments (pilot.sh's last rounds). For each run: ``pick`` with its defaults (the champion
+and the last population's 30 best, each scored by its worst over 20 copies drawn with
+seed 1), then the champion and the picked genome each replayed with 20 other copies
+(``replay --jitter``'s, seed 0): their 60 s distance, its spread (range over median) and
+the copies within 5 % of their own distance.
 Writes confirm-pick.md and confirm-pick.json here.
 
     .venv/bin/python docs/results/portable/pilot-robust/confirm_pick.py
@@ -33,14 +34,26 @@ VARIANTS = {"robust-60s-k4-drawn": "worst of 4 drawn copies, 60 s (round 4)",
             "robust-60s-k2-drawn": "worst of 2 drawn copies, 60 s (round 6)",
             "plain-60s": "plain, 60 s window",
             "pymunk/robust-60s-k4-drawn": "pymunk: worst of 4 drawn copies, 60 s (round 4)",
-            "pymunk/plain-60s": "pymunk: plain, 60 s window"}
-SEEDS = {"pymunk": (3005,)}  # Box2D's variants: (3003, 3004)
+            "pymunk/plain-60s": "pymunk: plain, 60 s window",
+            "pymunk/robust-60s-k4-drawn/segments-4": "pymunk, 4 segments: worst of 4 drawn "
+                                                     "copies, 60 s (round 4)",
+            "pymunk/plain-60s/segments-4": "pymunk, 4 segments: plain, 60 s window"}
+SEEDS = {"pymunk": ("3005",)}  # Box2D's variants: 3003 and 3004
+
+
+def _where(variant: str) -> tuple[Path, int]:
+    """A variant's folder and its segments (a key ending in /segments-4: 4 segments, in the
+    folder's seed-S-segments-4 experiments)."""
+    base, _, segments = variant.partition("/segments-")
+    return HERE / base, int(segments or 2)
 
 
 def runs(variant: str) -> list[Path]:
-    seeds = SEEDS.get(variant.split("/")[0], (3003, 3004))
-    return [p.parent for seed in seeds for p in
-            sorted((HERE / variant / f"seed-{seed}").glob("segments-2/run-*/replay.json"))]
+    folder, segments = _where(variant)
+    seeds = SEEDS.get(variant.split("/")[0], ("3003", "3004"))
+    dirs = [f"seed-{s}" if segments == 2 else f"seed-{s}-segments-{segments}" for s in seeds]
+    return [p.parent for d in dirs for p in
+            sorted((folder / d).glob(f"segments-{segments}/run-*/replay.json"))]
 
 
 def picked(run: Path) -> Path:
@@ -69,7 +82,7 @@ def main() -> None:
             if (run / "pick.json").exists() else "?"
         rows.append({"variant": variant, "run": str(run.relative_to(HERE)), "from": source,
                      "champion": champion, "picked": chosen})
-        lines.append(f"| {variant} | {run.relative_to(HERE / variant)} | {_cell(champion)} | "
+        lines.append(f"| {variant} | {run.relative_to(_where(variant)[0])} | {_cell(champion)} | "
                      f"({source}) {_cell(chosen)} |")
     lines += ["", "| fitness | runs | champion: 60 s, spread % (median) | picked: 60 s, "
               "spread % (median) | picked within 5 % |", "|---|---:|---|---|---:|"]

@@ -55,3 +55,8 @@ for variant in robust-60s-k4-drawn plain-60s; do
   creepture-lab experiment --config $variant.yaml --engine pymunk --segments 2 --runs 3 \
       --generations 60 --seed 3005 --workers 2 --out pymunk/$variant/seed-3005
 done
+# And at 4 segments (2026-12-25), the same 3 runs from seed 3005.
+for variant in robust-60s-k4-drawn plain-60s; do
+  creepture-lab experiment --config $variant.yaml --engine pymunk --segments 4 --runs 3 \
+      --generations 60 --seed 3005 --workers 2 --out pymunk/$variant/seed-3005-segments-4
+done

@@ -29,31 +29,34 @@ sys.path.insert(0, str(HERE.parent))
 
 from spread_table import spreads  # noqa: E402
 
-VARIANTS = {"robust-60s-k4-drawn": "worst of 4 drawn copies, 60 s (round 4)",
-            "robust-60s-k3-drawn": "worst of 3 drawn copies, 60 s (round 7)",
-            "robust-60s-k2-drawn": "worst of 2 drawn copies, 60 s (round 6)",
-            "plain-60s": "plain, 60 s window",
-            "pymunk/robust-60s-k4-drawn": "pymunk: worst of 4 drawn copies, 60 s (round 4)",
-            "pymunk/plain-60s": "pymunk: plain, 60 s window",
-            "pymunk/robust-60s-k4-drawn/segments-4": "pymunk, 4 segments: worst of 4 drawn "
-                                                     "copies, 60 s (round 4)",
-            "pymunk/plain-60s/segments-4": "pymunk, 4 segments: plain, 60 s window"}
-SEEDS = {"pymunk": ("3005",)}  # Box2D's variants: 3003 and 3004
+
+def _seeds(variant: str, *seeds: str) -> tuple[str, ...]:
+    return tuple(f"{variant}/seed-{seed}" for seed in seeds)
 
 
-def _where(variant: str) -> tuple[Path, int]:
-    """A variant's folder and its segments (a key ending in /segments-4: 4 segments, in the
-    folder's seed-S-segments-4 experiments)."""
-    base, _, segments = variant.partition("/segments-")
-    return HERE / base, int(segments or 2)
+# Each variant's label and its experiment folders (one segment count each).
+VARIANTS = {
+    "robust-60s-k4-drawn": ("worst of 4 drawn copies, 60 s (round 4)",
+                            _seeds("robust-60s-k4-drawn", "3003", "3004")),
+    "robust-60s-k3-drawn": ("worst of 3 drawn copies, 60 s (round 7)",
+                            _seeds("robust-60s-k3-drawn", "3003", "3004")),
+    "robust-60s-k2-drawn": ("worst of 2 drawn copies, 60 s (round 6)",
+                            _seeds("robust-60s-k2-drawn", "3003", "3004")),
+    "plain-60s": ("plain, 60 s window", _seeds("plain-60s", "3003", "3004")),
+    "pymunk/robust-60s-k4-drawn": ("pymunk: worst of 4 drawn copies, 60 s (round 4)",
+                                   _seeds("pymunk/robust-60s-k4-drawn", "3005")),
+    "pymunk/plain-60s": ("pymunk: plain, 60 s window", _seeds("pymunk/plain-60s", "3005")),
+    "pymunk/robust-60s-k4-drawn/segments-4": (
+        "pymunk, 4 segments: worst of 4 drawn copies, 60 s (round 4)",
+        _seeds("pymunk/robust-60s-k4-drawn", "3005-segments-4")),
+    "pymunk/plain-60s/segments-4": ("pymunk, 4 segments: plain, 60 s window",
+                                    _seeds("pymunk/plain-60s", "3005-segments-4")),
+}
 
 
-def runs(variant: str) -> list[Path]:
-    folder, segments = _where(variant)
-    seeds = SEEDS.get(variant.split("/")[0], ("3003", "3004"))
-    dirs = [f"seed-{s}" if segments == 2 else f"seed-{s}-segments-{segments}" for s in seeds]
-    return [p.parent for d in dirs for p in
-            sorted((folder / d).glob(f"segments-{segments}/run-*/replay.json"))]
+def runs(experiments: tuple[str, ...]) -> list[Path]:
+    return [p.parent for e in experiments for p in
+            sorted((HERE / e).glob("segments-*/run-*/replay.json"))]
 
 
 def picked(run: Path) -> Path:
@@ -71,7 +74,7 @@ def _cell(r: dict) -> str:
 
 
 def main() -> None:
-    jobs = [(v, run) for v in VARIANTS for run in runs(v)]
+    jobs = [(v, run) for v, (_, where) in VARIANTS.items() for run in runs(where)]
     files = [f for _, run in jobs for f in (run / "best.yaml", picked(run))]
     got = spreads(files)
     rows, lines = [], ["| fitness | run | champion: 60 s, spread %, near | picked (from): "
@@ -82,11 +85,11 @@ def main() -> None:
             if (run / "pick.json").exists() else "?"
         rows.append({"variant": variant, "run": str(run.relative_to(HERE)), "from": source,
                      "champion": champion, "picked": chosen})
-        lines.append(f"| {variant} | {run.relative_to(_where(variant)[0])} | {_cell(champion)} | "
+        lines.append(f"| {variant} | {run.relative_to(run.parents[2])} | {_cell(champion)} | "
                      f"({source}) {_cell(chosen)} |")
     lines += ["", "| fitness | runs | champion: 60 s, spread % (median) | picked: 60 s, "
               "spread % (median) | picked within 5 % |", "|---|---:|---|---|---:|"]
-    for variant, name in VARIANTS.items():
+    for variant, (name, _) in VARIANTS.items():
         mine = [r for r in rows if r["variant"] == variant]
         if not mine:
             continue

@@ -106,6 +106,57 @@ def test_a_value_typed_fast_or_pasted_is_applied_whole(page, lab):
     wait_until(lambda: lab.engine.config.cpg.tau == 0.95, 30, what="tau 0.95, as pasted")
 
 
+# On a loaded CI page, of "0.1" typed into a box only the "0" reached the server, and the
+# submit applied 0.0: keystrokes can be lost in viser's throttle. This drops every keystroke
+# on its way out (viser's path to its websocket worker), so what reaches the server is what
+# the page sends with the submit.
+DROP_KEYSTROKES = """() => {
+    const inner = Worker.prototype.postMessage;
+    window.__dropping = true;
+    Worker.prototype.postMessage = function (data, ...rest) {
+        if (window.__dropping && data && data.type === "send"
+                && data.message.type === "GuiUpdateMessage") return;
+        return inner.call(this, data, ...rest);
+    };
+}"""
+
+
+def test_a_value_whose_keystrokes_never_reached_the_server_is_applied_as_the_box_shows(
+        page, lab):
+    tab(page, "Settings")
+    page.evaluate(DROP_KEYSTROKES)
+    try:
+        type_into(page, "crossover rate", "0.35")  # a slider's box, then Enter
+        wait_until(lambda: lab.engine.config.ga.crossover_rate == 0.35, 30,
+                   what="crossover rate 0.35, as the box shows")
+        type_into(page, "crossover points", "4", then="Tab")  # a number box, then leaving
+        wait_until(lambda: lab.engine.config.ga.points == 4, 30,
+                   what="4 crossover points, as the box shows")
+    finally:
+        page.evaluate("() => { window.__dropping = false; }")
+    assert [v for _, k, v in lab.engine.received if k == "ga.crossover_rate"] == [0.35]
+    assert [v for _, k, v in lab.engine.received if k == "ga.points"] == [4]
+    assert config_yaml(lab).ga.crossover_rate == 0.35
+    assert config_yaml(lab).ga.points == 4
+
+
+def test_a_box_being_typed_in_keeps_its_draft_when_another_setting_changes(page, lab):
+    tab(page, "Settings")
+    box = number_box(page, "crossover points")
+    box.click()
+    box.press("Control+a")
+    page.keyboard.type("3", delay=KEY_DELAY)  # not committed yet
+    wait_until(lambda: lab.lab.settings.handles["ga.points"].value == "3", 30,
+               what="the draft on the server")
+    lab.engine.propose("cpg.tau_prime", 1.2)  # a change from elsewhere (the API, a tab)
+    wait_until(lambda: number_box(page, "tau'").input_value() == "1.2", 30,
+               what="the page to show the other change")
+    assert box.input_value() == "3"  # the draft was left alone
+    page.keyboard.press("Enter")
+    wait_until(lambda: lab.engine.config.ga.points == 3, 30, what="3 crossover points")
+    assert [v for _, k, v in lab.engine.received if k == "ga.points"][-1:] == [3]
+
+
 def test_an_out_of_range_value_is_refused_and_changes_nothing(page, lab):
     tab(page, "Settings")
     before = lab.engine.config.cpg.tau
@@ -126,6 +177,17 @@ def test_a_value_that_is_not_a_number_is_refused_with_the_old_value_shown(page, 
     box = type_into(page, "population", "abc")
     page.get_by_text("population must be a number; got 'abc'").first.wait_for(timeout=20_000)
     wait_until(lambda: box.input_value() == "24", 20, what="the box to show 24 again")
+    box = number_box(page, "crossover rate")  # a slider's box emptied: no number either
+    before = lab.engine.config.ga.crossover_rate
+    box.click()
+    box.press("Control+a")
+    box.press("Backspace")
+    page.keyboard.press("Enter")
+    page.get_by_text(f"crossover rate must be a number; it stays {before:g}").first.wait_for(
+        timeout=20_000)
+    thumb = input_for(page, "crossover rate").locator("[role=slider]").first
+    assert float(thumb.get_attribute("aria-valuenow")) == before  # the slider stays there
+    assert lab.engine.config.ga.crossover_rate == before
     assert lab.engine.config.ga.population == 24 == config_yaml(lab).ga.population
     # and a number too big for the run, typed key by key: refused whole, not half applied
     box = type_into(page, "elites", "500")
@@ -217,8 +279,10 @@ def test_the_runs_tab_lists_a_runs_changes_in_order(page, lab):
     listed.wait_for(timeout=30_000)
     text = listed.locator("xpath=..").inner_text()
     keys = [c.key for c in read_changes(run_dir(lab))]
-    at = [text.find(k) for k in keys]
-    assert all(i >= 0 for i in at) and at == sorted(at), (keys, text)
+    at = [-1]
+    for k in keys:  # each change listed after the one before it
+        at.append(text.find(k, at[-1] + 1))
+    assert all(i >= 0 for i in at[1:]), (keys, text)
     assert "nan" not in lab.lab.runs.table.content
     # the settings list stays open while the table is redrawn as the run grows
     kept = 'details[data-keep="runs-settings"]'

@@ -5,12 +5,16 @@ viser's number boxes (and a slider's box) send every keystroke, so a value typed
 form of its own: what the browser sends while the user types or drags is a draft, and it
 is applied only when the form is submitted, on Enter, when the box loses focus or when a
 slider is released (``web_assets/commit.js`` submits on the last two, as ipywidgets'
-``continuous_update=False`` boxes do). A draft that is refused leaves the box and the run
-as they were, with a one-line message.
+``continuous_update=False`` boxes do). The page sends the value the box shows just before
+the submit, past viser's throttle (which can drop keystrokes), so what is applied is what
+the user sees; each form is registered with the page for that. A draft that is refused
+leaves the box and the run as they were, with a one-line message.
 """
 
 from __future__ import annotations
 
+import json
+import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import Any
@@ -48,9 +52,15 @@ class Committed:
         self.handle, self.label, self.form = handle, label, container
         self._apply, self._current, self._notify = apply, current, notify
         container.on_submit(self._submitted)
+        _register(handle, container)
 
     def _submitted(self, event: viser.GuiEvent) -> None:
         draft, now = self.handle.value, self._current()
+        if isinstance(draft, float) and math.isnan(draft):  # the page's word for "no number"
+            self._notify(event.client, "Setting refused", f"{self.label} must be a number; "
+                         f"it stays {_text(now)}")
+            self.show(now, force=True)
+            return
         if draft == now:
             self.show(now, force=True)  # the box may show what it never sent ("", "abc")
             return
@@ -61,7 +71,7 @@ class Committed:
                          f"{_text(now)}")
             self.show(now, force=True)
             return
-        self.show(self._current())
+        self.show(self._current(), force=True)  # the page's slider may lag its box
 
     def show(self, value: Any, force: bool = False) -> None:
         """Put ``value`` in the box (``force``: send it even if the server thinks the box
@@ -71,6 +81,15 @@ class Committed:
         elif force:
             self.handle._impl.gui_api._websock_interface.queue_message(
                 _messages.GuiUpdateMessage(self.handle._impl.uuid, {"value": value}))
+
+
+def _register(handle: Any, container: viser.GuiFormHandle) -> None:
+    """Tell the page (``commit.js``) which form ``handle`` sits in, and whether it holds
+    text; viser keeps the message for clients that connect later."""
+    entry = json.dumps({"form": container._impl.uuid, "text": isinstance(handle.value, str)})
+    handle._impl.gui_api._websock_interface.queue_message(_messages.RunJavascriptMessage(
+        source=f"(window.__creeptureForms ??= {{}})[{json.dumps(handle._impl.uuid)}] = "
+               f"{entry};"))
 
 
 def _text(value: Any) -> str:

@@ -11,7 +11,7 @@ run as they were, and the sender is told why in one line.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -258,9 +258,11 @@ class SettingsPanel:
         else:
             self.handles[key].value = value_of(self.engine.pending_config(), key)
 
-    def show(self, config: LabConfig) -> None:
-        """Set every control to ``config`` (a preset, an uploaded config, a run's)."""
-        for key, handle in self.handles.items():
+    def show(self, config: LabConfig, keys: Iterable[str] | None = None) -> None:
+        """Set every control (or those of ``keys``) to ``config`` (a preset, an uploaded
+        config, a run's)."""
+        for key in self.handles if keys is None else [k for k in keys if k in self.handles]:
+            handle = self.handles[key]
             value = value_of(config, key)
             if self.controls[key].kind == "number":
                 value = number_text(value)
@@ -268,5 +270,7 @@ class SettingsPanel:
                 handle.value = value
 
     def on_event(self, event: str, payload: Any) -> None:
-        if event in ("reset", "changes"):
+        if event == "reset":
             self.show(self.engine.pending_config())
+        elif event == "changes":  # only the keys that changed: a box being typed in keeps
+            self.show(self.engine.pending_config(), [c.key for c in payload])  # its draft

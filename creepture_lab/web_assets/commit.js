@@ -6,14 +6,27 @@
 // released. Mantine's own blur handler is kept from running: it would clamp an out-of-range
 // number to the range and send that, a value nobody typed.
 //
-// viser sends a control's messages through one throttle (one every 50 ms) that keeps only
-// the latest message waiting: a submit made within 50 ms of the last keystroke (a fast
-// typist's Enter, a paste) would replace the value still waiting, and the form would apply
-// the value before it. So every submit, the browser's own included, waits until the
-// control has been quiet for longer than the throttle.
+// A submit carries the value the box shows. viser sends a control's keystrokes through one
+// throttle that keeps only the latest message waiting, and on a loaded page keystrokes were
+// seen never to reach the server: the form then applied a value from halfway through the
+// typing (0 for 0.1). So this script hands viser's websocket worker the box's value and then
+// the submit, in that order, past the throttle; the server (lab/commit.py) registers which
+// form each control sits in. Where it cannot (no message sent yet, an unregistered form), it
+// falls back to viser's own submit after the control has been quiet for longer than the
+// throttle.
 (() => {
   if (window.__creeptureCommit) return;
   window.__creeptureCommit = true;
+  const forms = (window.__creeptureForms ??= {}); // control uuid -> {form, text}
+
+  // viser's worker, seen on its way out with any message for the server
+  let socket = null;
+  const post = Worker.prototype.postMessage;
+  Worker.prototype.postMessage = function (data, ...rest) {
+    if (data && data.type === "send") socket = this;
+    return post.call(this, data, ...rest);
+  };
+  const send = (message) => post.call(socket, { type: "send", message });
 
   const QUIET_MS = 80; // more than viser's 50 ms throttle
   let lastChange = 0;
@@ -24,7 +37,7 @@
 
   const formOf = (el) => (el instanceof Element ? el.closest("form") : null);
   const ours = new WeakSet(); // forms this script is submitting now
-  const submitNow = (form) => {
+  const viserSubmit = (form) => {
     if (!form || !form.isConnected) return;
     ours.add(form);
     try {
@@ -35,12 +48,34 @@
       ours.delete(form);
     }
   };
-  const submit = (form) => {
-    const wait = lastChange + QUIET_MS - performance.now();
-    if (wait > 0) setTimeout(() => submitNow(form), wait);
-    else submitNow(form);
+  // What the form's box shows: text for a text box, a number (NaN if it is none) otherwise.
+  const draftOf = (form, entry) => {
+    const box = form.querySelector("input:not([type=checkbox]):not([type=hidden])");
+    if (!box) return undefined;
+    if (entry.text) return box.value;
+    const text = box.value.trim();
+    return text === "" ? NaN : Number(text);
   };
-  // Enter's implicit submission: held back (before viser's handler sees it), sent when quiet.
+  const submitNow = (form) => {
+    if (!form || !form.isConnected) return;
+    const label = form.querySelector("label[for]");
+    const uuid = label ? label.htmlFor : null;
+    const entry = uuid ? forms[uuid] : undefined;
+    const draft = entry ? draftOf(form, entry) : undefined;
+    if (!socket || draft === undefined) {
+      const wait = lastChange + QUIET_MS - performance.now();
+      if (wait > 0) setTimeout(() => viserSubmit(form), wait);
+      else viserSubmit(form);
+      return;
+    }
+    send({ type: "GuiUpdateMessage", uuid, updates: { value: draft } });
+    send({ type: "GuiFormSubmitMessage", uuid: entry.form });
+  };
+  // A slider's box shows its value once React has drawn it: read it after the next frame.
+  const afterFrame = (form) => requestAnimationFrame(() => setTimeout(() => submitNow(form), 0));
+
+  // Enter's implicit submission: held back (before viser's handler sees it), sent with the
+  // box's value.
   window.addEventListener(
     "submit",
     (event) => {
@@ -48,7 +83,7 @@
       if (!(form instanceof HTMLFormElement) || ours.has(form)) return;
       event.preventDefault();
       event.stopPropagation();
-      submit(form);
+      submitNow(form);
     },
     true,
   );
@@ -61,7 +96,7 @@
       const form = formOf(input);
       if (!form) return;
       event.stopPropagation();
-      submit(form);
+      submitNow(form);
     },
     true,
   );
@@ -91,7 +126,7 @@
       sliding = null;
       if (form) {
         changed(); // its last value goes out on release
-        submit(form);
+        afterFrame(form);
       }
     },
     true,
@@ -104,7 +139,7 @@
       if (!STEP_KEYS.includes(event.key) || !(el instanceof Element)) return;
       if (el.closest(".mantine-Slider-root")) {
         changed(); // the key moved it
-        submit(formOf(el));
+        afterFrame(formOf(el));
       }
     },
     true,

@@ -60,3 +60,9 @@ for variant in robust-60s-k4-drawn plain-60s; do
   creepture-lab experiment --config $variant.yaml --engine pymunk --segments 4 --runs 3 \
       --generations 60 --seed 3005 --workers 2 --out pymunk/$variant/seed-3005-segments-4
 done
+# The goal table's last cell (2026-12-25): the same 3 runs from seed 3005 on Box2D at 4
+# segments, each then picked by confirm_pick.py.
+for variant in plain-60s robust-60s-k4-drawn; do
+  creepture-lab experiment --config $variant.yaml --engine box2d --segments 4 --runs 3 \
+      --generations 60 --seed 3005 --workers 2 --out $variant/seed-3005-segments-4
+done

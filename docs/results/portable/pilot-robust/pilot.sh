@@ -66,3 +66,11 @@ for variant in plain-60s robust-60s-k4-drawn; do
   creepture-lab experiment --config $variant.yaml --engine box2d --segments 4 --runs 3 \
       --generations 60 --seed 3005 --workers 2 --out $variant/seed-3005-segments-4
 done
+# Pilot (2026-12-25): on pymunk no gait held under round 4's pressure. A larger jitter to
+# select with than to measure with: the worst of 4 drawn copies jittered by 1e-6 (the pick
+# selects with the run's own jitter; the spread is measured at 1e-9), beside round 4 on the
+# same seed, 3006 (2 runs each, left out of any later full runs), each run then picked.
+for variant in robust-60s-k4-drawn-1e-6 robust-60s-k4-drawn; do
+  creepture-lab experiment --config $variant.yaml --engine pymunk --segments 2 --runs 2 \
+      --generations 60 --seed 3006 --workers 2 --out pymunk/$variant/seed-3006
+done

@@ -87,7 +87,15 @@ def stop_and_check(proc: subprocess.Popen, err: Path, sig: int) -> str:
     wait_until(lambda: not processes_of(proc.pid), 5, what="no process left")
     text = err.read_text()
     assert "Traceback" not in text, text
-    return text.strip().splitlines()[-1]
+    return [line for line in text.strip().splitlines() if not tracker_noise(line)][-1]
+
+
+def tracker_noise(line: str) -> bool:
+    """A line of multiprocessing's resource tracker warning, at the interpreter's exit, of a
+    semaphore it still had on its list though the semaphore was already unlinked ("leaked
+    semaphore objects", then "No such file or directory"): seen on CI after a SIGINT to serve,
+    after the stop's own last line. Not ours to print, and nothing is left on the system."""
+    return "resource_tracker" in line or line.strip().startswith("warnings.warn(")
 
 
 def resumable(run: Path) -> int:

@@ -183,7 +183,7 @@ def test_a_value_that_is_not_a_number_is_refused_with_the_old_value_shown(page, 
     box.press("Control+a")
     box.press("Backspace")
     page.keyboard.press("Enter")
-    page.get_by_text(f"crossover rate must be a number; it stays {before:g}").first.wait_for(
+    page.get_by_text(f"crossover rate must be a number; crossover rate stays {before:g}").first.wait_for(
         timeout=20_000)
     thumb = input_for(page, "crossover rate").locator("[role=slider]").first
     assert float(thumb.get_attribute("aria-valuenow")) == before  # the slider stays there

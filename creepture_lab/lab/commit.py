@@ -56,15 +56,12 @@ class Committed:
 
     def _submitted(self, event: viser.GuiEvent) -> None:
         draft, now = self.handle.value, self._current()
-        if isinstance(draft, float) and math.isnan(draft):  # the page's word for "no number"
-            self._notify(event.client, "Setting refused", f"{self.label} must be a number; "
-                         f"it stays {_text(now)}")
-            self.show(now, force=True)
-            return
         if draft == now:
             self.show(now, force=True)  # the box may show what it never sent ("", "abc")
             return
         try:
+            if isinstance(draft, float) and math.isnan(draft):  # the page's "no number"
+                raise ConfigError(f"{self.label} must be a number")
             self._apply(draft, event.client)
         except ConfigError as exc:
             self._notify(event.client, "Setting refused", f"{exc}; {self.label} stays "
@@ -79,17 +76,22 @@ class Committed:
         if self.handle.value != value:
             self.handle.value = value
         elif force:
-            self.handle._impl.gui_api._websock_interface.queue_message(
-                _messages.GuiUpdateMessage(self.handle._impl.uuid, {"value": value}))
+            _send(self.handle, _messages.GuiUpdateMessage(self.handle._impl.uuid,
+                                                          {"value": value}))
 
 
 def _register(handle: Any, container: viser.GuiFormHandle) -> None:
     """Tell the page (``commit.js``) which form ``handle`` sits in, and whether it holds
     text; viser keeps the message for clients that connect later."""
     entry = json.dumps({"form": container._impl.uuid, "text": isinstance(handle.value, str)})
-    handle._impl.gui_api._websock_interface.queue_message(_messages.RunJavascriptMessage(
+    _send(handle, _messages.RunJavascriptMessage(
         source=f"(window.__creeptureForms ??= {{}})[{json.dumps(handle._impl.uuid)}] = "
                f"{entry};"))
+
+
+def _send(handle: Any, message: _messages.Message) -> None:
+    """Queue ``message`` for every client of ``handle``'s GUI (viser's own route)."""
+    handle._impl.gui_api._websock_interface.queue_message(message)
 
 
 def _text(value: Any) -> str:

@@ -111,6 +111,8 @@ fitness:                # eq. 6: fitness = distance - gamma * energy / num
                         # the same every generation; random (the GA): each generation draws
                         # a jitter_seed, so the copies change and the elites are scored again
   jitter_seed: 0        # mixed into the copies' draw (0: the genome's bits alone)
+  jitters_from: 0       # the first generation scored with the copies; the earlier ones
+                        # are scored plain (0 or 1: every generation)
 
 search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, a map of gaits
   algorithm: ga         # ga (the paper's) or map-elites (the best genome of every cell of a

@@ -26,6 +26,8 @@ how much of it came from where. A ``random`` fitness window and ``world.terrain_
 random`` are drawn once per generation, after breeding (and ``fitness.jitter_draw: random``,
 the robust fitness' copies); the elites are then scored again, and with
 ``ga.elite_fitness: worst`` each keeps the worst of its scores, and the best can fall.
+With ``fitness.jitters_from`` the generations before it are scored plain (no copies); at
+it every member is scored again with the copies, and the best starts afresh.
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ from ..model.genome import Genome
 from ..model.simulation import Evaluation
 
 TERRAIN_SEEDS = 2**31  # a drawn terrain seed is below this (what the lab's seed box shows)
+PLAIN = {"fitness.jitters": 0, "fitness.jitters_from": 0}  # before fitness.jitters_from
 JITTER_SEEDS = 2**62  # a drawn seed of the robust fitness' copies is in [1, this)
 
 
@@ -295,7 +298,7 @@ class GeneticAlgorithm:
             if self.config.ga.elite_fitness == "worst":
                 self._scores = (self.fitness.copy(), list(self.extras), self.cached.copy(),
                                 self._aligned_draws())
-            if self.evaluation_config is not self.config:
+            if set(self._drawn) - set(PLAIN) or self._copies_start():
                 self.cached[:] = False  # last generation's window or ground was another one
             self._asked = np.flatnonzero(~self.cached)
         return [Genome(self.weights[i], self.states[i]) for i in self._asked]
@@ -332,10 +335,30 @@ class GeneticAlgorithm:
         if self._scores is not None:
             self._scores = None
             self._rescore_best()
+        if self._copies_start(self.generation - 1):
+            self.best = None  # scored plain until now: not comparable with the copies' scores
         if self.best is None or self.fitness[0] > self.best.fitness:
             self.best = Best(Genome(self.weights[0].copy(), self.states[0].copy()),
                              float(self.fitness[0]), self.extras[0], self.generation,
-                             self.draws[0] if self.draws else None)
+                             self._rank0_draw())
+
+    def _late_copies(self) -> bool:
+        """``fitness.jitters_from``: the robust fitness' copies start at a later generation."""
+        return self.config.fitness.jitters_from > 1 and self.config.fitness.jitters > 0
+
+    def _copies_start(self, generation: int | None = None) -> bool:
+        """Whether the generation (0-based; default: the one being asked) is the first scored
+        with the copies after plain ones."""
+        g = self.generation if generation is None else generation
+        return self._late_copies() and g > 0 and g + 1 == self.config.fitness.jitters_from
+
+    def _rank0_draw(self) -> dict[str, Any] | None:
+        """The draw rank 0's score was taken under: its own (``ga.elite_fitness: worst``);
+        the generation's with late copies (every member of a generation is scored under the
+        same one there, and the best's file must say whether the copies counted); else none."""
+        if self.draws:
+            return self.draws[0]
+        return dict(self._drawn) if self._late_copies() else None
 
     def _aligned_draws(self) -> list[dict[str, Any] | None]:
         """The members' draws, one per member (None where not scored yet)."""
@@ -375,7 +398,8 @@ class GeneticAlgorithm:
         the GA's generator (the same for every member): with a ``random`` window, a fixed
         window of a whole number of ticks and the fitness scaled to ``fitness.seconds``;
         with ``world.terrain_draw: random``, the terrain seed; with ``fitness.jitter_draw:
-        random``, the seed of the robust fitness' copies."""
+        random``, the seed of the robust fitness' copies; before ``fitness.jitters_from``,
+        no copies (not a draw: it keeps the elites' scores)."""
         fit, dt = self.config.fitness, self.config.world.step
         drawn: dict[str, object] = {}
         if fit.window == "random":
@@ -386,7 +410,9 @@ class GeneticAlgorithm:
         if self.config.world.terrain_draw == "random":
             drawn |= {"world.terrain_draw": "fixed",
                       "world.terrain_seed": int(self.rng.integers(0, TERRAIN_SEEDS))}
-        if fit.jitters and fit.jitter_draw == "random":
+        if fit.jitters and self.generation + 1 < fit.jitters_from:
+            drawn |= PLAIN  # scored plain until fitness.jitters_from
+        elif fit.jitters and fit.jitter_draw == "random":
             drawn |= {"fitness.jitter_draw": "fixed",
                       "fitness.jitter_seed": int(self.rng.integers(1, JITTER_SEEDS))}
         self._drawn = drawn

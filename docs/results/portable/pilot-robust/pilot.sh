@@ -74,3 +74,11 @@ for variant in robust-60s-k4-drawn-1e-6 robust-60s-k4-drawn; do
   creepture-lab experiment --config $variant.yaml --engine pymunk --segments 2 --runs 2 \
       --generations 60 --seed 3006 --workers 2 --out pymunk/$variant/seed-3006
 done
+# Round 8 (2026-12-25): pressure that arrives late. Round 4's drawn copies only from
+# generation 41 of 60 (fitness.jitters_from), so the search first finds a fast gait plain;
+# on the confirm round's seeds, paired with round 4 and the plain 60 s runs there, each run
+# then picked (confirm_pick.py).
+for seed in 3003 3004; do
+  creepture-lab experiment --config robust-60s-k4-late.yaml --engine box2d --segments 2 \
+      --runs 2 --generations 60 --seed $seed --workers 2 --out robust-60s-k4-late/seed-$seed
+done

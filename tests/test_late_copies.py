@@ -83,8 +83,18 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine):
         "--workers", "2"])
 
 
+def test_a_best_scored_with_late_copies_replays_jittered(tmp_path):
+    # replay --jitter and the spread take the copies off its config (fitness.jitters 0)
+    with _run(LabConfig().with_overrides(LATE), tmp_path / "run", 4) as run:
+        text = run.best_yaml()
+    assert text is not None and SavedGenome.from_yaml(text).config.fitness.jitters_from == 3
+    path = tmp_path / "best.yaml"
+    path.write_text(text)
+    done = main_cli("replay", path, "--jitter", "1e-9", "--repeats", "2")
+    assert done.returncode == 0 and "spread" in done.stdout, done.stderr
+
+
 @pytest.mark.parametrize(("text", "fragment"), [
-    ("fitness: {jitters_from: 10}\n", "needs fitness.jitters"),
     ("fitness: {jitters: 2, jitters_from: 10}\nsearch: {algorithm: cma-es}\n",
      "search.algorithm ga"),
     ("fitness: {jitters: 2, jitters_from: -1}\n", "fitness.jitters_from")])

@@ -245,7 +245,7 @@ class FitnessConfig:
                             "genome's copies (0: the genome's bits alone)")
     jitters_from: int = _num(0, 0, 100000, "robust fitness: the first generation (as "
                              "history.csv counts) scored with the copies; the earlier ones "
-                             "are scored plain (0 or 1: every generation)")
+                             "are scored plain (0 or 1: every generation; no copies: nothing)")
 
 
 @dataclass(frozen=True)
@@ -460,11 +460,9 @@ class LabConfig:
         if self.fitness.jitter_draw == "random" and search.algorithm != "ga":
             raise ConfigError("fitness.jitter_draw random draws the copies per generation of "
                               "the GA: it needs search.algorithm ga (or jitter_draw fixed)")
-        if self.fitness.jitters_from > 1 and (not self.fitness.jitters
-                                              or search.algorithm != "ga"):
+        if self.fitness.jitters_from > 1 and self.fitness.jitters and search.algorithm != "ga":
             raise ConfigError("fitness.jitters_from starts the robust fitness' copies late in "
-                              "a GA run: it needs fitness.jitters and search.algorithm ga "
-                              "(or 0)")
+                              "a GA run: it needs search.algorithm ga (or 0)")
         if search.algorithm != "map-elites":
             return
         if self.genome.encoding != "direct":

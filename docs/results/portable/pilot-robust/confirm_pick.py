@@ -40,6 +40,8 @@ def _seeds(variant: str, *seeds: str) -> tuple[str, ...]:
 VARIANTS = {
     "robust-60s-k4-drawn": ("worst of 4 drawn copies, 60 s (round 4)",
                             _seeds("robust-60s-k4-drawn", "3003", "3004")),
+    "robust-60s-k4-late": ("worst of 4 drawn copies from generation 41, 60 s (round 8)",
+                           _seeds("robust-60s-k4-late", "3003", "3004")),
     "robust-60s-k3-drawn": ("worst of 3 drawn copies, 60 s (round 7)",
                             _seeds("robust-60s-k3-drawn", "3003", "3004")),
     "robust-60s-k2-drawn": ("worst of 2 drawn copies, 60 s (round 6)",

@@ -59,16 +59,30 @@ class Committed:
         if draft == now:
             self.show(now, force=True)  # the box may show what it never sent ("", "abc")
             return
+        empty = isinstance(draft, float) and math.isnan(draft)  # the page's "no number"
         try:
-            if isinstance(draft, float) and math.isnan(draft):  # the page's "no number"
+            if empty:
                 raise ConfigError(f"{self.label} must be a number")
             self._apply(draft, event.client)
         except ConfigError as exc:
             self._notify(event.client, "Setting refused", f"{exc}; {self.label} stays "
                          f"{_text(now)}")
             self.show(now, force=True)
+            if empty:
+                self._refill(event.client, now)
             return
         self.show(self._current(), force=True)  # the page's slider may lag its box
+
+    def _refill(self, client: viser.ClientHandle | None, value: Any) -> None:
+        """Write ``value`` back into a box the user left with no number. The page's store
+        never held the empty text, so the value sent back changes nothing there and the
+        box would stay empty; ``commit.js`` types it in (on that page only: a page opened
+        later shows the store's value)."""
+        if client is None:
+            return
+        call = f"window.__creeptureRefill?.({json.dumps(self.handle._impl.uuid)}, " \
+               f"{json.dumps(_text(value))});"
+        client._websock_connection.queue_message(_messages.RunJavascriptMessage(source=call))
 
     def show(self, value: Any, force: bool = False) -> None:
         """Put ``value`` in the box (``force``: send it even if the server thinks the box

@@ -71,6 +71,17 @@
     send({ type: "GuiUpdateMessage", uuid, updates: { value: draft } });
     send({ type: "GuiFormSubmitMessage", uuid: entry.form });
   };
+  // A box left with no number was refused; the server sends the value in force, but the
+  // page's store never held the empty text, so nothing redraws it: type the value back in
+  // (an input event, so Mantine's own text follows). A box holding a number is left alone.
+  window.__creeptureRefill = (uuid, text) => {
+    const label = document.querySelector(`label[for="${CSS.escape(uuid)}"]`);
+    const form = formOf(label);
+    const box = form && form.querySelector("input:not([type=checkbox]):not([type=hidden])");
+    if (!box || (box.value.trim() !== "" && !Number.isNaN(Number(box.value)))) return;
+    Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, "value").set.call(box, text);
+    box.dispatchEvent(new Event("input", { bubbles: true }));
+  };
   // A slider's box shows its value once React has drawn it: read it after the next frame.
   const afterFrame = (form) => requestAnimationFrame(() => setTimeout(() => submitNow(form), 0));
 

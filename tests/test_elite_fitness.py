@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import assert_clean_error, main_cli
-from test_random_search import resume_equals_uninterrupted
+from test_random_search import resume_of_a_small_ga_run
 
 from creepture_lab.model.config import LabConfig
 from creepture_lab.model.genome import SavedGenome
@@ -70,15 +70,8 @@ def test_the_best_file_replays_to_its_stored_fitness(tmp_path):
 
 @pytest.mark.parametrize("engine", ["pymunk", "box2d"])
 def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine):
-    if engine == "box2d":
-        pytest.importorskip("Box2D")
-    config = tmp_path / "worst.yaml"
-    config.write_text("ga: {elite_fitness: worst}\n"
-                      "fitness: {seconds: 2.0, jitters: 1, jitter_draw: random}\n")
-    resume_equals_uninterrupted(tmp_path, [
-        "evolve", "--config", config, "--engine", engine, "--segments", "2",
-        "--population", "10", "--elites", "3", "--generations", "8", "--seed", "3",
-        "--workers", "2"])
+    resume_of_a_small_ga_run(tmp_path, engine, "ga: {elite_fitness: worst}\n"
+                             "fitness: {seconds: 2.0, jitters: 1, jitter_draw: random}\n")
 
 
 def test_a_bad_value_is_one_line(tmp_path):

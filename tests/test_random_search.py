@@ -96,6 +96,19 @@ def resume_equals_uninterrupted(tmp_path, args) -> None:
     assert (out / "best.yaml").read_bytes() == (reference / "best.yaml").read_bytes()
 
 
+def resume_of_a_small_ga_run(tmp_path, engine: str, config_text: str) -> None:
+    """``resume_equals_uninterrupted`` for 8 generations of 10 on ``engine`` under a config
+    file holding ``config_text``."""
+    if engine == "box2d":
+        pytest.importorskip("Box2D")
+    config = tmp_path / "config.yaml"
+    config.write_text(config_text)
+    resume_equals_uninterrupted(tmp_path, [
+        "evolve", "--config", config, "--engine", engine, "--segments", "2",
+        "--population", "10", "--elites", "3", "--generations", "8", "--seed", "3",
+        "--workers", "2"])
+
+
 def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path):
     config = tmp_path / "short.yaml"
     config.write_text("fitness: {seconds: 3.0}\n")

@@ -5,12 +5,13 @@ segments, Box2D, 60 generations (pilot.sh's confirm rounds); and round 6, the wo
 drawn copies (less pressure, for the distance), and round 7, the worst of 3, on the same
 seeds; and round 4 and the plain window on pymunk, 3 runs of seed 3005 at 2 and at 4
 segments, and on Box2D at 4 segments; and a pilot on pymunk of a larger jitter to select
-with, 1e-6, beside round 4 on seed 3006 (pilot.sh's last rounds). For each run: ``pick``
-with its defaults (the champion and the last population's 30 best, each scored by its
-worst over 20 copies drawn with seed 1, jittered as the run was), then the champion and
-the picked genome each replayed with 20 other copies (``replay --jitter``'s, 1e-9, seed 0):
-their 60 s distance, its spread (range over median) and the copies within 5 % of their own
-distance.
+with, 1e-6, and of the worst of 8 drawn copies, each beside round 4 on seed 3006; and round
+8, round 4's copies from generation 41 on, on seeds 3003 and 3004 (pilot.sh's last rounds).
+For each run: ``pick`` with its defaults (the champion and the last population's 30 best,
+each scored by its worst over 20 copies drawn with seed 1, jittered as the run was), then
+the champion and the picked genome each replayed with 20 other copies (``replay
+--jitter``'s, 1e-9, seed 0): their 60 s distance, its spread (range over median) and the
+copies within 5 % of their own distance.
 Writes confirm-pick.md and confirm-pick.json here.
 
     .venv/bin/python docs/results/portable/pilot-robust/confirm_pick.py
@@ -58,6 +59,9 @@ VARIANTS = {
     "pymunk/robust-60s-k4-drawn-1e-6/pilot": (
         "pymunk pilot: worst of 4 drawn copies jittered by 1e-6, 60 s (seed 3006)",
         _seeds("pymunk/robust-60s-k4-drawn-1e-6", "3006")),
+    "pymunk/robust-60s-k8-drawn/pilot": (
+        "pymunk pilot: worst of 8 drawn copies, 60 s (seed 3006)",
+        _seeds("pymunk/robust-60s-k8-drawn", "3006")),
     "pymunk/robust-60s-k4-drawn/pilot": (
         "pymunk pilot: worst of 4 drawn copies, 60 s (round 4; seed 3006)",
         _seeds("pymunk/robust-60s-k4-drawn", "3006")),

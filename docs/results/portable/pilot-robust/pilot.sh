@@ -82,3 +82,7 @@ for seed in 3003 3004; do
   creepture-lab experiment --config robust-60s-k4-late.yaml --engine box2d --segments 2 \
       --runs 2 --generations 60 --seed $seed --workers 2 --out robust-60s-k4-late/seed-$seed
 done
+# Pilot (2026-12-25): more copies on pymunk, the worst of 8 drawn copies, beside round 4's
+# pilot runs on seed 3006, each run then picked.
+creepture-lab experiment --config robust-60s-k8-drawn.yaml --engine pymunk --segments 2 \
+    --runs 2 --generations 60 --seed 3006 --workers 2 --out pymunk/robust-60s-k8-drawn/seed-3006

@@ -188,7 +188,7 @@ def test_a_value_that_is_not_a_number_is_refused_with_the_old_value_shown(page, 
     thumb = input_for(page, "crossover rate").locator("[role=slider]").first
     assert float(thumb.get_attribute("aria-valuenow")) == before  # the slider stays there
     wait_until(lambda: box.input_value() == f"{before:g}", 20, what="its box to show it again")
-    box = number_box(page, "tau")  # and a number box emptied, left by Tab
+    box = number_box(page, "tau")  # and another slider's box emptied, left by Tab
     box.click()
     box.press("Control+a")
     box.press("Backspace")
@@ -197,6 +197,7 @@ def test_a_value_that_is_not_a_number_is_refused_with_the_old_value_shown(page, 
                      ).first.wait_for(timeout=20_000)
     wait_until(lambda: box.input_value() == f"{lab.engine.config.cpg.tau:g}", 20,
                what="tau's box to show it again")
+    page.screenshot(path=ARTIFACTS / "tuning-refilled.png")
     assert lab.engine.config.ga.crossover_rate == before
     assert lab.engine.config.ga.population == 24 == config_yaml(lab).ga.population
     # and a number too big for the run, typed key by key: refused whole, not half applied

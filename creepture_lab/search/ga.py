@@ -298,8 +298,11 @@ class GeneticAlgorithm:
             if self.config.ga.elite_fitness == "worst":
                 self._scores = (self.fitness.copy(), list(self.extras), self.cached.copy(),
                                 self._aligned_draws())
+            # a window, ground or copies drawn for this generation, or the copies starting
+            # now: the kept scores were taken under another evaluation (the plain phase
+            # before fitness.jitters_from is the same every generation, so they hold)
             if set(self._drawn) - set(PLAIN) or self._copies_start():
-                self.cached[:] = False  # last generation's window or ground was another one
+                self.cached[:] = False
             self._asked = np.flatnonzero(~self.cached)
         return [Genome(self.weights[i], self.states[i]) for i in self._asked]
 

@@ -152,8 +152,10 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
   cma_population: 0     # cma-es: genomes a generation; 0: its default, 4 + 3 ln(genes)
                         # (17 at 4 segments; give at least 2 x workers on a cluster)
   restart: none         # cma-es, when the distribution stalls (no better genome for
-                        # 10 + 30 genes / population generations): none, random (a new
-                        # one at a random genome) or best (at the run's best)
+                        # stall_generations): none, random (a new one at a random
+                        # genome) or best (at the run's best)
+  stall_generations: 0  # cma-es restarts: generations with no better genome before a
+                        # distribution has stalled (0: 10 + 30 genes / population)
 
 genome:                 # what the search evolves (docs/config.md)
   encoding: direct      # direct: every weight and state (the paper; 32 genes at 2 segments,

@@ -66,19 +66,24 @@ def test_settings_that_shape_the_distribution_wait_for_a_new_run():
                        ("search.restart", "best")):
         with pytest.raises(ConfigError, match=f"{key} takes effect on a new run"):
             search.set_config(_config().with_value(key, value))
+    restarting = _config(**{"search.restart": "best"})
+    with pytest.raises(ConfigError, match="search.stall_generations takes effect on a new run"):
+        make_search(restarting).set_config(restarting.with_value("search.stall_generations", 9))
     search.set_config(_config().with_value("ga.generations", 7))  # a longer run is fine
     with pytest.raises(ConfigError, match="a CMA-ES run has none"):
         search.favour([0])
 
 
-def _stalled(restart: str, generations: int) -> CMAES:
+def _stalled(restart: str, generations: int, stall: int = 0) -> CMAES:
     """A 1-segment CMA-ES (12 genes, 40 a generation: it stalls after 19 generations with no
-    better genome) told the same fitness every generation."""
+    better genome, or ``stall``) told the same fitnesses every generation: the first
+    generation's best is never beaten, and their spread keeps cmaes' own stop away."""
     search = make_search(_config(**{"body.segments": 1, "search.cma_population": 40,
-                                    "search.restart": restart}))
-    assert isinstance(search, CMAES) and search._stall_limit == 10 + 9
+                                    "search.restart": restart,
+                                    "search.stall_generations": stall}))
+    assert isinstance(search, CMAES) and search._stall_limit == (stall or 10 + 9)
     for _ in range(generations):
-        search.tell(np.zeros(len(search.ask())))
+        search.tell(-np.arange(len(search.ask()), dtype=float))
     return search
 
 
@@ -96,10 +101,23 @@ def test_a_stalled_distribution_starts_again_at_a_random_genome_or_the_best():
     assert kept.restarts == 0 and kept._cma._cma._g == 40
 
 
+def test_a_longer_stall_test_restarts_later_and_is_the_same_run_until_then():
+    assert _stalled("best", 20, stall=30).restarts == 0  # the default's limit has passed
+    before = _stalled("best", 30, stall=30)
+    assert before.restarts == 0 and before._stall == 30 - 1
+    assert np.array_equal(before._cma.mean, _stalled("none", 30)._cma.mean)
+    after = _stalled("best", 31, stall=30)
+    assert after.restarts == 1 and after._stall == 0
+    assert _stalled("best", 62, stall=30).restarts == 2  # and counts afresh from there
+
+
 @pytest.mark.parametrize("key, value, message", [
     ("search.restart", "ipop", "search.restart must be one of none, random, best"),
     ("search.sigma", 0, r"search.sigma must be in \(0, 2\]"),
     ("search.cma_population", -1, r"search.cma_population must be in \[0, 10000\]"),
+    ("search.stall_generations", -1, r"search.stall_generations must be in \[0, 1e\+06\]"),
+    ("search.stall_generations", 250, "search.stall_generations says when CMA-ES restarts: "
+                                      "it needs search.algorithm cma-es and search.restart"),
     ("search.algorithm", "cmaes", "search.algorithm must be one of ga, map-elites, random, "
                                   "cma-es"),
 ])

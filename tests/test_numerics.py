@@ -5,6 +5,7 @@ numerics (the files made before) do not."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -289,15 +290,18 @@ def test_bad_robust_fitness_settings_are_one_line(tmp_path):
 
 
 def portable_bests() -> list[Path]:
-    """The committed bests made with portable numerics, one per evaluation config (the
-    first in path order): each kind of run the results hold, under every switch. All of
-    them, under every switch: docs/measure/bests_under_switches.py (its record says 0
-    moved); all of them where they were made: test_committed_bests, -m slow."""
+    """The committed bests made with portable numerics, one per kind of run (the first in
+    path order): each evaluation config the results hold, but one for all the seeds its
+    drawn copies had (``fitness.jitter_seed``: which copies, drawn by the lab's own
+    generator, not what computes them). All of them, under every switch:
+    docs/measure/bests_under_switches.py (its record says 0 moved); all of them where they
+    were made: test_committed_bests, -m slow."""
     seen: dict[object, Path] = {}
     for path in sorted((ROOT / "docs" / "results").rglob("best.yaml")):
         config = SavedGenome.from_yaml(path.read_text()).config
         if config.world.numerics == "portable":
-            seen.setdefault(config.evaluation_key(), path)
+            kind = dataclasses.replace(config.fitness, jitter_seed=0)
+            seen.setdefault((config.cpg, config.body, config.world, kind), path)
     return list(seen.values())
 
 
@@ -319,13 +323,15 @@ print(json.dumps(out))
 """
 
 
-def replay_under_switches(paths: list[str]) -> dict[str, list[str]]:
-    """Each switch's name: the paths (relative to the repository) whose replay in a
-    subprocess under it is not the stored fitness, bit for bit."""
+def replay_under_switches(paths: list[str], names: tuple[str, ...] = tuple(SWITCHES)
+                          ) -> dict[str, list[str]]:
+    """Each switch's name (of ``names``): the paths (relative to the repository) whose
+    replay in a subprocess under it is not the stored fitness, bit for bit."""
     stored = {p: float(SavedGenome.from_yaml((ROOT / p).read_text()).result["fitness"]).hex()
               for p in paths}
     moved = {}
-    for name, switch in SWITCHES.items():
+    for name in names:
+        switch = SWITCHES[name]
         base = {k: v for k, v in os.environ.items() if k not in
                 ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES", "GLIBC_TUNABLES", MARK)}
         proc = subprocess.run([sys.executable, "-c", REPLAY], input=json.dumps(paths),
@@ -337,6 +343,8 @@ def replay_under_switches(paths: list[str]) -> dict[str, list[str]]:
 
 
 @pytest.mark.skipif(not PORTABLE_BESTS, reason="no committed best made with portable numerics")
-def test_a_committed_portable_best_of_every_config_replays_to_its_stored_bits_under_every_switch():
-    moved = replay_under_switches([str(p.relative_to(ROOT)) for p in PORTABLE_BESTS])
+@pytest.mark.parametrize("switch", list(SWITCHES))
+def test_a_committed_portable_best_of_every_kind_replays_to_its_stored_bits_under_every_switch(
+        switch):
+    moved = replay_under_switches([str(p.relative_to(ROOT)) for p in PORTABLE_BESTS], (switch,))
     assert not any(moved.values()), moved

@@ -63,6 +63,7 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
                            "genome.switch_sigma": args.switch_sigma,
                            "search.sigma": args.sigma,
                            "search.restart": args.restart,
+                           "search.stall_generations": args.stall_generations,
                            "search.initial": args.initial, "search.emitter": args.emitter,
                            "search.tournament": args.tournament,
                            "search.emitters": args.emitters,
@@ -94,7 +95,8 @@ def evolve(args: argparse.Namespace) -> int:
         if args.config or args.segments or args.population or args.elites or \
                 args.seed is not None or args.engine or args.algorithm or qd_flags or \
                 args.encoding or args.wave_states or args.sigma is not None or args.start \
-                or args.restart or args.switch_after is not None or args.switch_from \
+                or args.restart or args.stall_generations is not None \
+                or args.switch_after is not None or args.switch_from \
                 or args.switch_patience is not None or args.switch_sigma is not None:
             raise ConfigError("--resume continues a run with its own config: give only --resume "
                               "DIR (and optionally --generations, --workers)")
@@ -182,6 +184,8 @@ def _describe_search(config: LabConfig) -> str:
             genes += f", then sigma {config.genome.switch_sigma:g}"
     if s.algorithm == "cma-es":
         restart = "" if s.restart == "none" else f", restart at {s.restart}"
+        if s.restart != "none" and s.stall_generations:
+            restart += f" after {s.stall_generations} stalled generations"
         return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}{restart}){genes}"
     return f"{config.body.segments} segments by {s.algorithm}, population " \
         f"{config.ga.population}{genes}"

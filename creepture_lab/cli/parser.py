@@ -124,6 +124,9 @@ def _add_evolve(sub: Any) -> None:
     e.add_argument("--restart", choices=RESTARTS, help="cma-es: when the distribution "
                    "stalls, none (go on), random (start again at a random genome) or best "
                    "(at the run's best)")
+    e.add_argument("--stall-generations", type=int, metavar="N", help="cma-es restarts: "
+                   "generations with no better genome before a distribution has stalled "
+                   "(default 0: 10 + 30 genes / population)")
     e.add_argument("--from", dest="start", metavar="GENOME", help="start from this genome "
                    "(a genome file or a run directory's best; a wave or 2-segment genome is "
                    "grown to --segments): the GA's first generation holds it, CMA-ES' first "

@@ -100,6 +100,8 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("search.cma_population", "CMA-ES population (0: default)", "number", 0,
                 2000, 1),
         Control("search.restart", "CMA-ES restart when stalled", "dropdown"),
+        Control("search.stall_generations", "stalled after (generations, 0: auto)", "number",
+                0, 100_000, 1),
         Control("genome.encoding", "genes", "dropdown"),
         Control("genome.wave_states", "wave genes' initial states", "dropdown"),
         Control("genome.switch_after", "direct genes after (0: never)", "number", 0,

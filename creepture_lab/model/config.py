@@ -304,6 +304,9 @@ class SearchConfig:
                            "30 genes / population generations, or cmaes' own stop): none "
                            "goes on with it; random starts a new one at a random genome, "
                            "best at the run's best, each with step sigma", reset=True)
+    stall_generations: int = _num(0, 0, MAX_GENERATIONS, "cma-es restarts: generations with "
+                                  "no better genome before a distribution has stalled (0: "
+                                  "10 + 30 genes / population)", reset=True)
 
 
 @dataclass(frozen=True)
@@ -454,6 +457,11 @@ class LabConfig:
             raise ConfigError("genome.switch_sigma is the direct CMA-ES' step at HybrID's "
                               "switch: it needs genome.switch_after and search.algorithm "
                               "cma-es (or 0)")
+        if search.stall_generations and (search.restart == "none"
+                                         or search.algorithm != "cma-es"):
+            raise ConfigError("search.stall_generations says when CMA-ES restarts: it needs "
+                              "search.algorithm cma-es and search.restart random or best "
+                              "(or 0)")
         if self.genome.switch_patience and not self.genome.switch_after:
             raise ConfigError("genome.switch_patience switches HybrID sooner: it needs "
                               "genome.switch_after (or 0)")

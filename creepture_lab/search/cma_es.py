@@ -11,11 +11,12 @@ mean is a random genome drawn as the GA draws one, from ``ga.seed``, or the geno
 starts from (``evolve --from``).
 
 Restarts (``search.restart``): a distribution stalls when it has found no better genome
-for 10 + 30 n / lambda generations (the length of CMA-ES' own tolfun history; with margin
-that test never fires, as the sampled weights keep the values apart), or when cmaes says
-stop. ``random`` then starts a new distribution at a random genome, ``best`` at the run's
-best; both with step ``search.sigma`` and the same population (so a generation keeps its
-size and the budget its generations). ``none`` (the default) goes on with it.
+for ``search.stall_generations`` generations, by default 10 + 30 n / lambda (the length of
+CMA-ES' own tolfun history; with margin that test never fires, as the sampled weights keep
+the values apart), or when cmaes says stop. ``random`` then starts a new distribution at a
+random genome, ``best`` at the run's best; both with step ``search.sigma`` and the same
+population (so a generation keeps its size and the budget its generations). ``none`` (the
+default) goes on with it.
 
 The pilot that chose this library over pycma's integer handling: docs/notebook.md,
 issue 34. A population is the last generation asked, best first; it has no elites and no
@@ -100,7 +101,8 @@ class CMAES:
         self.restarts = 0
         self._stall = 0  # generations since the distribution's own best improved
         self._distribution_best = -np.inf
-        self._stall_limit = 10 + math.ceil(30 * genes / self.population_size)
+        self._stall_limit = (config.search.stall_generations
+                             or 10 + math.ceil(30 * genes / self.population_size))
         self.weights = np.zeros((0, num, num), dtype=np.int8)
         self.states = np.zeros((0, num, 4))
         self.fitness = np.zeros(0)
@@ -112,9 +114,10 @@ class CMAES:
     # --- settings and steering ------------------------------------------------------------
     def set_config(self, config: LabConfig) -> None:
         """New settings from the next ``ask``; what shapes the distribution (segments,
-        seed, sigma, population, restart) needs a new run, new evaluation settings drop the best."""
+        seed, sigma, population, restarts) needs a new run, new evaluation settings drop the
+        best."""
         for key in ("body.segments", "ga.seed", "search.sigma", "search.cma_population",
-                    "search.restart"):
+                    "search.restart", "search.stall_generations"):
             if config.value(key) != self.config.value(key):
                 raise ConfigError(f"{key} takes effect on a new run (Reset)")
         if config.evaluation_key() != self.config.evaluation_key():

@@ -97,6 +97,10 @@ def main(part: str) -> None:
     text = [f"# Map-elites emitters: {part} runs", "",
             "Made by `python3 docs/results/qd/cma-mae/tables.py " + part + "`.", "",
             table(rows, 1000), "", table(rows, mark), ""]
+    whole = [r for r in rows if int(r["evaluations"]) >= 10530]  # type: ignore[call-overload]
+    if part == "pilot" and whole:  # the pilot runs continued to the full budget
+        text += ["The pilot runs continued to the full budget (pilot-longer.sh, "
+                 "pilot-one.sh):", "", table(whole, 10530), ""]
     if part == "full":
         text += ["| seed | GA champion | crossover best | cma-mae best | QD ratio cma-mae / "
                  "crossover |", "|---:|---:|---:|---:|---:|"]

@@ -160,15 +160,17 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine, enco
 
 
 def test_resume_after_sigkill_equals_an_uninterrupted_run_with_restarts(tmp_path):
-    # 1 segment, 40 genomes a generation: the distribution stalls and starts again at a
-    # random genome drawn from the run's generator, which the checkpoint must carry
+    # 1 segment, 40 genomes a generation, stalled after 2 generations with no better
+    # genome: the distribution starts again, before and after the kill, at a random genome
+    # drawn from the run's generator, which the checkpoint must carry with the stall count
     config = tmp_path / "short.yaml"
     config.write_text("fitness: {seconds: 1.0}\nsearch: {cma_population: 40}\n")
     resume_equals_uninterrupted(tmp_path, [
-        "evolve", "--algorithm", "cma-es", "--restart", "random", "--config", config,
-        "--segments", "1", "--generations", "60", "--seed", "3", "--workers", "2"])
+        "evolve", "--algorithm", "cma-es", "--restart", "random", "--stall-generations", "2",
+        "--config", config, "--segments", "1", "--generations", "16", "--seed", "3",
+        "--workers", "2"])
     restarts = np.load(tmp_path / "killed" / "checkpoint.npz")["restart_state"][0]
-    assert restarts >= 1
+    assert restarts >= 2
 
 
 @pytest.mark.parametrize("engine", ["pymunk", "box2d"])

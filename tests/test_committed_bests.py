@@ -89,7 +89,7 @@ def test_one_best_per_experiment_folder_replays_to_its_stored_fitness():
     assert sum(r == s for _, s, r in rows) >= len(rows) - 2
 
 
-SHARDS = 2  # halves of the set, so that the suite's two workers replay it side by side
+SHARDS = 4  # quarters of the set, so that the suite's two workers stay busy to the end
 
 
 @pytest.mark.slow

@@ -4,6 +4,7 @@ from importlib import resources
 
 import pytest
 import yaml
+from conftest import ROOT
 
 from creepture_lab.errors import ConfigError
 from creepture_lab.model.config import PRESETS, LabConfig, field_info, load_config
@@ -136,3 +137,25 @@ def test_a_config_path_still_works_and_unknown_names_are_one_line(tmp_path):
         load_config("papr")
     with pytest.raises(ConfigError, match="cannot read config"):
         load_config(str(tmp_path / "missing.yaml"))
+
+
+def test_libyaml_reads_what_the_python_loader_reads_and_refers_the_rest(monkeypatch):
+    from creepture_lab.model import yamlio
+
+    if yamlio._CLoader is None:
+        pytest.skip("PyYAML without libyaml: the pure-Python loader reads everything")
+    texts = [p.read_text() for p in sorted((ROOT / "docs" / "results").rglob("best.yaml"))[:40]]
+    texts += [(ROOT / "creepture_lab" / "example_config.yaml").read_text(),
+              "a: 1.0000000000000002\nb: [.inf, -0.0, 1e-320, 0x1f, yes, ~, '2026-12-25']\n"]
+    fast = [yamlio.load_yaml(t) for t in texts]
+    with monkeypatch.context() as m:
+        m.setattr(yamlio, "_CLoader", None)
+        assert [yamlio.load_yaml(t) for t in texts] == fast  # the same values, bit for bit
+    # A well-formed document never reaches the pure-Python loader; the rest all do, so
+    # every error message is that loader's.
+    monkeypatch.setattr(yamlio, "_LimitedLoader", None)
+    assert yamlio.load_yaml(texts[-1])["a"] == 1.0000000000000002
+    for bad in ("a: &x [1]\nb: *x\n", "x: " + "[" * 50 + "]" * 50, "cpg: {tau: [",
+                "a: 1\n---\nb: 2\n", "a: \x07\n"):
+        with pytest.raises(TypeError):  # the None loader called
+            yamlio.load_yaml(bad)

@@ -298,7 +298,10 @@ def portable_bests() -> list[Path]:
     were made: test_committed_bests, -m slow."""
     seen: dict[object, Path] = {}
     for path in sorted((ROOT / "docs" / "results").rglob("best.yaml")):
-        config = SavedGenome.from_yaml(path.read_text()).config
+        text = path.read_text()
+        if "numerics: portable" not in text:  # the others need no parsing
+            continue
+        config = SavedGenome.from_yaml(text).config
         if config.world.numerics == "portable":
             kind = dataclasses.replace(config.fitness, jitter_seed=0)
             seen.setdefault((config.cpg, config.body, config.world, kind), path)
@@ -343,7 +346,8 @@ def replay_under_switches(paths: list[str], names: tuple[str, ...] = tuple(SWITC
 
 
 @pytest.mark.skipif(not PORTABLE_BESTS, reason="no committed best made with portable numerics")
-@pytest.mark.parametrize("switch", list(SWITCHES))
+# "plain" is where they were made: test_committed_bests replays them all there (-m slow).
+@pytest.mark.parametrize("switch", [name for name in SWITCHES if name != "plain"])
 def test_a_committed_portable_best_of_every_kind_replays_to_its_stored_bits_under_every_switch(
         switch):
     moved = replay_under_switches([str(p.relative_to(ROOT)) for p in PORTABLE_BESTS], (switch,))

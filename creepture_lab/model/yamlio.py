@@ -40,6 +40,32 @@ class _LimitedLoader(yaml.SafeLoader):
             self._depth -= 1
 
 
+def _fast_load(data: str) -> Any:
+    """The document through libyaml's C parser, when it is installed and the document is
+    within the limits and well formed; else ``_REFER``, and the pure-Python loader (the same
+    values, five times slower on genome files) reads it and says what is wrong."""
+    if _CLoader is None or yaml.reader.Reader.NON_PRINTABLE.search(data):
+        return _REFER
+    try:
+        depth = 0
+        for event in yaml.parse(data, Loader=_CLoader):
+            if isinstance(event, yaml.AliasEvent):
+                return _REFER
+            if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                depth += 1
+                if depth > MAX_DEPTH:
+                    return _REFER
+            elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                depth -= 1
+        return yaml.load(data, Loader=_CLoader)
+    except yaml.YAMLError:
+        return _REFER
+
+
+_CLoader = getattr(yaml, "CSafeLoader", None)
+_REFER = object()  # _fast_load: the pure-Python loader decides
+
+
 def load_yaml(
     data: str | bytes, what: str = "YAML", error_cls: type[Exception] = ConfigError
 ) -> Any:
@@ -53,6 +79,9 @@ def load_yaml(
             raise error_cls(f"{what} is not UTF-8 text") from None
     if "\x00" in data:
         raise error_cls(f"{what} is not text (contains NUL bytes)")
+    fast = _fast_load(data)
+    if fast is not _REFER:
+        return fast
     loader = None
     try:
         loader = _LimitedLoader(data, error_cls)  # its reader already checks the characters

@@ -80,7 +80,8 @@ def last_gain(out: Path) -> int:
 def row(variant: str, seed: int, out: Path) -> dict[str, object]:
     history = read_history(out / "history.csv")
     within = {h: max(r.best_fitness for r in history if r.evaluations <= h) for h in HORIZONS}
-    restarts = int(np.load(out / "checkpoint.npz")["restart_state"][0])
+    checkpoint = out / "checkpoint.npz"  # not committed: the committed runs' count is "-"
+    restarts = int(np.load(checkpoint)["restart_state"][0]) if checkpoint.exists() else "-"
     replay = json.loads((out / "replay.json").read_text())
     return {"variant": variant, "seed": seed, **{f"best@{h}": v for h, v in within.items()},
             "restarts": restarts, "last_gain": last_gain(out),

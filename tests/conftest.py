@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import socket
 import subprocess
 import sys
@@ -21,6 +22,8 @@ def pytest_configure(config):
     from creepture_lab.model.numerics import libm_pinned
     from creepture_lab.runs.pinning import can_pin, restart_pinned_for
 
+    if os.environ.get("CREEPTURE_ALL_TESTS") == "1" and config.option.markexpr == "not slow":
+        config.option.markexpr = ""  # CI: the slow tests too, in the same session (.ci/run)
     if not can_pin() or libm_pinned():
         return
     capture = config.pluginmanager.getplugin("capturemanager")
@@ -96,8 +99,9 @@ def pytest_collection_modifyitems(config, items):
     share module fixtures), and the browser modules share one: each runs a lab and a
     software-rendered Chromium, and two of them at once on two cores starve each other.
     A test's shards (a ``shard`` parameter) are groups of their own.
-    The browser group, the longest, goes first (pyproject's addopts turn off xdist's
-    reordering by test count), then the longest modules, then the rest as collected."""
+    The browser group and the committed bests' shards, the longest, go first (pyproject's
+    addopts turn off xdist's reordering by test count), then the longest modules, then the
+    rest as collected."""
     def group(item):
         if item.get_closest_marker("browser"):
             return "browser"
@@ -110,6 +114,10 @@ def pytest_collection_modifyitems(config, items):
 
     def rank(item):
         g = group(item)
-        return 0 if g == "browser" else 1 + LONGEST.index(g) if g in LONGEST else 99
+        if g == "browser":
+            return 0
+        if g.startswith("test_committed_bests["):  # -m slow's shards, the next longest
+            return 0.5
+        return 1 + LONGEST.index(g) if g in LONGEST else 99
 
     items.sort(key=rank)  # stable: each module keeps its own order

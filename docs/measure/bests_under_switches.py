@@ -1,8 +1,9 @@
 """Issue 35's count, measured over all of them: every committed best made with portable
 numerics, replayed in a subprocess under each dispatch switch (tests/test_numerics.py's
 SWITCHES: OpenBLAS's kernel, glibc's libm variants, numpy's dispatch), against its stored
-fitness bit for bit. The test suite replays one per evaluation config under every switch;
-this replays all of them (about 40 s on 2 cores for 124 bests).
+fitness bit for bit. The test suite replays one per kind of run under every switch but
+"plain" (test_committed_bests replays all of them there); this replays all of them under
+every switch (about 40 s on 2 cores for 124 bests).
 
     .venv/bin/python docs/measure/bests_under_switches.py   # writes its record, prints the count
 """

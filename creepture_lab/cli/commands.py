@@ -184,7 +184,7 @@ def _describe_search(config: LabConfig) -> str:
             genes += f", then sigma {config.genome.switch_sigma:g}"
     if s.algorithm == "cma-es":
         restart = "" if s.restart == "none" else f", restart at {s.restart}"
-        if s.restart != "none" and s.stall_generations:
+        if s.stall_generations:  # set only with a restart (LabConfig checks)
             restart += f" after {s.stall_generations} stalled generations"
         return f"{config.body.segments} segments by cma-es (sigma {s.sigma:g}{restart}){genes}"
     return f"{config.body.segments} segments by {s.algorithm}, population " \

@@ -40,6 +40,10 @@ class _LimitedLoader(yaml.SafeLoader):
             self._depth -= 1
 
 
+_CLoader = getattr(yaml, "CSafeLoader", None)  # libyaml's, when PyYAML was built with it
+_REFER = object()  # _fast_load: the pure-Python loader decides
+
+
 def _fast_load(data: str) -> Any:
     """The document through libyaml's C parser, when it is installed and the document is
     within the limits and well formed; else ``_REFER``, and the pure-Python loader (the same
@@ -60,10 +64,6 @@ def _fast_load(data: str) -> Any:
         return yaml.load(data, Loader=_CLoader)
     except yaml.YAMLError:
         return _REFER
-
-
-_CLoader = getattr(yaml, "CSafeLoader", None)
-_REFER = object()  # _fast_load: the pure-Python loader decides
 
 
 def load_yaml(

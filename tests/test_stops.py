@@ -186,6 +186,25 @@ def test_a_stop_never_cuts_a_semaphores_cleanup_in_two():
     assert proc.stderr == ""
 
 
+def test_a_stopped_pool_leaves_nothing_for_the_exit_hook_to_race():
+    # CI, once: SIGTERM to a random search, then at exit CPython's hook woke the pool's
+    # manager thread while it closed its pipe ("OSError: Bad file descriptor"). stop_pool
+    # meant to wait for that thread, but shutdown(wait=False) had forgotten it already.
+    from concurrent.futures import process
+
+    from creepture_lab.runs.evaluation import stop_pool, worker_pool
+    for _ in range(3):
+        pool = worker_pool(2)
+        assert pool.submit(os.getpid).result(timeout=60) > 0
+        manager = pool._executor_manager_thread
+        busy = pool.submit(time.sleep, 30)  # a worker mid-chunk when the stop comes
+        stop_pool(pool)
+        assert busy.cancelled() or busy.done()
+        assert not manager.is_alive()
+        wakeup = process._threads_wakeups.get(manager)
+        assert wakeup is None or wakeup._closed  # the hook skips a closed pipe
+
+
 BLOCKED_IN_A_LOCK = """
 import multiprocessing, sys, threading, time
 from creepture_lab import stop_on_signals, stop_requested

@@ -112,6 +112,8 @@ def stop_pool(pool: ProcessPoolExecutor, grace: float = 1.0) -> None:
     """Stop a pool now: cancel what is queued, end its workers (SIGTERM, then SIGKILL after
     ``grace`` seconds) without waiting for the chunks they run."""
     processes = list((getattr(pool, "_processes", None) or {}).values())
+    # Taken before shutdown(wait=False), which forgets the manager thread.
+    manager = getattr(pool, "_executor_manager_thread", None)
     pool.shutdown(wait=False, cancel_futures=True)
     for p in processes:
         with contextlib.suppress(Exception):
@@ -123,13 +125,22 @@ def stop_pool(pool: ProcessPoolExecutor, grace: float = 1.0) -> None:
             if p.is_alive():
                 p.kill()
                 p.join(1.0)
-    # Let the pool's manager thread finish (it closes its wake-up pipe): CPython 3.11's exit
-    # hook wakes every pool's thread unlocked, and racing one that is closing its pipe prints
-    # "OSError: Bad file descriptor" with a traceback as the process exits.
-    manager = getattr(pool, "_executor_manager_thread", None)
     if manager is not None and manager is not threading.current_thread():
+        _end_manager(manager, grace + 1.0)
+
+
+def _end_manager(manager: threading.Thread, timeout: float) -> None:
+    """Let a stopped pool's manager thread finish: it closes its wake-up pipe, and CPython's
+    exit hook wakes every pool's thread without a lock, so racing a thread that is closing
+    its pipe prints "OSError: Bad file descriptor" with a traceback as the process exits.
+    A thread still running after ``timeout`` is taken off the hook's list (its workers are
+    dead, so it ends by itself; the interpreter still joins it)."""
+    with contextlib.suppress(Exception):
+        manager.join(timeout)
+    if manager.is_alive():
+        from concurrent.futures import process
         with contextlib.suppress(Exception):
-            manager.join(grace + 1.0)
+            process._threads_wakeups.pop(manager, None)
 
 
 class EvaluatorClosed(RunError):

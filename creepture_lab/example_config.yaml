@@ -144,6 +144,8 @@ search:                 # the search (docs/qd.md): the GA above, or MAP-Elites, 
   emitters: 5           # cma-mae: CMA-ES instances sharing each generation's batch
   patience: 1           # cma-mae: an instance improving no cell for this many generations
                         # in a row starts again at another elite
+  fitness_emitters: 0   # cma-mae: this many of the instances rank by fitness (CMA-ME's
+                        # optimizing emitters), restarting only when converged
   learning_rate: 0.1    # cma-mae: alpha, how far a cell's threshold moves towards a genome
                         # that beats it (1: every threshold is its elite, as CMA-ME ranks;
                         # 0.1: the pilot's choice, docs/notebook.md)

@@ -64,6 +64,30 @@ def test_with_patience_an_instance_restarts_after_that_many_idle_generations():
     assert emitters.idle == [0, 0]
 
 
+def test_optimizing_instances_rank_by_fitness_and_restart_only_when_converged():
+    config = mae(**{"body.segments": 1, "search.batch": 8, "search.fitness_emitters": 1})
+    emitters = ThresholdEmitters(config, np.random.default_rng(0), 4)
+    elites = np.zeros((3, 8))
+    emitters.ask(elites)
+    told: list[list[float]] = []
+    for cma in emitters.instances:
+        cma.tell = lambda pairs, tell=cma.tell: (told.append([loss for _, loss in pairs]),
+                                                 tell(pairs))[1]
+    optimizing = emitters.instances[0]
+    emitters.thresholds[:] = [0.0, 10.0, 50.0, 50.0]  # nothing beats cells 2 and 3
+    # by fitness cell 2's 40 comes first; by improvement cell 0's 5 (the only one above 0)
+    emitters.tell(np.array([0, 1, 2, -1, 0, 1, 2, 3]),
+                  np.array([5.0, 8.0, 40.0, 99.0, 5.0, 8.0, 40.0, 6.0]), elites)
+    assert told[0][:3] == [-5.0, -8.0, -40.0] and told[0][3] > 1e9  # broken: last
+    assert told[1] == [-5.0, 2.0, 10.0, 44.0]  # minus the improvement f - t_e
+    assert emitters.restarts == 0 and emitters.instances[0] is optimizing
+    emitters.thresholds[:] = 99.0  # now no genome improves any cell
+    for _ in range(3):
+        emitters.ask(elites)
+        emitters.tell(np.zeros(8, dtype=np.int64), np.zeros(8), elites)
+    assert emitters.instances[0] is optimizing and emitters.restarts == 3  # the other one
+
+
 @pytest.mark.parametrize("engine", ("pymunk", "box2d"))
 def test_the_map_is_the_same_on_1_and_2_workers(tmp_path, engine):
     same_map_on_1_and_2_workers(mae(**{"body.engine": engine, "ga.generations": 4}), tmp_path)
@@ -79,7 +103,9 @@ def test_resume_after_sigkill_equals_an_uninterrupted_run(tmp_path, engine):
         "evolve", "--algorithm", "map-elites", "--emitter", "cma-mae", "--emitters", "2",
         "--learning-rate", "0.2", "--patience", "2", "--config", config, "--engine", engine, "--segments", "2",
         "--cells", "6,5", "--initial", "16", "--batch", "8", "--generations", "8",
-        "--seed", "5", "--workers", "2"])
+        "--seed", "5", "--workers", "2",
+        # one engine with an optimizing instance, the other without
+        "--fitness-emitters", "1" if engine == "pymunk" else "0"])
 
 
 @pytest.mark.parametrize("engine", ("pymunk", "box2d"))
@@ -116,6 +142,8 @@ def test_a_run_switches_to_cma_mae_and_back_mid_run(tmp_path):
     (["--learning-rate", "0"], "search.learning_rate must be in (0, 1]"),
     (["--patience", "0"], "search.patience must be in [1, 100000]"),
     (["--emitters", "40"], "search.batch must be at least 4 x search.emitters"),
+    (["--emitters", "2", "--fitness-emitters", "3"], "at most search.emitters (2); got 3"),
+    (["--fitness-emitters", "-1"], "search.fitness_emitters must be in [0, 1000]"),
 ])
 def test_bad_settings_get_one_line(capsys, tmp_path, args, fragment):
     line = one_line_error(capsys, "evolve", "--algorithm", "map-elites", "--emitter",
@@ -123,3 +151,5 @@ def test_bad_settings_get_one_line(capsys, tmp_path, args, fragment):
     assert fragment in line and not (tmp_path / "x").exists()
     with pytest.raises(ConfigError, match="at least 4 x"):
         mae(**{"search.batch": 7})
+    with pytest.raises(ConfigError, match="at most search.emitters"):
+        small(**{"search.emitters": 1, "search.fitness_emitters": 2})

@@ -49,7 +49,7 @@ def config_from(name_or_path: str | None, overrides: dict[str, Any] | None = Non
 
 # evolve's map-elites settings
 _QD_FLAGS = ("descriptors", "cells", "batch", "initial", "emitter", "tournament", "emitters",
-             "learning_rate", "patience")
+             "learning_rate", "patience", "fitness_emitters")
 
 
 def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
@@ -68,7 +68,8 @@ def _search_overrides(args: argparse.Namespace) -> dict[str, Any]:
                            "search.tournament": args.tournament,
                            "search.emitters": args.emitters,
                            "search.learning_rate": args.learning_rate,
-                           "search.patience": args.patience}
+                           "search.patience": args.patience,
+                           "search.fitness_emitters": args.fitness_emitters}
     if args.descriptors is not None:
         names = args.descriptors.split(",")
         if len(names) != 2:
@@ -170,6 +171,8 @@ def _describe_search(config: LabConfig) -> str:
         if s.emitter == "cma-mae":
             emitter = f"cma-mae: {s.emitters} CMA-ES, alpha {s.learning_rate:g}, " \
                 f"patience {s.patience}, sigma {s.sigma:g}"
+            if s.fitness_emitters:
+                emitter += f", {s.fitness_emitters} ranking by fitness"
         return (f"{config.body.segments} segments by map-elites over {s.descriptor_x} x "
                 f"{s.descriptor_y} ({s.cells_x} x {s.cells_y} cells), {s.initial} random "
                 f"genomes then {s.batch} a generation ({emitter})")

@@ -176,6 +176,9 @@ def _add_map_elites(e: Any) -> None:
                    "instances sharing each generation's batch")
     e.add_argument("--patience", type=int, metavar="N", help="map-elites cma-mae: restart an "
                    "instance after N generations in a row improving no cell")
+    e.add_argument("--fitness-emitters", type=int, metavar="N", help="map-elites cma-mae: N "
+                   "of the instances rank by fitness (CMA-ME's optimizing emitters) and "
+                   "restart only when converged")
     e.add_argument("--learning-rate", type=float, metavar="ALPHA", help="map-elites cma-mae: "
                    "how far a cell's threshold moves towards a genome that beats it (1: CMA-ME)")
     e.add_argument("--tournament", type=int, metavar="K", help="map-elites: each parent is "

@@ -96,6 +96,8 @@ SECTIONS: tuple[tuple[str, tuple[Control, ...]], ...] = (
         Control("search.learning_rate", "CMA-MAE threshold rate", "slider", 0.001, 1.0,
                 0.001),
         Control("search.patience", "CMA-MAE patience (generations)", "number", 1, 1000, 1),
+        Control("search.fitness_emitters", "CMA-MAE instances ranking by fitness", "number",
+                0, 100, 1),
         Control("search.sigma", "CMA-ES step size", "slider", 0.01, 2.0, 0.01),
         Control("search.cma_population", "CMA-ES population (0: default)", "number", 0,
                 2000, 1),

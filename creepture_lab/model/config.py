@@ -290,6 +290,10 @@ class SearchConfig:
     patience: int = _num(1, 1, 100_000, "map-elites cma-mae: a CMA-ES instance whose genomes "
                          "beat no cell's threshold for this many generations in a row starts "
                          "again at another elite (1: pyribs' no_improvement rule)")
+    fitness_emitters: int = _num(0, 0, 1000, "map-elites cma-mae: of the search.emitters "
+                                 "instances, this many rank their genomes by fitness (CMA-ME's "
+                                 "optimizing emitters) and restart only when converged",
+                                 reset=True)
     # 0.1: the pilot's choice at the GA's budget (docs/notebook.md, issue 34)
     learning_rate: float = _num(0.1, 0.0, 1.0, "map-elites cma-mae: alpha, how far a cell's "
                                 "threshold moves towards a genome that beats it (1: CMA-ME)",
@@ -484,6 +488,10 @@ class LabConfig:
             raise ConfigError(f"search.batch must be at least 4 x search.emitters for cma-mae "
                               f"(each CMA-ES instance needs 4 genomes a generation); got "
                               f"{search.batch} for {search.emitters}")
+        if search.fitness_emitters > search.emitters:
+            raise ConfigError(f"search.fitness_emitters counts cma-mae instances: at most "
+                              f"search.emitters ({search.emitters}); got "
+                              f"{search.fitness_emitters}")
         if search.cells_x * search.cells_y > MAX_CELLS:
             raise ConfigError(f"search.cells_x * search.cells_y must be at most {MAX_CELLS}; "
                               f"got {search.cells_x} x {search.cells_y}")

@@ -17,6 +17,10 @@ improving keep drawing the search. An instance that improved no cell for
 ``search.patience`` generations running (1: pyribs' ``no_improvement`` rule), or whose
 distribution has converged (``should_stop``), restarts at another elite.
 
+The first ``search.fitness_emitters`` instances rank by fitness instead, as CMA-ME's
+optimizing emitters do (Fontaine et al. 2020): they climb towards the map's best elite,
+adding the cells they pass, and restart only when their distribution has converged.
+
 The map itself, what the run shows and saves, is the elitist archive of ``mapelites.py``:
 a cell keeps its fittest genome. The thresholds live here, as plain numbers, rather than in
 a second pyribs archive with a learning rate: a checkpoint holds them and each instance's
@@ -106,15 +110,21 @@ class ThresholdEmitters:
         safe = np.maximum(cells, 0)
         ok = (cells >= 0) & np.isfinite(fitness)
         improvement = np.where(ok, fitness - self.thresholds[safe], -np.inf)
+        score = np.where(ok, fitness, -np.inf)
+        optimizing = self.config.search.fitness_emitters
         start = 0
         for i, cma in enumerate(self.instances):
             raw = self._raw[i]
             mine = improvement[start:start + len(raw)]
+            ranked = score[start:start + len(raw)] if i < optimizing else mine
             start += len(raw)
-            loss = np.where(np.isfinite(mine), -mine, WORST)  # CMA-ES minimises
+            loss = np.where(np.isfinite(ranked), -ranked, WORST)  # CMA-ES minimises
             cma.tell(list(zip(raw, loss.tolist())))
             self.idle[i] = 0 if (mine > 0).any() else self.idle[i] + 1
-            if self.idle[i] >= self.config.search.patience or cma.should_stop():
+            # an optimizing instance climbs through cells it does not improve: only its
+            # own convergence restarts it (CMA-ME's rule)
+            idle = i >= optimizing and self.idle[i] >= self.config.search.patience
+            if idle or cma.should_stop():
                 self.restarts += 1
                 self.instances[i] = self._at_elite(elites, cma.population_size)
                 self.idle[i] = 0

@@ -11,15 +11,5 @@
 # with the higher median best elite. Arms: FITNESS=1, then FITNESS=2. Resumable.
 # Then: python3 docs/results/qd/cma-mae/tables.py pilot
 set -euo pipefail
-cd "$(dirname "$0")/../../../.."
-for seed in ${SEEDS:-9001 9002}; do
-  out=docs/results/qd/cma-mae/pilot/mae-0.1-5-f${FITNESS:-1}/seed-$seed
-  if [[ -f $out/checkpoint.npz ]]; then
-    creepture-lab evolve --resume "$out" --workers 2
-  elif ! [[ -f $out/best.yaml ]]; then
-    creepture-lab evolve --config original --engine box2d --segments 4 --seed $seed \
-      --generations 150 --algorithm map-elites --descriptors front_duty,back_duty --cells 10 \
-      --initial 100 --batch 70 --emitter cma-mae --learning-rate 0.1 --emitters 5 \
-      --patience 1 --fitness-emitters ${FITNESS:-1} --workers 2 --out "$out"
-  fi
-done
+exec "$(dirname "$0")/pilot-arm.sh" "mae-0.1-5-f${FITNESS:-1}" --emitters 5 \
+    --fitness-emitters "${FITNESS:-1}"

@@ -100,17 +100,24 @@ def main(part: str) -> None:
     whole = [r for r in rows if int(r["evaluations"]) >= 10530]  # type: ignore[call-overload]
     if part == "pilot" and whole:  # the pilot runs continued to the full budget
         text += ["The pilot runs continued to the full budget (pilot-longer.sh, "
-                 "pilot-one.sh):", "", table(whole, 10530), ""]
+                 "pilot-one.sh, pilot-fitness.sh; -fN: N of the 5 instances rank by "
+                 "fitness):", "", table(whole, 10530), ""]
     if part == "full":
-        text += ["| seed | GA champion | crossover best | cma-mae best | QD ratio cma-mae / "
-                 "crossover |", "|---:|---:|---:|---:|---:|"]
+        mae = sorted({str(r["variant"]) for r in rows} - {"crossover"})
+        text += ["| seed | GA champion | crossover best | "
+                 + " | ".join(f"{v} best | QD ratio {v} / crossover" for v in mae) + " |",
+                 "|---:|---:|---:|" + "---:|---:|" * len(mae)]
         for seed in sorted({int(r["seed"]) for r in rows}):  # type: ignore[call-overload]
             by = {r["variant"]: r for r in rows if r["seed"] == seed}
-            if {"crossover", "cma-mae"} <= set(by):
-                c, m = by["crossover"], by["cma-mae"]
-                text.append(f"| {seed} | {float(m.get('ga_best', float('nan'))):.1f} | "
-                            f"{c[f'best@{mark}']:.1f} | {m[f'best@{mark}']:.1f} | "
-                            f"{float(m[f'qd@{mark}']) / float(c[f'qd@{mark}']):.2f} |")
+            if "crossover" not in by or not set(mae) & set(by):
+                continue
+            c = by["crossover"]
+            ga = next(float(r.get("ga_best", float("nan"))) for r in by.values())
+            cells_ = [f"{by[v][f'best@{mark}']:.1f} | "
+                      f"{float(by[v][f'qd@{mark}']) / float(c[f'qd@{mark}']):.2f}"
+                      if v in by else " | " for v in mae]
+            text.append(f"| {seed} | {ga:.1f} | {c[f'best@{mark}']:.1f} | "
+                        + " | ".join(cells_) + " |")
         cells, score, maps = ceiling()
         text += ["", f"The ceiling: the {maps} 4-segment maps on this grid filled {cells} cells "
                  f"between them; a map holding each cell's fittest elite ever found would "

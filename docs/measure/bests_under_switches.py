@@ -3,7 +3,8 @@ numerics, replayed in a subprocess under each dispatch switch (tests/test_numeri
 SWITCHES: OpenBLAS's kernel, glibc's libm variants, numpy's dispatch), against its stored
 fitness bit for bit. The test suite replays one per kind of run under every switch but
 "plain" (test_committed_bests replays all of them there); this replays all of them under
-every switch (about 40 s on 2 cores for 124 bests).
+every switch (about 40 s on 2 cores for 124 bests). It reads the committed bests only (git
+ls-files), so a run in progress beside it changes nothing.
 
     .venv/bin/python docs/measure/bests_under_switches.py   # writes its record, prints the count
 """
@@ -11,6 +12,7 @@ every switch (about 40 s on 2 cores for 124 bests).
 from __future__ import annotations
 
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -23,8 +25,11 @@ from creepture_lab.model.genome import SavedGenome  # noqa: E402
 
 
 def main() -> None:
-    paths = [str(p.relative_to(ROOT)) for p in sorted((ROOT / "docs/results").rglob("best.yaml"))
-             if SavedGenome.from_yaml(p.read_text()).config.world.numerics == "portable"]
+    # the committed ones: a run in progress beside this has a best.yaml too
+    listed = subprocess.run(["git", "ls-files", "docs/results/**/best.yaml"], cwd=ROOT,
+                            capture_output=True, text=True, check=True).stdout.split()
+    paths = [p for p in sorted(listed) if SavedGenome.from_yaml(
+        (ROOT / p).read_text()).config.world.numerics == "portable"]
     moved = replay_under_switches(paths)
     record = {"bests": len(paths), "switches": list(SWITCHES), "moved": moved,
               "moved_count": sum(len(v) for v in moved.values())}

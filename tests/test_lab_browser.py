@@ -172,8 +172,10 @@ def input_for(page, label):
 
 def number_box(page, label):
     """The box a number is typed into: a slider's own box, a number input, or a text box
-    (which viser gives no id: the input in the label's row)."""
-    name = page.locator(f'label:text-is("{label}")').first
+    (which viser gives no id: the input in the label's row). ``label``: its text, or the
+    label itself (viser breaks "CMA-MAE" with a <wbr>, which :text-is does not match)."""
+    name = page.locator(f'label:text-is("{label}")').first if isinstance(label, str) \
+        else label
     el = page.locator(f'[id="{name.get_attribute("for")}"]')
     if el.count() == 0:
         return name.locator("xpath=ancestor::div[contains(@class,'mantine-Flex-root')][1]"

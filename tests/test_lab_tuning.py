@@ -57,7 +57,7 @@ def config_yaml(lab) -> LabConfig:
     return LabConfig.from_yaml((run_dir(lab) / "config.yaml").read_text())
 
 
-def type_into(page, label: str, text: str, then: str = "Enter"):
+def type_into(page, label, text: str, then: str = "Enter"):
     """Select the box's text and type over it key by key, then Enter (or Tab: leave it)."""
     box = number_box(page, label)
     box.click()
@@ -358,3 +358,22 @@ def shots(page, name: str, stem: str) -> None:
         page.wait_for_function(FITS_THE_WINDOW, timeout=30_000)
         page.screenshot(path=ARTIFACTS / f"{stem}-{width}.png")
     page.set_viewport_size(VIEWPORT)
+
+
+def test_a_refusal_that_names_another_setting_is_one_line_and_changes_nothing(page, lab):
+    # search.fitness_emitters counts CMA-MAE's instances: at most search.emitters (5 here)
+    tab(page, "Settings")
+    label = page.locator("label").filter(has_text="instances ranking by fitness").first
+    if not label.is_visible():
+        page.get_by_text("Search", exact=True).first.click()  # open the folder
+    box = type_into(page, label, "9")
+    page.get_by_text("search.fitness_emitters counts cma-mae instances: at most "
+                     "search.emitters (5); got 9").first.wait_for(timeout=20_000)
+    wait_until(lambda: box.input_value() == "0", 20, what="the box back to 0")
+    assert "search.fitness_emitters" not in lab.engine.status.pending
+    assert lab.engine.config.search.fitness_emitters == 0
+    type_into(page, label, "2")  # allowed: it waits for a new run, as the grid does
+    wait_until(lambda: lab.engine.status.pending.get("search.fitness_emitters") == 2, 30,
+               what="search.fitness_emitters 2 pending until Reset")
+    assert lab.engine.config.search.fitness_emitters == 0
+    page.screenshot(path=ARTIFACTS / "tuning-fitness-emitters.png")

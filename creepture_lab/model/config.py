@@ -475,6 +475,11 @@ class LabConfig:
         if self.fitness.jitters_from > 1 and self.fitness.jitters and search.algorithm != "ga":
             raise ConfigError("fitness.jitters_from starts the robust fitness' copies late in "
                               "a GA run: it needs search.algorithm ga (or 0)")
+        # whatever the search: a file or the lab may switch to map-elites later
+        if search.fitness_emitters > search.emitters:
+            raise ConfigError(f"search.fitness_emitters counts cma-mae instances: at most "
+                              f"search.emitters ({search.emitters}); got "
+                              f"{search.fitness_emitters}")
         if search.algorithm != "map-elites":
             return
         if self.genome.encoding != "direct":
@@ -488,10 +493,6 @@ class LabConfig:
             raise ConfigError(f"search.batch must be at least 4 x search.emitters for cma-mae "
                               f"(each CMA-ES instance needs 4 genomes a generation); got "
                               f"{search.batch} for {search.emitters}")
-        if search.fitness_emitters > search.emitters:
-            raise ConfigError(f"search.fitness_emitters counts cma-mae instances: at most "
-                              f"search.emitters ({search.emitters}); got "
-                              f"{search.fitness_emitters}")
         if search.cells_x * search.cells_y > MAX_CELLS:
             raise ConfigError(f"search.cells_x * search.cells_y must be at most {MAX_CELLS}; "
                               f"got {search.cells_x} x {search.cells_y}")
